@@ -1,0 +1,1 @@
+# beam: targets are added as the module grows

@@ -1,0 +1,1 @@
+# io: targets are added as the module grows

@@ -1,0 +1,40 @@
+#pragma once
+// Reading and writing a flapwing case: a structured multiblock CGNS/HDF5 file whose grid,
+// boundary conditions (through families), 1-to-1 connectivity and the case settings (a TOML
+// document in a Descriptor_t node) make up the whole case.
+#include <optional>
+#include <string>
+
+#include "mesh/block.hpp"
+
+namespace flapwing::io {
+
+// Name of the Descriptor_t node under the CGNSBase_t that holds the TOML settings.
+inline constexpr const char* kSettingsDescriptor = "FlapwingSettings";
+
+struct ReferenceValues {  // from FlowEquationSet_t / ReferenceState_t when the file has them
+  std::optional<double> mach, reynolds, gamma, prandtl;
+};
+
+struct CaseFile {
+  std::string path;
+  mesh::MultiBlock grid;     // every zone, with node coordinates; ids = zone order in the file
+  std::string settings_toml; // empty when the file has no FlapwingSettings descriptor
+  ReferenceValues reference;
+};
+
+// Reads any structured multiblock CGNS file (first base). BCs come from ZoneBC (BCType, or
+// FamilyName resolved through Family_t / FamilyBC_t); interfaces from ZoneGridConnectivity
+// GridConnectivity1to1 nodes. Unsupported content gets an InputError naming the file and node.
+// Also calls mesh::complete_interfaces and mesh::validate_topology.
+CaseFile read_case(const std::string& path);
+
+// Writes a case file: one zone per block, every BC through a Family_t with FamilyBC_t, both
+// sides of every interface as GridConnectivity1to1, and the settings descriptor.
+void write_case(const std::string& path, const mesh::MultiBlock& grid,
+                const std::string& settings_toml);
+
+// Replaces (or adds) the settings descriptor of an existing case file.
+void write_settings(const std::string& path, const std::string& settings_toml);
+
+}  // namespace flapwing::io

@@ -1,0 +1,34 @@
+#pragma once
+// HDF5 checkpoints: everything needed to continue a run bit for bit. Zone data are stored by
+// zone (input-file block) so that a run restarted on any number of ranks can continue.
+// Layout:  /            attributes: format, step, time, settings (TOML text)
+//          /zones/<zone name>/<field>   datasets (double), attribute "zone" = zone index
+//          /global/<name>               datasets (double): beam state, accelerator history ...
+//          /integers/<name>             datasets (int64)
+// Files are written to "<path>.tmp" and renamed, so a crash never leaves a half-written file.
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace flapwing::io {
+
+struct Checkpoint {
+  std::int64_t step = 0;
+  double time = 0.0;
+  std::string settings_toml;
+  std::vector<std::string> zone_names;
+  // zone_fields[field][zone] = values (any length; the writer stores it as a 1D dataset)
+  std::map<std::string, std::vector<std::vector<double>>> zone_fields;
+  std::map<std::string, std::vector<double>> global;
+  std::map<std::string, std::vector<std::int64_t>> integers;
+};
+
+void write_checkpoint(const std::string& path, const Checkpoint& c);  // atomic (tmp + rename)
+Checkpoint read_checkpoint(const std::string& path);  // InputError naming file/dataset on failure
+
+// Writes "<prefix>_<step 8 digits>.h5" and deletes all but the newest `keep` files of that
+// prefix. Returns the path written.
+std::string write_rotating_checkpoint(const std::string& prefix, const Checkpoint& c, int keep);
+
+}  // namespace flapwing::io

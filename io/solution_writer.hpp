@@ -1,0 +1,63 @@
+#pragma once
+// CGNS time-series output that ParaView 5.11 opens with moving grids: per output step a
+// GridCoordinates_<n> and FlowSolution_<n> under every zone, tied together by BaseIterativeData
+// (TimeValues, IterationValues) and ZoneIterativeData (GridCoordinatesPointers,
+// FlowSolutionPointers). A separate surface file holds the wall patches as 2D zones.
+// Only the writer rank (rank 0) uses these classes; the caller gathers zone data first.
+#include <string>
+#include <vector>
+
+#include "mesh/block.hpp"
+
+namespace flapwing::io {
+
+// Cell-centred data of one zone, no ghosts, i fastest; one vector per variable.
+struct ZoneSolution {
+  std::vector<double> xyz;                  // node coordinates (3 per node, i fastest)
+  std::vector<std::vector<double>> fields;  // fields[v][cell]
+};
+
+class VolumeWriter {
+ public:
+  // `zones` gives names, sizes and BCs (zone topology as read from the case); the variable names
+  // are CGNS SIDS names (Density, VelocityX, ..., Pressure, Temperature).
+  VolumeWriter(std::string path, const mesh::MultiBlock& zones, std::vector<std::string> variables,
+               const std::string& settings_toml);
+  // Appends one time level: data[z] for every zone. Safe to interrupt: the file is complete and
+  // valid after every call (BaseIterativeData rewritten each time).
+  void write(int step, double time, const std::vector<ZoneSolution>& data);
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  std::vector<std::string> variables_;
+  std::vector<int> steps_;
+  std::vector<double> times_;
+  mesh::MultiBlock zones_;
+};
+
+// Surface output of the wall patches: one 2D structured zone (cell dimension 2, physical 3) per
+// wall patch, face-centred data, same time-series layout as the volume file.
+class SurfaceWriter {
+ public:
+  SurfaceWriter(std::string path, const mesh::MultiBlock& zones, std::vector<std::string> variables,
+                const std::string& settings_toml);
+  // data[p] for every wall patch in the order of wall_patches(): xyz of the patch nodes, fields
+  // on patch faces.
+  void write(int step, double time, const std::vector<ZoneSolution>& data);
+  struct WallPatch {
+    int zone;
+    int patch;  // index into zones.blocks[zone].patches
+  };
+  const std::vector<WallPatch>& wall_patches() const { return walls_; }
+
+ private:
+  std::string path_;
+  std::vector<std::string> variables_;
+  std::vector<int> steps_;
+  std::vector<double> times_;
+  std::vector<WallPatch> walls_;
+  mesh::MultiBlock zones_;
+};
+
+}  // namespace flapwing::io

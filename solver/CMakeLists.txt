@@ -1,0 +1,1 @@
+# solver: targets are added as the module grows
