@@ -25,6 +25,8 @@ endif()
 
 # ---- Dependencies: Debian 12 packages only -------------------------------------------------
 find_package(MPI REQUIRED COMPONENTS C)
+# We use the C API from C++; keep the deprecated C++ bindings out.
+add_compile_definitions(OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)

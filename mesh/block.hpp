@@ -21,9 +21,11 @@ struct Patch {
   NodeRange range;  // node range on the face
 };
 
-// A 1-to-1 abutting interface seen from the receiving block: the ghost cells of `block` next
+// A 1-to-1 abutting interface seen from the receiving block: the ghost cells of the block next
 // to `range` are filled from the interior cells of `donor` next to `donor_range`.
-// The CGNS Transform maps node indices of this block to donor node indices.
+// `range` is sorted (lo <= hi); donor_range.lo is the donor node that coincides with range.lo
+// and donor_range.hi the one that coincides with range.hi (so donor_range may be unsorted, as
+// CGNS PointRangeDonor). The CGNS Transform maps node indices of this block to donor indices.
 struct Interface {
   std::string name;
   int donor = -1;  // donor block id (index into MultiBlock::blocks)
@@ -32,7 +34,19 @@ struct Interface {
   Face donor_face = Face::IMin;
   NodeRange donor_range;
   Transform transform;
+
+  IndexMap index_map() const { return {transform, range.lo, donor_range.lo}; }
 };
+
+// Sorts an interface's range as CGNS files may give it (begin > end in some direction) and
+// recomputes the donor range so that donor_range.lo/hi stay the images of range.lo/hi.
+void normalize_interface(Interface& itf);
+
+// The face a node range lies on, for a block of `cells`: the one direction where lo == hi and
+// that lies on 0 or on cells[d]. Returns false when the range is not on exactly one face.
+bool face_of_range(const NodeRange& r, const Ijk& cells, Face& face);
+
+NodeRange sorted(const NodeRange& r);
 
 // One structured block: ni x nj x nk cells, node coordinates (ni+1)(nj+1)(nk+1), i fastest,
 // xyz interleaved per node.

@@ -1,0 +1,119 @@
+#include "mesh/comm.hpp"
+
+#include <mpi.h>
+
+#include "mesh/error.hpp"
+
+namespace flapwing::mesh {
+
+namespace {
+MPI_Comm mpi(void* h) { return static_cast<MPI_Comm>(h); }
+}  // namespace
+
+Comm Comm::world() {
+  int init = 0;
+  MPI_Initialized(&init);
+  FLAPWING_ASSERT(init);
+  Comm c;
+  c.comm_ = static_cast<void*>(MPI_COMM_WORLD);
+  MPI_Comm_rank(MPI_COMM_WORLD, &c.rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &c.size_);
+  return c;
+}
+
+void Comm::barrier() const { MPI_Barrier(mpi(comm_)); }
+
+double Comm::sum(double x) const {
+  // Ordered: gather to root, add in rank order, broadcast (bitwise reproducible).
+  std::vector<double> v{x};
+  return sum_ordered(v)[0];
+}
+double Comm::max(double x) const {
+  double r;
+  MPI_Allreduce(&x, &r, 1, MPI_DOUBLE, MPI_MAX, mpi(comm_));
+  return r;
+}
+double Comm::min(double x) const {
+  double r;
+  MPI_Allreduce(&x, &r, 1, MPI_DOUBLE, MPI_MIN, mpi(comm_));
+  return r;
+}
+long Comm::sum(long x) const {
+  long r;
+  MPI_Allreduce(&x, &r, 1, MPI_LONG, MPI_SUM, mpi(comm_));
+  return r;
+}
+long Comm::max(long x) const {
+  long r;
+  MPI_Allreduce(&x, &r, 1, MPI_LONG, MPI_MAX, mpi(comm_));
+  return r;
+}
+int Comm::max(int x) const {
+  int r;
+  MPI_Allreduce(&x, &r, 1, MPI_INT, MPI_MAX, mpi(comm_));
+  return r;
+}
+
+std::vector<double> Comm::sum_ordered(const std::vector<double>& x) const {
+  const int n = static_cast<int>(x.size());
+  std::vector<double> all;
+  if (rank_ == 0) all.resize(std::size_t(n) * size_);
+  MPI_Gather(x.data(), n, MPI_DOUBLE, all.data(), n, MPI_DOUBLE, 0, mpi(comm_));
+  std::vector<double> r(n, 0.0);
+  if (rank_ == 0)
+    for (int p = 0; p < size_; ++p)
+      for (int i = 0; i < n; ++i) r[i] += all[std::size_t(p) * n + i];
+  MPI_Bcast(r.data(), n, MPI_DOUBLE, 0, mpi(comm_));
+  return r;
+}
+
+void Comm::broadcast(std::vector<double>& x, int root) const {
+  long n = static_cast<long>(x.size());
+  MPI_Bcast(&n, 1, MPI_LONG, root, mpi(comm_));
+  x.resize(n);
+  MPI_Bcast(x.data(), static_cast<int>(n), MPI_DOUBLE, root, mpi(comm_));
+}
+
+void Comm::broadcast(std::string& s, int root) const {
+  long n = static_cast<long>(s.size());
+  MPI_Bcast(&n, 1, MPI_LONG, root, mpi(comm_));
+  s.resize(n);
+  MPI_Bcast(s.data(), static_cast<int>(n), MPI_CHAR, root, mpi(comm_));
+}
+
+std::vector<double> Comm::gather(const std::vector<double>& x, std::vector<int>* counts,
+                                 int root) const {
+  int n = static_cast<int>(x.size());
+  std::vector<int> cnt(size_, 0), displ(size_, 0);
+  MPI_Gather(&n, 1, MPI_INT, cnt.data(), 1, MPI_INT, root, mpi(comm_));
+  std::vector<double> all;
+  if (rank_ == root) {
+    long total = 0;
+    for (int p = 0; p < size_; ++p) {
+      displ[p] = static_cast<int>(total);
+      total += cnt[p];
+    }
+    all.resize(total);
+  }
+  MPI_Gatherv(x.data(), n, MPI_DOUBLE, all.data(), cnt.data(), displ.data(), MPI_DOUBLE, root,
+              mpi(comm_));
+  if (counts) *counts = cnt;
+  return all;
+}
+
+bool Comm::any(bool failed) const {
+  int f = failed ? 1 : 0, r = 0;
+  MPI_Allreduce(&f, &r, 1, MPI_INT, MPI_MAX, mpi(comm_));
+  return r != 0;
+}
+
+std::string Comm::first_message(const std::string& msg, bool failed) const {
+  int me = failed ? rank_ : size_, first = 0;
+  MPI_Allreduce(&me, &first, 1, MPI_INT, MPI_MIN, mpi(comm_));
+  if (first == size_) return {};
+  std::string s = (rank_ == first) ? msg : std::string();
+  broadcast(s, first);
+  return s;
+}
+
+}  // namespace flapwing::mesh

@@ -1,0 +1,3 @@
+flapwing_add_test(NAME mesh_topology SOURCES test_topology.cpp LIBS flapwing::mesh LABELS unit)
+flapwing_add_test(NAME mesh_halo SOURCES test_halo.cpp LIBS flapwing::mesh LABELS unit
+                  RANKS 1 2 3 4)
