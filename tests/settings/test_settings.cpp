@@ -1,0 +1,53 @@
+// Settings: defaults, overrides, round trip through to_toml, and the errors a user sees.
+#include <catch2/catch.hpp>
+
+#include "io/settings.hpp"
+#include "mesh/error.hpp"
+
+using flapwing::io::Settings;
+using Catch::Matchers::Contains;
+
+TEST_CASE("settings: defaults, document values and overrides", "[unit]") {
+  const Settings s = Settings::parse("[flow]\nmach = 0.02\nreynolds = 30000\n", "case.cgns",
+                                     {"time.steps=12", "output.prefix=run1", "flow.mach=0.03"});
+  CHECK(s.real("flow.mach") == 0.03);          // override wins
+  CHECK(s.real("flow.reynolds") == 30000.0);   // integer accepted for a real
+  CHECK(s.integer("time.steps") == 12);
+  CHECK(s.text("output.prefix") == "run1");    // bare word for a string key
+  CHECK(s.real("flow.prandtl") == 0.72);       // schema default
+  CHECK(s.text("time.mode") == "steady");
+}
+
+TEST_CASE("settings: to_toml round trips every value exactly", "[unit]") {
+  const Settings a = Settings::parse("case.title = \"wing \\\"A\\\"\"\n[flow]\nmach = 0.1234567890123457\n",
+                                     "x", {"partition.max_imbalance=0.05"});
+  const Settings b = Settings::parse(a.to_toml(), "y");
+  CHECK(a.to_toml() == b.to_toml());
+  CHECK(b.real("flow.mach") == 0.1234567890123457);
+  CHECK(b.text("case.title") == "wing \"A\"");
+  CHECK(b.real("partition.max_imbalance") == 0.05);
+}
+
+TEST_CASE("settings: errors name the key and the value", "[unit]") {
+  CHECK_THROWS_WITH(Settings::parse("[flow]\nmahc = 0.1\n", "case.cgns"),
+                    Contains("case.cgns: unknown setting 'flow.mahc'") &&
+                        Contains("did you mean 'flow.mach'"));
+  CHECK_THROWS_WITH(Settings::parse("[flwo]\nmach = 0.1\n", "case.cgns"),
+                    Contains("unknown setting 'flwo'"));
+  CHECK_THROWS_WITH(Settings::parse("[flow]\nmach = \"fast\"\n", "case.cgns"),
+                    Contains("setting 'flow.mach' must be a number"));
+  CHECK_THROWS_WITH(Settings::parse("[flow]\nmach = -1.0\n", "case.cgns"),
+                    Contains("flow.mach' = -1.0 is out of range"));
+  CHECK_THROWS_WITH(Settings::parse("[time]\nsteps = 2.5\n", "case.cgns"),
+                    Contains("'time.steps' must be an integer"));
+  CHECK_THROWS_WITH(Settings::parse("[time]\nmode = \"sometimes\"\n", "case.cgns"),
+                    Contains("\"sometimes\" is not one of: steady, unsteady"));
+  CHECK_THROWS_WITH(Settings::parse("", "case.cgns", {"flow.mach"}),
+                    Contains("expected section.key=value"));
+  CHECK_THROWS_WITH(Settings::parse("", "case.cgns", {"flow.mach=abc"}),
+                    Contains("--set flow.mach=abc: setting 'flow.mach' must be a number"));
+  CHECK_THROWS_WITH(Settings::parse("", "case.cgns", {"flow.speed=3"}),
+                    Contains("unknown setting 'flow.speed'"));
+  CHECK_THROWS_WITH(Settings::parse("[flow\nmach = 1", "case.cgns"),
+                    Contains("case.cgns:1:") && Contains("invalid TOML"));
+}
