@@ -1,0 +1,71 @@
+#pragma once
+// MUSCL reconstruction (van Leer 1979) of primitive variables at the face i+1/2 from the four
+// cell values q_{i-1}, q_i, q_{i+1}, q_{i+2}:
+//   qL = q_i     + 1/2 L(d_{i-1/2}, d_{i+1/2}),   d_{j+1/2} = q_{j+1} - q_j
+//   qR = q_{i+1} - 1/2 L(d_{i+3/2}, d_{i+1/2})
+// with the limited slope L(a, b) (a: the outer difference, b: the difference across the face)
+//   VanAlbada (default): a b (a + b) / (a^2 + b^2) if a b > 0 else 0   (van Albada et al. 1982)
+//   Minmod:              sign(a) min(|a|, |b|) if a b > 0 else 0
+//   None:                the unlimited kappa scheme 1/2 [(1 - kappa) a + (1 + kappa) b]
+//                        (kappa = 1/3: third-order upwind-biased, kappa = 0: Fromm, -1: upwind)
+// All three are exact for linear data; VanAlbada and Minmod are TVD (qL and qR lie between
+// q_i and q_{i+1}, and the reconstruction creates no new extrema).
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "solver/types.hpp"
+
+namespace flapwing::solver {
+
+enum class Limiter { None, Minmod, VanAlbada };
+
+struct MusclSettings {
+  Limiter limiter = Limiter::VanAlbada;
+  double kappa = 1.0 / 3.0;  // only for Limiter::None
+};
+
+inline double minmod_slope(double a, double b) {
+  if (a * b <= 0.0) return 0.0;
+  return a > 0.0 ? std::min(a, b) : std::max(a, b);
+}
+
+inline double van_albada_slope(double a, double b) {
+  const double ab = a * b;
+  if (ab <= 0.0) return 0.0;
+  return ab * (a + b) / (a * a + b * b);
+}
+
+// Limited slope L(a, b): a = outer difference, b = difference across the face.
+inline double limited_slope(double a, double b, const MusclSettings& s) {
+  switch (s.limiter) {
+    case Limiter::Minmod:
+      return minmod_slope(a, b);
+    case Limiter::VanAlbada:
+      return van_albada_slope(a, b);
+    case Limiter::None:
+    default:
+      return 0.5 * ((1.0 - s.kappa) * a + (1.0 + s.kappa) * b);
+  }
+}
+
+// Scalar reconstruction: returns (qL, qR) at the face between q0 and q1.
+inline std::pair<double, double> muscl(double qm1, double q0, double q1, double q2,
+                                       const MusclSettings& s) {
+  const double dm = q0 - qm1, dc = q1 - q0, dp = q2 - q1;
+  return {q0 + 0.5 * limited_slope(dm, dc, s), q1 - 0.5 * limited_slope(dp, dc, s)};
+}
+
+// Component-wise reconstruction of primitive states (p,u,v,w,T).
+inline std::pair<Vec5, Vec5> muscl(const Vec5& qm1, const Vec5& q0, const Vec5& q1, const Vec5& q2,
+                                   const MusclSettings& s) {
+  std::pair<Vec5, Vec5> lr;
+  for (int k = 0; k < 5; ++k) {
+    const auto [l, r] = muscl(qm1[k], q0[k], q1[k], q2[k], s);
+    lr.first[k] = l;
+    lr.second[k] = r;
+  }
+  return lr;
+}
+
+}  // namespace flapwing::solver

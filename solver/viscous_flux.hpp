@@ -1,0 +1,72 @@
+#pragma once
+// Viscous flux of eq. (1) through a face (central discretisation; independent of grid velocity).
+//
+//   tau = mu (grad u + grad u^T) - 2/3 mu (div u) I      (Stokes hypothesis)
+//   q_heat = -k grad T                                   (Fourier)
+//   F_v = ( 0,  tau S,  (tau u) . S + k grad T . S )
+// with mu = viscosity(T), k = conductivity(T) at the face temperature (solver/gas_model.hpp).
+// The residual of a cell is sum(F . S) - sum(F_v . S) over its faces.
+#include <algorithm>
+#include <array>
+
+#include "solver/gas_model.hpp"
+
+namespace flapwing::solver {
+
+// Gradients at a face: grad[0] = grad u, grad[1] = grad v, grad[2] = grad w, grad[3] = grad T,
+// each a Cartesian gradient (d/dx, d/dy, d/dz).
+using PrimitiveGradient = std::array<Vec3, 4>;
+
+inline Vec5 viscous_flux(const GasModel& gas, const Vec5& q_face, const PrimitiveGradient& grad,
+                         const Vec3& S) {
+  const double T = q_face[kT];
+  const double mu = viscosity(gas, T);
+  const double k = conductivity(gas, T);
+  Eigen::Matrix3d g;  // g(i, j) = d u_i / d x_j
+  for (int i = 0; i < 3; ++i) g.row(i) = grad[i].transpose();
+  const double div = g.trace();
+  Eigen::Matrix3d tau = mu * (g + g.transpose());
+  tau.diagonal().array() -= (2.0 / 3.0) * mu * div;
+  const Vec3 tS = tau * S;  // tau is symmetric
+  Vec5 f;
+  f[kRho] = 0.0;
+  f.segment<3>(kMomX) = tS;
+  f[kRhoE] = velocity(q_face).dot(tS) + k * grad[3].dot(S);
+  return f;
+}
+
+// Thin-layer approximation of the viscous flux for the implicit operator (Pulliam & Steger,
+// AIAA J. 18(2), 1980; Pulliam & Chaussee, JCP 39, 1981), in primitive variables: with only the
+// derivative across the face, d/dn ~ (.)_R - (.)_L over dn = V/|S| (V: a volume associated with
+// the face, e.g. the mean of the two cell volumes),
+//   F_v ~ N (Q_R - Q_L),   N = |S|^2 / V * [ 0  0                     0 ]
+//                                          [ 0  mu (I + n n^T / 3)     0 ]
+//                                          [ 0  u^T mu (I + n n^T / 3) k ]
+// frozen at the face state q. dF_v/dQ_R ~ N and dF_v/dQ_L ~ -N.
+inline Mat5 viscous_jacobian_thin_layer(const GasModel& gas, const Vec5& q, const Vec3& S,
+                                        double volume) {
+  const double T = q[kT];
+  const double mu = viscosity(gas, T);
+  const double k = conductivity(gas, T);
+  const double s2 = S.squaredNorm();
+  const Vec3 n = S / std::sqrt(s2);
+  const Eigen::Matrix3d blk = mu * (Eigen::Matrix3d::Identity() + n * n.transpose() / 3.0);
+  Mat5 N = Mat5::Zero();
+  N.block<3, 3>(1, 1) = blk;
+  N.block<1, 3>(4, 1) = velocity(q).transpose() * blk;
+  N(4, 4) = k;
+  return (s2 / volume) * N;
+}
+
+// Viscous spectral radius for local time steps and diagonal implicit operators (Pulliam 1986 /
+// Blazek "Computational Fluid Dynamics", eq. 6.21): rho_v = max(4/(3 rho), gamma/(Pr rho)) mu
+// |S|^2/V. In conservative variables the diagonal viscous operator is rho_v I; in primitive
+// variables use rho_v * dw_dq(q).
+inline double viscous_spectral_radius(const GasModel& gas, const Vec5& q, const Vec3& S,
+                                      double volume) {
+  const double rho = density(gas, q);
+  const double mu = viscosity(gas, q[kT]);
+  return std::max(4.0 / 3.0, gas.gamma / gas.prandtl) * mu * S.squaredNorm() / (rho * volume);
+}
+
+}  // namespace flapwing::solver

@@ -1,0 +1,177 @@
+#pragma once
+// Weiss-Smith low-Mach preconditioning in primitive variables Q = (p,u,v,w,T).
+//
+// Reference: J. M. Weiss and W. A. Smith, "Preconditioning applied to variable and constant
+// density flows", AIAA J. 33(11):2050-2057, 1995 (cited as WS95 below).
+//
+// Gamma (WS95 eq. 8) equals dW/dQ with the first column rho_p (1,u,v,w,H) replaced by
+// Theta (1,u,v,w,H), Theta = 1/Ur^2 - rho_T/(rho c_p); for the ideal gas rho_T = -rho/T, so
+//   Theta = 1/Ur^2 + 1/(c_p T),
+// and Ur = c gives Theta = 1/c^2 + (gamma-1)/(gamma R T) = 1/(R T) = rho_p, i.e. Gamma = dW/dQ.
+//
+// Eigen-structure (derived here; WS95 eq. 13 gives the eigenvalues). Write Gamma = M P with
+// M = dW/dQ and P = I + (1/Ur^2 - 1/c^2) v e_p^T, v = M^{-1}(1,u,v,w,H) =
+// (c^2,0,0,0,(gamma-1)T/rho). Then Gamma^{-1} A = P^{-1} (M^{-1} A) and, for a unit normal n and
+// relative normal velocity U = u.n - vgn/|S|, it has the eigenvalues
+//   U, U, U,  u' + c',  u' - c',   u' = U (1 - alpha),  c' = sqrt(alpha^2 U^2 + Ur^2),
+//   alpha = (1 - beta Ur^2) / 2,  beta = rho_p + rho_T/(rho c_p) = 1/c^2,
+// i.e. the moving-grid (ALE) case is the fixed-grid one with u.n replaced by the relative U.
+// Left/right eigenvectors used by WeissSmithEigensystem (phi = (gamma-1) T/(rho c^2), b =
+// Ur^2/c^2):
+//   shear:    l = (0, t, 0),   r = (0, t, 0) for the two tangents t,              eigenvalue U
+//   entropy:  l = (-phi, 0, 1) (dT - phi dp, isentropic relation), r = (0,0,0,0,1), eigenvalue U
+//   acoustic: l = (1, rho (lambda - b U) n, 0),  r = (rho (lambda - U), n, phi rho (lambda - U)),
+//             l.r = +-2 rho c' for lambda = u' +- c'.
+// The construction never diagonalises numerically.
+#include <algorithm>
+#include <cmath>
+
+#include "solver/gas_model.hpp"
+
+namespace flapwing::solver {
+
+// Floor of the reference velocity, WS95 section "Choice of Ur": max(eps U_inf, nu / dx), where
+// eps U_inf guards stagnation points (eps ~ 1e-3..1e-1 with U_inf = 1) and nu/dx (nu = mu/rho,
+// dx a cell length across the face) is the viscous limit. A dual-time unsteady limit such as
+// L/(pi dt) can be folded in by the caller with std::max.
+inline double reference_velocity_floor(double eps_uinf, double nu, double dx) {
+  return std::max(eps_uinf, nu / dx);
+}
+
+// Ur = min(c, max(speed, floor)); speed is the local (relative) flow speed.
+inline double reference_velocity(double speed, double c, double ur_floor) {
+  return std::min(c, std::max(speed, ur_floor));
+}
+
+// Ur = min(c, max(|u|, eps U_inf, nu / dx)), WS95.
+inline double reference_velocity(double speed, double c, double eps_uinf, double nu, double dx) {
+  return reference_velocity(speed, c, reference_velocity_floor(eps_uinf, nu, dx));
+}
+
+// Theta = 1/Ur^2 - rho_T/(rho c_p) = 1/Ur^2 + 1/(c_p T).
+inline double weiss_smith_theta(const GasModel& gas, const Vec5& q, double ur) {
+  return 1.0 / (ur * ur) + 1.0 / (gas.cp() * q[kT]);
+}
+
+// Gamma (5x5), WS95 eq. 8.
+inline Mat5 weiss_smith_matrix(const GasModel& gas, const Vec5& q, double ur) {
+  Mat5 g = dw_dq(gas, q);
+  const double theta = weiss_smith_theta(gas, q, ur);
+  const double H = total_enthalpy(gas, q);
+  g(0, 0) = theta;
+  for (int i = 0; i < 3; ++i) g(1 + i, 0) = theta * q[kU + i];
+  g(4, 0) = theta * H - 1.0;
+  return g;
+}
+
+// Gamma x without forming Gamma:
+//   Gamma x = (Theta x_p + rho_T x_T)(1,u,v,w,H) + (0, rho x_u, -x_p + rho u.x_u + rho c_p x_T).
+inline Vec5 weiss_smith_apply(const GasModel& gas, const Vec5& q, double ur, const Vec5& x) {
+  const double rho = density(gas, q);
+  const double rho_T = -rho / q[kT];
+  const Vec3 u = velocity(q);
+  const Vec3 xu = x.segment<3>(kU);
+  const double s = weiss_smith_theta(gas, q, ur) * x[kP] + rho_T * x[kT];
+  Vec5 y;
+  y[0] = s;
+  y.segment<3>(1) = s * u + rho * xu;
+  y[4] = s * total_enthalpy(gas, q) - x[kP] + rho * (u.dot(xu) + gas.cp() * x[kT]);
+  return y;
+}
+
+// Harten's entropy fix: |lambda| -> (lambda^2 + delta^2)/(2 delta) for |lambda| < delta.
+inline double harten_abs(double lambda, double delta) {
+  const double a = std::abs(lambda);
+  return (a < delta) ? 0.5 * (lambda * lambda + delta * delta) / delta : a;
+}
+
+// Eigen-system of Gamma^{-1} A for a unit normal, frozen at state q (see header comment).
+class WeissSmithEigensystem {
+ public:
+  // q: state; n: unit normal; u_rel: relative normal velocity u.n - vgn/|S|; ur: Ur <= c.
+  WeissSmithEigensystem(const GasModel& gas, const Vec5& q, const Vec3& n, double u_rel, double ur)
+      : n_(n), rho_(density(gas, q)), U_(u_rel) {
+    const double c2 = sound_speed_squared(gas, q[kT]);
+    b_ = std::min(1.0, ur * ur / c2);  // Ur^2 / c^2 = beta Ur^2, clipped so that Ur <= c
+    const double alpha = 0.5 * (1.0 - b_);
+    uprime_ = U_ * (1.0 - alpha);
+    cprime_ = std::sqrt(alpha * alpha * U_ * U_ + b_ * c2);
+    phi_ = (gas.gamma - 1.0) * q[kT] / (rho_ * c2);
+  }
+
+  double convective() const { return U_; }            // U (triple)
+  double plus() const { return uprime_ + cprime_; }   // u' + c'
+  double minus() const { return uprime_ - cprime_; }  // u' - c'
+  double uprime() const { return uprime_; }           // u'
+  double cprime() const { return cprime_; }           // c'
+  double spectral_radius() const { return std::abs(uprime_) + cprime_; }
+
+  // R f(Lambda) R^{-1} dq with f(U) = f0, f(u'+c') = fp, f(u'-c') = fm: the matrix function of
+  // Gamma^{-1} A applied to a primitive vector (f = identity gives Gamma^{-1} A dq, f = |.| gives
+  // |Gamma^{-1} A| dq, f = indicator of incoming waves gives a characteristic projection).
+  Vec5 apply(const Vec5& dq, double f0, double fp, double fm) const {
+    const double dp = dq[kP];
+    const Vec3 du = dq.segment<3>(kU);
+    const double dun = n_.dot(du);
+    const Vec3 dut = du - dun * n_;
+    const double ds = dq[kT] - phi_ * dp;
+    const double lp = plus(), lm = minus();
+    const double inv = 1.0 / (2.0 * rho_ * cprime_);
+    const double ap = (dp + rho_ * (lp - b_ * U_) * dun) * inv;
+    const double am = -(dp + rho_ * (lm - b_ * U_) * dun) * inv;
+    const double pp = rho_ * (fp * ap * (lp - U_) + fm * am * (lm - U_));
+    const double un = fp * ap + fm * am;
+    Vec5 out;
+    out[kP] = pp;
+    out.segment<3>(kU) = f0 * dut + un * n_;
+    out[kT] = f0 * ds + phi_ * pp;
+    return out;
+  }
+
+  // |Gamma^{-1} A| dq with Harten's fix: delta = eps (|u'| + c') on the acoustic and
+  // eps_convective (|u'| + c') on the convective eigenvalues.
+  Vec5 apply_abs(const Vec5& dq, double eps_acoustic, double eps_convective) const {
+    const double sr = spectral_radius();
+    const double f0 = eps_convective > 0.0 ? harten_abs(U_, eps_convective * sr) : std::abs(U_);
+    const double dac = eps_acoustic * sr;
+    const double fp = eps_acoustic > 0.0 ? harten_abs(plus(), dac) : std::abs(plus());
+    const double fm = eps_acoustic > 0.0 ? harten_abs(minus(), dac) : std::abs(minus());
+    return apply(dq, f0, fp, fm);
+  }
+
+  // Right eigenvector of an acoustic wave (sign = +1: u'+c', -1: u'-c'), primitive variables.
+  Vec5 acoustic_eigenvector(int sign) const {
+    const double l = sign > 0 ? plus() : minus();
+    Vec5 r;
+    r[kP] = rho_ * (l - U_);
+    r.segment<3>(kU) = n_;
+    r[kT] = phi_ * rho_ * (l - U_);
+    return r;
+  }
+
+ private:
+  Vec3 n_;
+  double rho_, U_;
+  double b_ = 1.0, uprime_ = 0.0, cprime_ = 0.0, phi_ = 0.0;
+};
+
+// Reference velocity for a face: Ur from the larger of |u| and |u.n - vgn/|S|| (the latter is the
+// speed the grid sees on moving faces), floored by ur_floor and capped by c; Ur = c without
+// preconditioning (then Gamma = dW/dQ and the scheme is standard Roe).
+inline double face_reference_velocity(const GasModel& gas, const Vec5& q, double u_rel,
+                                      double ur_floor, bool precondition) {
+  const double c = sound_speed(gas, q[kT]);
+  if (!precondition) return c;
+  return reference_velocity(std::max(velocity(q).norm(), std::abs(u_rel)), c, ur_floor);
+}
+
+// Spectral radius |S| (|u'| + c') of Gamma^{-1} A for the local pseudo-time step.
+inline double preconditioned_spectral_radius(const GasModel& gas, const Vec5& q, const Vec3& S,
+                                             double vgn, double ur) {
+  const double area = S.norm();
+  const Vec3 n = S / area;
+  const WeissSmithEigensystem es(gas, q, n, velocity(q).dot(n) - vgn / area, ur);
+  return area * es.spectral_radius();
+}
+
+}  // namespace flapwing::solver
