@@ -19,6 +19,7 @@ struct Patch {
   BcKind kind = BcKind::Wall;
   Face face = Face::IMin;
   NodeRange range;  // node range on the face
+  int zone_patch = -1;  // for pieces of a split zone: index of the zone patch this came from
 };
 
 // A 1-to-1 abutting interface seen from the receiving block: the ghost cells of the block next

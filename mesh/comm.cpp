@@ -2,6 +2,8 @@
 
 #include <mpi.h>
 
+#include <cstdlib>
+
 #include "mesh/error.hpp"
 
 namespace flapwing::mesh {
@@ -9,6 +11,13 @@ namespace flapwing::mesh {
 namespace {
 MPI_Comm mpi(void* h) { return static_cast<MPI_Comm>(h); }
 }  // namespace
+
+MpiSession::MpiSession(int& argc, char**& argv) { MPI_Init(&argc, &argv); }
+MpiSession::~MpiSession() { MPI_Finalize(); }
+void MpiSession::abort(int code) {
+  MPI_Abort(MPI_COMM_WORLD, code);
+  std::abort();
+}
 
 Comm Comm::world() {
   int init = 0;

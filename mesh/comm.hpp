@@ -7,6 +7,16 @@
 
 namespace flapwing::mesh {
 
+// Initialises MPI for the lifetime of the object (the program's main).
+class MpiSession {
+ public:
+  MpiSession(int& argc, char**& argv);
+  ~MpiSession();
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+  [[noreturn]] static void abort(int code);  // ends every rank (after a message was printed)
+};
+
 class Comm {
  public:
   static Comm world();  // MPI_COMM_WORLD (MPI must be initialised)

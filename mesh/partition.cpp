@@ -196,11 +196,13 @@ Partition partition(const MultiBlock& zones, const PartitionOptions& opt, int ra
     piece.cells = box.cells;
     piece.zone = box.zone;
     piece.zone_offset = box.offset;
-    for (const Patch& pt : zone.patches) {
+    for (int zp = 0; zp < int(zone.patches.size()); ++zp) {
+      const Patch& pt = zone.patches[zp];
       NodeRange r;
       if (!piece_has_face(box, zone, pt.face) || !clip(pt.range, pt.face, box, r)) continue;
       Patch local = pt;
       local.range = shift(r, box.offset);
+      local.zone_patch = zp;
       piece.patches.push_back(local);
     }
     add_zone_interfaces(zones, boxes, p, piece);

@@ -1,0 +1,111 @@
+#include "mesh/zone_data.hpp"
+
+#include "mesh/error.hpp"
+
+namespace flapwing::mesh {
+
+namespace {
+
+long zone_cell(const Block& zone, int i, int j, int k) {
+  return (long(k) * zone.cells[1] + j) * zone.cells[0] + i;
+}
+
+// Unpacks the root's gathered buffer: pieces in rank order, ascending ids within a rank.
+template <class Size, class Place>
+void unpack(const Partition& part, const std::vector<double>& all, const std::vector<int>& counts,
+            const Comm& comm, Size&& piece_size, Place&& place) {
+  long offset = 0;
+  for (int r = 0; r < comm.size(); ++r) {
+    long used = 0;
+    for (const Block& p : part.pieces.blocks) {
+      if (part.owner[p.id] != r) continue;
+      place(p, all.data() + offset + used);
+      used += piece_size(p);
+    }
+    FLAPWING_ASSERT(used == counts[r]);
+    offset += counts[r];
+  }
+}
+
+}  // namespace
+
+std::vector<std::vector<double>> gather_zone_cells(const Partition& part, const MultiBlock& zones,
+                                                   const std::vector<const CellField*>& fields,
+                                                   const Comm& comm) {
+  FLAPWING_ASSERT(fields.size() == part.local.size());
+  const int nvar = comm.max(fields.empty() ? 0 : fields[0]->nvar());
+  std::vector<double> mine;
+  for (std::size_t l = 0; l < part.local.size(); ++l) {
+    const Block& p = part.pieces.blocks[part.local[l]];
+    for (int k = 0; k < p.cells[2]; ++k)
+      for (int j = 0; j < p.cells[1]; ++j)
+        for (int i = 0; i < p.cells[0]; ++i) {
+          const double* v = (*fields[l])(i, j, k);
+          mine.insert(mine.end(), v, v + nvar);
+        }
+  }
+  std::vector<int> counts;
+  const std::vector<double> all = comm.gather(mine, &counts);
+  std::vector<std::vector<double>> out(zones.blocks.size());
+  if (!comm.is_root()) return out;
+  for (const Block& z : zones.blocks) out[z.id].assign(std::size_t(z.num_cells()) * nvar, 0.0);
+  unpack(part, all, counts, comm, [nvar](const Block& p) { return p.num_cells() * nvar; },
+         [&](const Block& p, const double* src) {
+           const Block& z = zones.blocks[p.zone];
+           for (int k = 0; k < p.cells[2]; ++k)
+             for (int j = 0; j < p.cells[1]; ++j)
+               for (int i = 0; i < p.cells[0]; ++i, src += nvar) {
+                 double* dst = &out[p.zone][zone_cell(z, i + p.zone_offset[0],
+                                                      j + p.zone_offset[1],
+                                                      k + p.zone_offset[2]) * nvar];
+                 for (int v = 0; v < nvar; ++v) dst[v] = src[v];
+               }
+         });
+  return out;
+}
+
+std::vector<std::vector<double>> gather_zone_nodes(const Partition& part, const MultiBlock& zones,
+                                                   const Comm& comm) {
+  std::vector<double> mine;
+  for (int id : part.local) {
+    const auto& xyz = part.pieces.blocks[id].xyz;
+    mine.insert(mine.end(), xyz.begin(), xyz.end());
+  }
+  std::vector<int> counts;
+  const std::vector<double> all = comm.gather(mine, &counts);
+  std::vector<std::vector<double>> out(zones.blocks.size());
+  if (!comm.is_root()) return out;
+  for (const Block& z : zones.blocks) out[z.id].assign(std::size_t(3) * z.num_nodes(), 0.0);
+  unpack(part, all, counts, comm, [](const Block& p) { return 3 * p.num_nodes(); },
+         [&](const Block& p, const double* src) {
+           const Block& z = zones.blocks[p.zone];
+           for (int k = 0; k <= p.cells[2]; ++k)
+             for (int j = 0; j <= p.cells[1]; ++j)
+               for (int i = 0; i <= p.cells[0]; ++i, src += 3) {
+                 double* dst = &out[p.zone][3 * z.node_index(i + p.zone_offset[0],
+                                                             j + p.zone_offset[1],
+                                                             k + p.zone_offset[2])];
+                 dst[0] = src[0];
+                 dst[1] = src[1];
+                 dst[2] = src[2];
+               }
+         });
+  return out;
+}
+
+void extract_piece_cells(const std::vector<double>& zone_cells, const Block& zone,
+                         const Block& piece, CellField& field) {
+  const int nvar = field.nvar();
+  FLAPWING_ASSERT(long(zone_cells.size()) == zone.num_cells() * nvar);
+  for (int k = 0; k < piece.cells[2]; ++k)
+    for (int j = 0; j < piece.cells[1]; ++j)
+      for (int i = 0; i < piece.cells[0]; ++i) {
+        const double* src = &zone_cells[zone_cell(zone, i + piece.zone_offset[0],
+                                                  j + piece.zone_offset[1],
+                                                  k + piece.zone_offset[2]) * nvar];
+        double* dst = field(i, j, k);
+        for (int v = 0; v < nvar; ++v) dst[v] = src[v];
+      }
+}
+
+}  // namespace flapwing::mesh

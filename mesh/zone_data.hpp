@@ -1,0 +1,26 @@
+#pragma once
+// Moving data between the pieces of a partition and whole zones (the input file's blocks):
+// gathered on the root for output and checkpoints, extracted on every rank at restart. Zone
+// arrays are cell-major with the components of a cell adjacent, i fastest, no ghosts.
+#include <vector>
+
+#include "mesh/comm.hpp"
+#include "mesh/field.hpp"
+#include "mesh/partition.hpp"
+
+namespace flapwing::mesh {
+
+// fields[l] belongs to piece part.local[l]. Returns on the root one array per zone of
+// `zones` (cells x nvar); empty vectors elsewhere.
+std::vector<std::vector<double>> gather_zone_cells(const Partition& part, const MultiBlock& zones,
+                                                   const std::vector<const CellField*>& fields,
+                                                   const Comm& comm);
+// Node coordinates of every zone on the root, from the pieces' coordinates (3 per node).
+std::vector<std::vector<double>> gather_zone_nodes(const Partition& part, const MultiBlock& zones,
+                                                   const Comm& comm);
+
+// Fills the interior of `field` (piece `piece`) from its zone's array.
+void extract_piece_cells(const std::vector<double>& zone_cells, const Block& zone,
+                         const Block& piece, CellField& field);
+
+}  // namespace flapwing::mesh
