@@ -1,0 +1,321 @@
+#include "beam/corotational_beam.hpp"
+
+#include "mesh/error.hpp"
+
+namespace flapwing::beam {
+
+namespace {
+using Mat12 = Eigen::Matrix<double, 12, 12>;
+using Vec12 = Eigen::Matrix<double, 12, 1>;
+using Mat3x12 = Eigen::Matrix<double, 3, 12>;
+using Mat3x14 = Eigen::Matrix<double, 3, 14>;
+
+// Internal index k (Battini order {u1 w1 u2 w2} then {alpha1 alpha2}) -> element DOF index.
+constexpr int kPerm[14] = {0, 1, 2, 3, 4, 5, 7, 8, 9, 10, 11, 12, 6, 13};
+
+Vec14 to_element(const Vec14& v) {
+  Vec14 out;
+  for (int k = 0; k < 14; ++k) out[kPerm[k]] = v[k];
+  return out;
+}
+Vec14 to_internal(const Vec14& v) {
+  Vec14 out;
+  for (int k = 0; k < 14; ++k) out[k] = v[kPerm[k]];
+  return out;
+}
+Mat14 to_element(const Mat14& m) {
+  Mat14 out;
+  for (int i = 0; i < 14; ++i)
+    for (int j = 0; j < 14; ++j) out(kPerm[i], kPerm[j]) = m(i, j);
+  return out;
+}
+
+// Rigid frame of eqs. (7)-(11) with the auxiliary quantities of Battini & Pacoste (2002).
+struct RigidFrame {
+  Mat3 Rr;
+  double ln;
+  Mat3x12 Gt;  // G^T: local spin of R_r per local DOF variation, delta w_r = G^T E^T delta q
+  double eta, e11, e12, e21, e22;
+  Vec3 ql, q1l, q2l;  // b-vectors of eq. (11) in the rigid frame
+};
+
+RigidFrame rigid_frame(const ElementConfig& c, const Mat3& R0) {
+  RigidFrame fr;
+  const Vec3 d = c.x2 - c.x1;
+  fr.ln = d.norm();  // eq. (9)
+  if (!(fr.ln > 0.0)) throw RunError("beam: element collapsed to zero length");
+  const Vec3 e1 = d / fr.ln;  // eq. (8)
+  const Vec3 q1 = c.R1 * R0.col(1), q2 = c.R2 * R0.col(1);
+  const Vec3 q = 0.5 * (q1 + q2);  // eq. (11)
+  Vec3 e3 = e1.cross(q);
+  const double n3 = e3.norm();
+  if (!(n3 > 1e-12)) throw RunError("beam: element frame degenerate (b parallel to chord)");
+  e3 /= n3;  // eq. (10)
+  const Vec3 e2 = e3.cross(e1);
+  fr.Rr.col(0) = e1;
+  fr.Rr.col(1) = e2;
+  fr.Rr.col(2) = e3;
+  const Vec3 ql = fr.Rr.transpose() * q, q1l = fr.Rr.transpose() * q1, q2l = fr.Rr.transpose() * q2;
+  const double eta = ql[0] / ql[1], e11 = q1l[0] / ql[1], e12 = q1l[1] / ql[1],
+               e21 = q2l[0] / ql[1], e22 = q2l[1] / ql[1];
+  const double l = fr.ln;
+  fr.Gt.setZero();
+  fr.Gt(0, 2) = eta / l;
+  fr.Gt(0, 3) = e12 / 2;
+  fr.Gt(0, 4) = -e11 / 2;
+  fr.Gt(0, 8) = -eta / l;
+  fr.Gt(0, 9) = e22 / 2;
+  fr.Gt(0, 10) = -e21 / 2;
+  fr.Gt(1, 2) = 1.0 / l;
+  fr.Gt(1, 8) = -1.0 / l;
+  fr.Gt(2, 1) = -1.0 / l;
+  fr.Gt(2, 7) = 1.0 / l;
+  fr.eta = eta;
+  fr.e11 = e11;
+  fr.e12 = e12;
+  fr.e21 = e21;
+  fr.e22 = e22;
+  fr.ql = ql;
+  fr.q1l = q1l;
+  fr.q2l = q2l;
+  return fr;
+}
+
+// X E^T for the block-diagonal E = diag(Rr, Rr, Rr, Rr): each 3-column block times Rr^T.
+template <int Rows>
+Eigen::Matrix<double, Rows, 12> times_Et(const Eigen::Matrix<double, Rows, 12>& X, const Mat3& Rr) {
+  Eigen::Matrix<double, Rows, 12> Y;
+  for (int b = 0; b < 4; ++b)
+    Y.template middleCols<3>(3 * b) = X.template middleCols<3>(3 * b) * Rr.transpose();
+  return Y;
+}
+
+// E d(G n)/dq for fixed n = m1 + m2: the variation of eta, eta11, eta12, eta21, eta22 with the
+// nodal rotations (Battini & Pacoste keep only the 1/l_n part, in the E G a r^T term; the full
+// variation is needed for an exact tangent when the nodal b-vectors leave the e1-e2 plane).
+Mat12 eta_variation_term(const RigidFrame& fr, const Vec3& n, const Mat3x12& GtEt) {
+  const Mat3& Rr = fr.Rr;
+  Mat3x12 Dq = skew(fr.ql) * GtEt, Dq1 = skew(fr.q1l) * GtEt, Dq2 = skew(fr.q2l) * GtEt;
+  Dq.middleCols<3>(3) -= 0.5 * skew(fr.q1l) * Rr.transpose();
+  Dq.middleCols<3>(9) -= 0.5 * skew(fr.q2l) * Rr.transpose();
+  Dq1.middleCols<3>(3) -= skew(fr.q1l) * Rr.transpose();
+  Dq2.middleCols<3>(9) -= skew(fr.q2l) * Rr.transpose();
+  const double qy = fr.ql[1];
+  const Eigen::Matrix<double, 1, 12> deta = (Dq.row(0) - fr.eta * Dq.row(1)) / qy;
+  const Eigen::Matrix<double, 1, 12> d11 = (Dq1.row(0) - fr.e11 * Dq.row(1)) / qy;
+  const Eigen::Matrix<double, 1, 12> d12 = (Dq1.row(1) - fr.e12 * Dq.row(1)) / qy;
+  const Eigen::Matrix<double, 1, 12> d21 = (Dq2.row(0) - fr.e21 * Dq.row(1)) / qy;
+  const Eigen::Matrix<double, 1, 12> d22 = (Dq2.row(1) - fr.e22 * Dq.row(1)) / qy;
+  Mat12 dGn = Mat12::Zero();  // local components of d(G n)
+  const double l = fr.ln;
+  dGn.row(2) = n[0] / l * deta;
+  dGn.row(8) = -n[0] / l * deta;
+  dGn.row(3) = 0.5 * n[0] * d12;
+  dGn.row(4) = -0.5 * n[0] * d11;
+  dGn.row(9) = 0.5 * n[0] * d22;
+  dGn.row(10) = -0.5 * n[0] * d21;
+  for (int b = 0; b < 4; ++b) dGn.middleRows<3>(3 * b) = Rr * dGn.middleRows<3>(3 * b).eval();
+  return dGn;
+}
+
+Mat14 rotate_blocks(const Mat14& M, const Mat3& Rr) {  // E M E^T with E = diag(Rr x4, 1, 1)
+  Mat14 E = Mat14::Identity();
+  for (int b = 0; b < 4; ++b) E.block<3, 3>(3 * b, 3 * b) = Rr;
+  return E * M * E.transpose();
+}
+
+// Standard consistent mass of a straight two-node beam in its local frame (internal order):
+// linear axial, cubic Hermite transverse and twist (with the warping DOF as the twist rate),
+// linear rotary inertia of the bending rotations.
+Mat14 local_mass(const Section& s, double l) {
+  Mat14 M = Mat14::Zero();
+  const double m = s.mass_per_length();
+  auto add_linear = [&](int i, int j, double mu) {
+    M(i, i) += mu * l / 3.0;
+    M(j, j) += mu * l / 3.0;
+    M(i, j) += mu * l / 6.0;
+    M(j, i) += mu * l / 6.0;
+  };
+  auto add_hermite = [&](const int idx[4], double mu, double sgn) {
+    Eigen::Matrix4d H;
+    H << 156, 22 * l, 54, -13 * l, 22 * l, 4 * l * l, 13 * l, -3 * l * l, 54, 13 * l, 156, -22 * l,
+        -13 * l, -3 * l * l, -22 * l, 4 * l * l;
+    H *= mu * l / 420.0;
+    const double sg[4] = {1.0, sgn, 1.0, sgn};
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) M(idx[i], idx[j]) += sg[i] * sg[j] * H(i, j);
+  };
+  add_linear(0, 6, m);
+  const int v[4] = {1, 5, 7, 11};    // v1, theta1z, v2, theta2z (theta_z = v')
+  const int w[4] = {2, 4, 8, 10};    // w1, theta1y, w2, theta2y (theta_y = -w')
+  const int tw[4] = {3, 12, 9, 13};  // theta1x, alpha1, theta2x, alpha2
+  add_hermite(v, m, 1.0);
+  add_hermite(w, m, -1.0);
+  add_hermite(tw, s.rotary_x(), 1.0);
+  add_linear(4, 10, s.rotary_y());
+  add_linear(5, 11, s.rotary_z());
+  return M;
+}
+}  // namespace
+
+CorotationalBeam::CorotationalBeam(const Section& s, const Vec3& X1, const Vec3& X2,
+                                   const Vec3& yref) {
+  const Vec3 d = X2 - X1;
+  l0_ = d.norm();
+  if (!(l0_ > 0.0)) throw InputError("beam: element of zero length");
+  const Vec3 e1 = d / l0_;
+  Vec3 e3 = e1.cross(yref);
+  if (e3.norm() < 1e-8 * yref.norm() || yref.norm() == 0.0)
+    throw InputError("beam: orientation vector is parallel to the element axis");
+  e3.normalize();
+  R0_.col(0) = e1;
+  R0_.col(1) = e3.cross(e1);
+  R0_.col(2) = e3;
+  local_ = LocalBeam(s, l0_);
+  ML_ = local_mass(s, l0_);
+}
+
+Vec9 CorotationalBeam::local_displacements(const ElementConfig& c, Mat3* Rr) const {
+  const RigidFrame fr = rigid_frame(c, R0_);
+  if (Rr) *Rr = fr.Rr;
+  Vec9 q;
+  q[0] = fr.ln - l0_;                                         // eq. (12)
+  q.segment<3>(1) = log_so3(fr.Rr.transpose() * c.R1 * R0_);  // eq. (13)
+  q.segment<3>(4) = log_so3(fr.Rr.transpose() * c.R2 * R0_);
+  q[7] = c.a1;
+  q[8] = c.a2;
+  return q;
+}
+
+double CorotationalBeam::internal(const ElementConfig& c, Vec14* f, Mat14* K) const {
+  const RigidFrame fr = rigid_frame(c, R0_);
+  const Mat3& Rr = fr.Rr;
+  Vec9 qL;
+  qL[0] = fr.ln - l0_;
+  const Vec3 th1 = log_so3(Rr.transpose() * c.R1 * R0_);
+  const Vec3 th2 = log_so3(Rr.transpose() * c.R2 * R0_);
+  qL << fr.ln - l0_, th1, th2, c.a1, c.a2;
+  Vec9 fL;
+  Mat9 KL;
+  const double energy = local_.evaluate(qL, &fL, K ? &KL : nullptr);
+  if (!f && !K) return energy;
+
+  // Rotation-vector to spin transformation (Battini & Pacoste eq. 15): delta theta = Ts^-1 dw.
+  const Mat3 T1 = ts_inv(th1), T2 = ts_inv(th2);
+  Vec9 fa = fL;
+  fa.segment<3>(1) = T1.transpose() * fL.segment<3>(1);
+  fa.segment<3>(4) = T2.transpose() * fL.segment<3>(4);
+
+  // B_a = [r^T; P E^T] (eq. 17 without the Ts^-1 factors).
+  const Vec3 e1 = Rr.col(0);
+  Eigen::Matrix<double, 6, 12> P = Eigen::Matrix<double, 6, 12>::Zero();
+  P.block<3, 3>(0, 3).setIdentity();
+  P.block<3, 3>(3, 9).setIdentity();
+  P.topRows<3>() -= fr.Gt;
+  P.bottomRows<3>() -= fr.Gt;
+  Eigen::Matrix<double, 7, 12> Ba;
+  Ba.row(0).setZero();
+  Ba.block<1, 3>(0, 0) = -e1.transpose();
+  Ba.block<1, 3>(0, 6) = e1.transpose();
+  Ba.bottomRows<6>() = times_Et<6>(P, Rr);
+
+  Vec14 fi = Vec14::Zero();
+  fi.head<12>() = Ba.transpose() * fa.head<7>();
+  fi[12] = fa[7];
+  fi[13] = fa[8];
+  if (f) *f = to_element(fi);
+  if (!K) return energy;
+
+  // K_a = H^T K_L H + K_h, H = diag(1, Ts^-1(th1), Ts^-1(th2), 1, 1).
+  Mat9 H = Mat9::Identity();
+  H.block<3, 3>(1, 1) = T1;
+  H.block<3, 3>(4, 4) = T2;
+  Mat9 Ka = H.transpose() * KL * H;
+  Ka.block<3, 3>(1, 1) += d_ts_inv_transpose(th1, fL.segment<3>(1)) * T1;
+  Ka.block<3, 3>(4, 4) += d_ts_inv_transpose(th2, fL.segment<3>(4)) * T2;
+
+  Eigen::Matrix<double, 9, 14> B = Eigen::Matrix<double, 9, 14>::Zero();
+  B.topLeftCorner<7, 12>() = Ba;
+  B(7, 12) = 1.0;
+  B(8, 13) = 1.0;
+  Mat14 Ki = B.transpose() * Ka * B;
+
+  // Geometric part of eq. (20): D f_u - E Q G^T E^T + E G a r^T (Battini & Pacoste 2002).
+  const double l = fr.ln;
+  const Mat3 A3 = (Mat3::Identity() - e1 * e1.transpose()) / l;
+  Mat12 Kg = Mat12::Zero();
+  Kg.block<3, 3>(0, 0) = A3 * fa[0];
+  Kg.block<3, 3>(6, 6) = A3 * fa[0];
+  Kg.block<3, 3>(0, 6) = -A3 * fa[0];
+  Kg.block<3, 3>(6, 0) = -A3 * fa[0];
+  const Vec12 F = P.transpose() * fa.segment<6>(1);
+  Eigen::Matrix<double, 12, 3> EQ;
+  for (int b = 0; b < 4; ++b) EQ.block<3, 3>(3 * b, 0) = Rr * skew(F.segment<3>(3 * b));
+  const Eigen::Matrix<double, 3, 12> GtEt = times_Et<3>(fr.Gt, Rr);
+  Kg -= EQ * GtEt;
+  const Vec3 nab(0.0, (fr.eta * (fa[1] + fa[4]) + fa[2] + fa[5]) / l, (fa[3] + fa[6]) / l);
+  Vec12 Eg = GtEt.transpose() * nab;  // E G nab
+  Vec12 rv = Ba.row(0).transpose();
+  Kg += Eg * rv.transpose();
+  Kg -= eta_variation_term(fr, fa.segment<3>(1) + fa.segment<3>(4), GtEt);
+  Ki.topLeftCorner<12, 12>() += Kg;
+  *K = to_element(Ki);
+  return energy;
+}
+
+Mat14 CorotationalBeam::mass(const ElementConfig& c) const {
+  const RigidFrame fr = rigid_frame(c, R0_);
+  return to_element(rotate_blocks(ML_, fr.Rr));
+}
+
+double CorotationalBeam::kinetic_energy(const ElementConfig& c, const Vec14& v) const {
+  return 0.5 * v.dot(mass(c) * v);
+}
+
+Vec14 CorotationalBeam::inertia(const ElementConfig& c, const Vec14& ve, const Vec14& ae,
+                                Mat14* Mout, Mat14* Cout) const {
+  const RigidFrame fr = rigid_frame(c, R0_);
+  const Mat3& Rr = fr.Rr;
+  const Mat14 M = rotate_blocks(ML_, Rr);
+  const Vec14 v = to_internal(ve), a = to_internal(ae);
+  // Spin of the co-rotated frame: omega_r = W v, W = Rr G^T E^T (Battini's delta w_r).
+  Mat3x14 W = Mat3x14::Zero();
+  W.leftCols<12>() = Rr * times_Et<3>(fr.Gt, Rr);
+  const Vec3 wr = W * v;
+  const Vec14 p = M * v;
+  Vec14 cvec = Vec14::Zero(), g = Vec14::Zero();
+  Vec3 sum = Vec3::Zero();
+  for (int j = 0; j < 4; ++j) {
+    const Vec3 vj = v.segment<3>(3 * j), pj = p.segment<3>(3 * j);
+    g.segment<3>(3 * j) += wr.cross(pj);  // d/dt of E: omega_r x p_j
+    cvec.segment<3>(3 * j) = wr.cross(vj);
+    if (j == 1 || j == 3) g.segment<3>(3 * j) += pj.cross(vj);  // pi x omega (Euler-Poincare)
+    sum += pj.cross(vj);
+  }
+  g -= M * cvec;             // E M_L dE^T/dt v
+  g -= W.transpose() * sum;  // - dT/dq through the frame rotation
+  if (Mout) *Mout = to_element(M);
+  if (Cout) {
+    Mat14 C = Mat14::Zero();
+    Eigen::Matrix<double, 14, 14> dc = Eigen::Matrix<double, 14, 14>::Zero();
+    Mat3x14 dsum = Mat3x14::Zero();
+    for (int j = 0; j < 4; ++j) {
+      const Vec3 vj = v.segment<3>(3 * j), pj = p.segment<3>(3 * j);
+      Mat3x14 Sj = Mat3x14::Zero();
+      Sj.block<3, 3>(0, 3 * j).setIdentity();
+      const Mat3x14 Mj = M.middleRows<3>(3 * j);
+      C.middleRows<3>(3 * j) += -skew(pj) * W + skew(wr) * Mj;
+      dc.middleRows<3>(3 * j) = -skew(vj) * W + skew(wr) * Sj;
+      const Mat3x14 dpv = -skew(vj) * Mj + skew(pj) * Sj;  // d(p_j x v_j)/dv
+      if (j == 1 || j == 3) C.middleRows<3>(3 * j) += dpv;
+      dsum += dpv;
+    }
+    C -= M * dc;
+    C -= W.transpose() * dsum;
+    *Cout = to_element(C);
+  }
+  const Vec14 fk = M * a + g;
+  return to_element(fk);
+}
+
+}  // namespace flapwing::beam

@@ -1,0 +1,1 @@
+flapwing_add_test(NAME beam_element_unit SOURCES test_element.cpp LIBS flapwing::beam LABELS unit)
