@@ -15,6 +15,11 @@ option(FLAPWING_NATIVE "Optimise for the build machine (-march=native)" OFF)
 option(FLAPWING_TESTS "Build the test suite" ON)
 
 add_compile_options(-Wall -Wextra)
+# GCC 12 reports false -Wrestrict positives inside libstdc++ for string concatenation at -O2/-O3
+# (GCC bug 105329); they are not in our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(FLAPWING_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

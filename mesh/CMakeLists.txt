@@ -3,3 +3,6 @@ add_library(flapwing_mesh
   index.cpp transform.cpp block.cpp comm.cpp partition.cpp halo.cpp metrics.cpp box_grid.cpp zone_data.cpp)
 add_library(flapwing::mesh ALIAS flapwing_mesh)
 target_link_libraries(flapwing_mesh PUBLIC flapwing_root MPI::MPI_C)
+
+# Wing grids, motion and RBF deformation (issue 5) live in their own list.
+include(${CMAKE_CURRENT_SOURCE_DIR}/wing.cmake OPTIONAL)

@@ -1,1 +1,9 @@
-# tools: targets are added as the module grows
+# Command-line tools around the solver.
+add_library(flapwing_tools case_builder.cpp)
+target_link_libraries(flapwing_tools PUBLIC flapwing::io flapwing::mesh flapwing_root)
+
+add_executable(flapwing-case flapwing_case.cpp)
+target_link_libraries(flapwing-case PRIVATE flapwing_tools CLI11::CLI11)
+install(TARGETS flapwing-case)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/wing.cmake OPTIONAL)
