@@ -1,1 +1,8 @@
-# coupling: targets are added as the module grows
+# flapwing::coupling — the whole program: case set-up, time loop, outputs, restart.
+add_library(flapwing_coupling setup.cpp state.cpp outputs.cpp run.cpp)
+add_library(flapwing::coupling ALIAS flapwing_coupling)
+target_link_libraries(flapwing_coupling PUBLIC flapwing::io flapwing::mesh flapwing_root)
+
+add_executable(flapwing main.cpp)
+target_link_libraries(flapwing PRIVATE flapwing::coupling CLI11::CLI11)
+install(TARGETS flapwing)

@@ -1,0 +1,197 @@
+#include "coupling/outputs.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include "io/checkpoint.hpp"
+#include "mesh/error.hpp"
+#include "mesh/zone_data.hpp"
+
+namespace flapwing::coupling {
+
+namespace {
+
+const std::vector<std::string> kVolumeVariables = {"Density",   "VelocityX", "VelocityY",
+                                                   "VelocityZ", "Pressure",  "Temperature"};
+const std::vector<std::string> kSurfaceVariables = {"Pressure", "CoefPressure"};
+
+// Runs `fn` on the root; an exception there is re-thrown on every rank (no rank is left
+// waiting in a collective).
+template <class Fn>
+void on_root(const mesh::Comm& comm, Fn&& fn) {
+  std::string msg;
+  if (comm.is_root()) {
+    try {
+      fn();
+    } catch (const std::exception& e) {
+      msg = e.what();
+    }
+  }
+  const std::string first = comm.first_message(msg, !msg.empty());
+  if (!first.empty()) throw RunError(first);
+}
+
+std::vector<const mesh::CellField*> pointers(const std::vector<mesh::CellField>& f) {
+  std::vector<const mesh::CellField*> p;
+  for (const auto& x : f) p.push_back(&x);
+  return p;
+}
+
+// Tangential directions of a face, ascending: the patch's 2D index order (t0 fastest).
+void tangential(mesh::Face f, int& t0, int& t1) {
+  const int d = mesh::face_dir(f);
+  t0 = d == 0 ? 1 : 0;
+  t1 = d == 2 ? 1 : 2;
+}
+
+}  // namespace
+
+Outputs::Outputs(const CaseSetup& setup, const mesh::Comm& comm) : comm_(comm) {
+  const auto& s = setup.settings;
+  base_ = (std::filesystem::path(s.text("output.directory")) / s.text("output.prefix")).string();
+  settings_toml_ = s.to_toml();
+  on_root(comm_, [&] {
+    std::filesystem::create_directories(s.text("output.directory"));
+    volume_ = std::make_unique<io::VolumeWriter>(volume_path(), setup.file.grid, kVolumeVariables,
+                                                 settings_toml_);
+    surface_ = std::make_unique<io::SurfaceWriter>(surface_path(), setup.file.grid,
+                                                   kSurfaceVariables, settings_toml_);
+  });
+}
+
+Outputs::~Outputs() = default;
+
+void Outputs::write_volume(const CaseSetup& setup, const State& st) {
+  const auto& zones = setup.file.grid;
+  const auto q = mesh::gather_zone_cells(setup.part, zones, pointers(st.q), comm_);
+  const auto xyz = mesh::gather_zone_nodes(setup.part, zones, comm_);
+  const double gm2 = setup.settings.real("flow.gamma") * std::pow(setup.settings.real("flow.mach"), 2);
+  on_root(comm_, [&] {
+    std::vector<io::ZoneSolution> data(zones.blocks.size());
+    for (std::size_t z = 0; z < zones.blocks.size(); ++z) {
+      data[z].xyz = xyz[z];
+      const long n = zones.blocks[z].num_cells();
+      data[z].fields.assign(kVolumeVariables.size(), std::vector<double>(n));
+      for (long c = 0; c < n; ++c) {
+        const double* p = &q[z][kNumPrimitive * c];
+        data[z].fields[0][c] = gm2 * p[0] / p[4];  // p = rho T / (gamma M^2)
+        for (int v = 1; v < 4; ++v) data[z].fields[v][c] = p[v];
+        data[z].fields[4][c] = p[0];
+        data[z].fields[5][c] = p[4];
+      }
+    }
+    volume_->write(int(st.step), st.time, data);
+  });
+}
+
+void Outputs::write_surface(const CaseSetup& setup, const State& st) {
+  const auto& zones = setup.file.grid;
+  const double p_inf = free_stream(setup.settings)[0];
+  // Each rank packs (wall index, face index, p) for the wall faces of its pieces.
+  std::vector<std::pair<int, int>> walls;  // (zone, zone patch) -> wall index
+  for (const auto& z : zones.blocks)
+    for (int p = 0; p < int(z.patches.size()); ++p)
+      if (z.patches[p].kind == mesh::BcKind::Wall) walls.emplace_back(z.id, p);
+  auto wall_index = [&](int zone, int patch) {
+    for (int w = 0; w < int(walls.size()); ++w)
+      if (walls[w] == std::make_pair(zone, patch)) return w;
+    return -1;
+  };
+  std::vector<double> mine;
+  for (std::size_t l = 0; l < setup.part.local.size(); ++l) {
+    const auto& b = setup.part.pieces.blocks[setup.part.local[l]];
+    for (const auto& pt : b.patches) {
+      if (pt.kind != mesh::BcKind::Wall) continue;
+      const int zp = pt.zone_patch >= 0 ? pt.zone_patch : 0;
+      const int w = wall_index(b.zone, zp);
+      const auto& zr = zones.blocks[b.zone].patches[zp].range;
+      const int d = mesh::face_dir(pt.face);
+      int t0, t1;
+      tangential(pt.face, t0, t1);
+      const int n0 = zr.hi[t0] - zr.lo[t0];
+      for (int c1 = pt.range.lo[t1]; c1 < pt.range.hi[t1]; ++c1)
+        for (int c0 = pt.range.lo[t0]; c0 < pt.range.hi[t0]; ++c0) {
+          mesh::Ijk c{0, 0, 0};
+          c[d] = mesh::face_is_max(pt.face) ? b.cells[d] - 1 : 0;
+          c[t0] = c0;
+          c[t1] = c1;
+          const long face = long(c1 + b.zone_offset[t1] - zr.lo[t1]) * n0 +
+                            (c0 + b.zone_offset[t0] - zr.lo[t0]);
+          mine.insert(mine.end(), {double(w), double(face), st.q[l](c[0], c[1], c[2], 0)});
+        }
+    }
+  }
+  const auto all = comm_.gather(mine, nullptr);
+  const auto xyz = mesh::gather_zone_nodes(setup.part, zones, comm_);
+  on_root(comm_, [&] {
+    std::vector<io::ZoneSolution> data(walls.size());
+    for (std::size_t w = 0; w < walls.size(); ++w) {
+      const auto& z = zones.blocks[walls[w].first];
+      const auto& r = z.patches[walls[w].second].range;
+      int t0, t1;
+      tangential(z.patches[walls[w].second].face, t0, t1);
+      mesh::Ijk n = r.lo;
+      for (n[t1] = r.lo[t1]; n[t1] <= r.hi[t1]; ++n[t1])
+        for (n[t0] = r.lo[t0]; n[t0] <= r.hi[t0]; ++n[t0]) {
+          const double* x = &xyz[z.id][3 * z.node_index(n[0], n[1], n[2])];
+          data[w].xyz.insert(data[w].xyz.end(), x, x + 3);
+        }
+      const long faces = long(r.hi[t0] - r.lo[t0]) * (r.hi[t1] - r.lo[t1]);
+      data[w].fields.assign(kSurfaceVariables.size(), std::vector<double>(faces, 0.0));
+    }
+    for (std::size_t e = 0; e + 2 < all.size(); e += 3) {
+      const int w = int(all[e]);
+      const long f = long(all[e + 1]);
+      data[w].fields[0][f] = all[e + 2];
+      data[w].fields[1][f] = (all[e + 2] - p_inf) / 0.5;  // Cp with rho_inf = U_inf = 1
+    }
+    surface_->write(int(st.step), st.time, data);
+  });
+}
+
+std::string Outputs::write_checkpoint(const CaseSetup& setup, const State& st) {
+  const auto& zones = setup.file.grid;
+  io::Checkpoint c;
+  c.step = st.step;
+  c.time = st.time;
+  c.settings_toml = settings_toml_;
+  for (const auto& z : zones.blocks) c.zone_names.push_back(z.name);
+  c.zone_fields["q"] = mesh::gather_zone_cells(setup.part, zones, pointers(st.q), comm_);
+  c.zone_fields["xyz"] = mesh::gather_zone_nodes(setup.part, zones, comm_);
+  std::string path;
+  on_root(comm_, [&] {
+    path = io::write_rotating_checkpoint(checkpoint_prefix(), c,
+                                         int(setup.settings.integer("output.checkpoint_keep")));
+  });
+  return path;
+}
+
+std::string restore_checkpoint(const std::string& path, const CaseSetup& setup, State& st) {
+  const io::Checkpoint c = io::read_checkpoint(path);
+  const auto& zones = setup.file.grid;
+  if (c.zone_names.size() != zones.blocks.size())
+    throw InputError(path + ": checkpoint has " + std::to_string(c.zone_names.size()) +
+                     " zones, the case " + setup.file.path + " has " +
+                     std::to_string(zones.blocks.size()));
+  for (const auto& z : zones.blocks)
+    if (c.zone_names[z.id] != z.name)
+      throw InputError(path + ": checkpoint zone " + std::to_string(z.id + 1) + " is '" +
+                       c.zone_names[z.id] + "', the case has '" + z.name + "'");
+  const auto it = c.zone_fields.find("q");
+  if (it == c.zone_fields.end()) throw InputError(path + ": checkpoint has no flow state 'q'");
+  for (const auto& z : zones.blocks)
+    if (long(it->second[z.id].size()) != z.num_cells() * kNumPrimitive)
+      throw InputError(path + ": zone '" + z.name + "' holds " +
+                       std::to_string(it->second[z.id].size() / kNumPrimitive) +
+                       " cells in the checkpoint, " + std::to_string(z.num_cells()) +
+                       " in the case");
+  st.step = c.step;
+  st.time = c.time;
+  for (std::size_t l = 0; l < setup.part.local.size(); ++l) {
+    const auto& piece = setup.part.pieces.blocks[setup.part.local[l]];
+    mesh::extract_piece_cells(it->second[piece.zone], zones.blocks[piece.zone], piece, st.q[l]);
+  }
+  return c.settings_toml;
+}
+
+}  // namespace flapwing::coupling

@@ -1,0 +1,36 @@
+#pragma once
+// Run outputs: CGNS volume and wall-surface time series (rank 0 writes what the ranks send),
+// rotating HDF5 checkpoints, and restart from a checkpoint on any number of ranks.
+#include <memory>
+#include <string>
+
+#include "coupling/setup.hpp"
+#include "coupling/state.hpp"
+#include "io/solution_writer.hpp"
+
+namespace flapwing::coupling {
+
+class Outputs {
+ public:
+  Outputs(const CaseSetup& setup, const mesh::Comm& comm);
+  ~Outputs();
+  void write_volume(const CaseSetup& setup, const State& st);
+  void write_surface(const CaseSetup& setup, const State& st);
+  std::string write_checkpoint(const CaseSetup& setup, const State& st);  // path (root only)
+  std::string volume_path() const { return base_ + ".volume.cgns"; }
+  std::string surface_path() const { return base_ + ".surface.cgns"; }
+  std::string checkpoint_prefix() const { return base_ + ".checkpoint"; }
+
+ private:
+  mesh::Comm comm_;
+  std::string base_;
+  std::string settings_toml_;
+  std::unique_ptr<io::VolumeWriter> volume_;
+  std::unique_ptr<io::SurfaceWriter> surface_;
+};
+
+// Loads a checkpoint into `st` (every rank reads the file and takes its pieces). The zones of
+// the checkpoint must be those of the case. Returns the checkpoint's settings text.
+std::string restore_checkpoint(const std::string& path, const CaseSetup& setup, State& st);
+
+}  // namespace flapwing::coupling

@@ -1,0 +1,46 @@
+#pragma once
+// Everything a run sets up before time stepping: the case file and its settings, the partition
+// into pieces, halo exchange, and the grid metrics of the local pieces (with a quality check).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "io/cgns_case.hpp"
+#include "io/settings.hpp"
+#include "mesh/comm.hpp"
+#include "mesh/halo.hpp"
+#include "mesh/metrics.hpp"
+#include "mesh/partition.hpp"
+
+namespace flapwing::coupling {
+
+struct RunOptions {
+  std::string input;                   // input.cgns
+  std::string restart;                 // checkpoint to continue from ("" = fresh start)
+  std::vector<std::string> overrides;  // --set section.key=value
+  bool check_only = false;             // read, check, partition, then stop
+};
+
+struct CaseSetup {
+  io::CaseFile file;          // zones with coordinates (every rank reads the file)
+  io::Settings settings;
+  mesh::Partition part;
+  std::unique_ptr<mesh::HaloExchange> halo;
+  std::vector<mesh::BlockMetrics> metrics;  // per local piece
+};
+
+// Reads and checks the case on every rank (all ranks see the same file, so they fail alike and
+// never hang), partitions it and computes metrics. Throws InputError.
+CaseSetup setup_case(const RunOptions& opt, const mesh::Comm& comm);
+
+// Stops with an InputError naming the zone, cell and its volume if any cell volume is not
+// positive (a left-handed or folded grid).
+void check_cell_volumes(const CaseSetup& s, const mesh::Comm& comm, const std::string& source);
+
+struct GridSummary {
+  double min_volume, max_volume;
+  long cells, ghost_cells;
+};
+GridSummary summarise_grid(const CaseSetup& s, const mesh::Comm& comm);
+
+}  // namespace flapwing::coupling
