@@ -4,6 +4,9 @@ add_library(flapwing_beam
   section.cpp
   local_beam.cpp
   corotational_beam.cpp
+  banded.cpp
+  structure.cpp
+  statics.cpp
 )
 add_library(flapwing::beam ALIAS flapwing_beam)
 target_link_libraries(flapwing_beam PUBLIC flapwing_root Eigen3::Eigen)

@@ -1,0 +1,113 @@
+#include "beam/statics.hpp"
+
+#include <cmath>
+
+#include "mesh/error.hpp"
+
+namespace flapwing::beam {
+
+namespace {
+double free_norm(const Structure& st, const Eigen::VectorXd& r) {
+  double s = 0.0;
+  for (int i = 0; i < st.dofs(); ++i)
+    if (!st.fixed(i)) s += r[i] * r[i];
+  return std::sqrt(s);
+}
+
+void zero_fixed(const Structure& st, Eigen::VectorXd& r) {
+  for (int i = 0; i < st.dofs(); ++i)
+    if (st.fixed(i)) r[i] = 0.0;
+}
+
+// Tangent with constrained rows/columns replaced by identity, factorised.
+void factor_tangent(const Structure& st, const BeamState& s, BandMatrix& K,
+                    Eigen::VectorXd& f_int) {
+  K.set_zero();
+  st.internal(s, &f_int, &K);
+  for (int i = 0; i < st.dofs(); ++i)
+    if (st.fixed(i)) K.constrain(i);
+  if (!K.factorize()) throw RunError("beam statics: singular tangent stiffness");
+}
+}  // namespace
+
+StaticResult solve_static(const Structure& st, BeamState& s, const Eigen::VectorXd& f_ext,
+                          int steps, const NewtonOptions& opt) {
+  FLAPWING_ASSERT(steps > 0 && f_ext.size() == st.dofs());
+  StaticResult result;
+  BandMatrix K = st.make_band();
+  Eigen::VectorXd f_int(st.dofs());
+  for (int k = 1; k <= steps; ++k) {
+    StaticStep step;
+    step.lambda = double(k) / steps;
+    const Eigen::VectorXd f = step.lambda * f_ext;
+    bool ok = false;
+    for (int it = 0; it <= opt.max_iterations; ++it) {
+      factor_tangent(st, s, K, f_int);
+      Eigen::VectorXd r = f - f_int;
+      zero_fixed(st, r);
+      const double scale = std::max({free_norm(st, f), free_norm(st, f_int), 1e-30});
+      const double res = free_norm(st, r) / scale;
+      step.residuals.push_back(res);
+      if (res < opt.tolerance) {
+        ok = true;
+        break;
+      }
+      K.solve(r);
+      s.increment(r);
+      step.iterations = it + 1;
+    }
+    result.steps.push_back(step);
+    if (!ok) {
+      result.converged = false;
+      return result;
+    }
+  }
+  return result;
+}
+
+StaticResult solve_displacement_control(const Structure& st, BeamState& s,
+                                        const Eigen::VectorXd& f_ext, int dof, double target,
+                                        int steps, const NewtonOptions& opt) {
+  FLAPWING_ASSERT(steps > 0 && !st.fixed(dof));
+  StaticResult result;
+  BandMatrix K = st.make_band();
+  Eigen::VectorXd f_int(st.dofs()), qref = f_ext;
+  zero_fixed(st, qref);
+  double lambda = 0.0;
+  for (int k = 1; k <= steps; ++k) {
+    StaticStep step;
+    double remaining = target / steps;  // displacement still to apply in this step
+    bool ok = false;
+    for (int it = 0; it <= opt.max_iterations; ++it) {
+      factor_tangent(st, s, K, f_int);
+      Eigen::VectorXd r = lambda * f_ext - f_int;
+      zero_fixed(st, r);
+      const double scale = std::max({free_norm(st, lambda * f_ext), free_norm(st, f_int), 1e-30});
+      const double res = free_norm(st, r) / scale;
+      step.residuals.push_back(res);
+      if (it > 0 && res < opt.tolerance && std::abs(remaining) < 1e-14 * std::abs(target)) {
+        ok = true;
+        break;
+      }
+      // Bordered solve: d = dr + dlambda dq, with d[dof] = remaining.
+      Eigen::VectorXd dq = qref;
+      K.solve(dq);
+      K.solve(r);
+      const double dlambda = (remaining - r[dof]) / dq[dof];
+      const Eigen::VectorXd d = r + dlambda * dq;
+      lambda += dlambda;
+      remaining -= d[dof];
+      s.increment(d);
+      step.iterations = it + 1;
+    }
+    step.lambda = lambda;
+    result.steps.push_back(step);
+    if (!ok) {
+      result.converged = false;
+      return result;
+    }
+  }
+  return result;
+}
+
+}  // namespace flapwing::beam

@@ -1,0 +1,159 @@
+#include "beam/structure.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+#include "mesh/error.hpp"
+
+namespace flapwing::beam {
+
+void BeamState::increment(const Eigen::VectorXd& d) {
+  for (int n = 0; n < nodes(); ++n) {
+    x[n] += d.segment<3>(kNodeDofs * n);
+    R[n] = exp_so3(d.segment<3>(kNodeDofs * n + 3)) * R[n];
+    alpha[n] += d[kNodeDofs * n + 6];
+  }
+}
+
+int Structure::add_node(const Vec3& X) {
+  X_.push_back(X);
+  fixed_.resize(dofs(), 0);
+  return nodes() - 1;
+}
+
+int Structure::add_element(int n1, int n2, const Section& s, const Vec3& yref) {
+  if (n1 < 0 || n2 < 0 || n1 >= nodes() || n2 >= nodes() || n1 == n2) {
+    std::ostringstream m;
+    m << "beam: element nodes (" << n1 << ", " << n2 << ") invalid";
+    throw InputError(m.str());
+  }
+  beams_.emplace_back(s, X_[n1], X_[n2], yref);
+  conn_.push_back({n1, n2});
+  return elements() - 1;
+}
+
+void Structure::fix(int node, int dof) {
+  FLAPWING_ASSERT(node >= 0 && node < nodes() && dof >= 0 && dof < kNodeDofs);
+  fixed_[kNodeDofs * node + dof] = 1;
+}
+
+void Structure::fix_all(int node) {
+  for (int d = 0; d < kNodeDofs; ++d) fix(node, d);
+}
+
+int Structure::half_bandwidth() const {
+  int b = kNodeDofs - 1;
+  for (const auto& c : conn_) b = std::max(b, kNodeDofs * (std::abs(c[1] - c[0]) + 1) - 1);
+  return b;
+}
+
+BandMatrix Structure::make_band() const {
+  const int b = half_bandwidth();
+  return BandMatrix(dofs(), b, b);
+}
+
+BeamState Structure::initial_state() const {
+  BeamState s;
+  s.x = X_;
+  s.R.assign(nodes(), Mat3::Identity());
+  s.alpha.assign(nodes(), 0.0);
+  s.v = Eigen::VectorXd::Zero(dofs());
+  s.a = Eigen::VectorXd::Zero(dofs());
+  return s;
+}
+
+ElementConfig Structure::element_config(const BeamState& s, int e) const {
+  const auto [n1, n2] = conn_[e];
+  ElementConfig c;
+  c.x1 = s.x[n1];
+  c.x2 = s.x[n2];
+  c.R1 = s.R[n1];
+  c.R2 = s.R[n2];
+  c.a1 = s.alpha[n1];
+  c.a2 = s.alpha[n2];
+  return c;
+}
+
+namespace {
+template <class Fn>
+void for_element_dofs(const std::array<int, 2>& c, Fn&& fn) {
+  for (int k = 0; k < 14; ++k) fn(k, kNodeDofs * c[k / 7] + k % 7);
+}
+}  // namespace
+
+double Structure::internal(const BeamState& s, Eigen::VectorXd* f, BandMatrix* K) const {
+  if (f) f->setZero(dofs());
+  double energy = 0.0;
+  Vec14 fe;
+  Mat14 Ke;
+  int idx[14];
+  for (int e = 0; e < elements(); ++e) {
+    energy += beams_[e].internal(element_config(s, e), f ? &fe : nullptr, K ? &Ke : nullptr);
+    for_element_dofs(conn_[e], [&](int k, int g) { idx[k] = g; });
+    if (f)
+      for (int k = 0; k < 14; ++k) (*f)[idx[k]] += fe[k];
+    if (K)
+      for (int j = 0; j < 14; ++j)
+        for (int i = 0; i < 14; ++i) (*K)(idx[i], idx[j]) += Ke(i, j);
+  }
+  return energy;
+}
+
+Eigen::VectorXd Structure::inertia(const BeamState& s, const Eigen::VectorXd& v,
+                                   const Eigen::VectorXd& a, BandMatrix* K, double cm,
+                                   double cc) const {
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(dofs());
+  Vec14 ve, ae;
+  Mat14 Me, Ce;
+  int idx[14];
+  for (int e = 0; e < elements(); ++e) {
+    for_element_dofs(conn_[e], [&](int k, int g) {
+      idx[k] = g;
+      ve[k] = v[g];
+      ae[k] = a[g];
+    });
+    const Vec14 fe =
+        beams_[e].inertia(element_config(s, e), ve, ae, K ? &Me : nullptr, K ? &Ce : nullptr);
+    for (int k = 0; k < 14; ++k) f[idx[k]] += fe[k];
+    if (K)
+      for (int j = 0; j < 14; ++j)
+        for (int i = 0; i < 14; ++i) (*K)(idx[i], idx[j]) += cm * Me(i, j) + cc * Ce(i, j);
+  }
+  return f;
+}
+
+double Structure::kinetic_energy(const BeamState& s) const {
+  double T = 0.0;
+  Vec14 ve;
+  for (int e = 0; e < elements(); ++e) {
+    for_element_dofs(conn_[e], [&](int k, int g) { ve[k] = s.v[g]; });
+    T += beams_[e].kinetic_energy(element_config(s, e), ve);
+  }
+  return T;
+}
+
+Eigen::MatrixXd Structure::dense_mass(const BeamState& s) const {
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(dofs(), dofs());
+  int idx[14];
+  for (int e = 0; e < elements(); ++e) {
+    for_element_dofs(conn_[e], [&](int k, int g) { idx[k] = g; });
+    const Mat14 Me = beams_[e].mass(element_config(s, e));
+    for (int j = 0; j < 14; ++j)
+      for (int i = 0; i < 14; ++i) M(idx[i], idx[j]) += Me(i, j);
+  }
+  return M;
+}
+
+Eigen::MatrixXd Structure::dense_stiffness(const BeamState& s) const {
+  BandMatrix K = make_band();
+  internal(s, nullptr, &K);
+  const Eigen::MatrixXd D = K.to_dense();
+  return 0.5 * (D + D.transpose());
+}
+
+void Structure::add_distributed_load(int e, const Vec3& q, Eigen::VectorXd& f) const {
+  const double l0 = beams_[e].initial_length();
+  for (int n : conn_[e]) f.segment<3>(kNodeDofs * n) += 0.5 * l0 * q;
+}
+
+}  // namespace flapwing::beam

@@ -1,0 +1,74 @@
+#pragma once
+// A beam structure: nodes with 7 DOF each {u (3), w (3), alpha}, co-rotational elements,
+// constrained DOFs, and its configuration state. Assembles the internal force / tangent
+// (eqs. 19-20) and the inertia force / mass / gyroscopic matrices (eqs. 25-27) in band form.
+#include <Eigen/Dense>
+#include <array>
+#include <vector>
+
+#include "beam/banded.hpp"
+#include "beam/corotational_beam.hpp"
+#include "beam/section.hpp"
+
+namespace flapwing::beam {
+
+constexpr int kNodeDofs = 7;
+
+// Configuration and rates of every node: positions, rotations (kept as matrices and updated
+// multiplicatively), warping; velocities and accelerations with spatial angular parts.
+struct BeamState {
+  std::vector<Vec3> x;
+  std::vector<Mat3> R;
+  std::vector<double> alpha;
+  Eigen::VectorXd v, a;  // 7 per node
+  double t = 0.0;
+
+  int nodes() const { return static_cast<int>(x.size()); }
+  // Applies an increment d (7 per node): x += d_u, R <- exp(d_w) R, alpha += d_alpha.
+  void increment(const Eigen::VectorXd& d);
+};
+
+class Structure {
+ public:
+  int add_node(const Vec3& X);
+  // yref: a vector in the element's local x-y plane (the section's y axis).
+  int add_element(int n1, int n2, const Section& s, const Vec3& yref);
+  // Constrains DOF d (0-6) of a node; the solver keeps it at its prescribed value.
+  void fix(int node, int dof);
+  void fix_all(int node);
+
+  int nodes() const { return static_cast<int>(X_.size()); }
+  int dofs() const { return kNodeDofs * nodes(); }
+  int elements() const { return static_cast<int>(beams_.size()); }
+  const Vec3& initial_position(int n) const { return X_[n]; }
+  const CorotationalBeam& element(int e) const { return beams_[e]; }
+  std::array<int, 2> connectivity(int e) const { return conn_[e]; }
+  bool fixed(int dof) const { return fixed_[dof]; }
+  const std::vector<char>& fixed_mask() const { return fixed_; }
+  int half_bandwidth() const;
+
+  BeamState initial_state() const;
+  ElementConfig element_config(const BeamState& s, int e) const;
+
+  // Strain energy; f (size dofs) and K (band) if non-null.
+  double internal(const BeamState& s, Eigen::VectorXd* f, BandMatrix* K) const;
+  // Inertia force for rates (v, a); adds cm * M + cc * C into K if non-null.
+  Eigen::VectorXd inertia(const BeamState& s, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
+                          BandMatrix* K, double cm, double cc) const;
+  double kinetic_energy(const BeamState& s) const;
+  // Dense consistent mass and (symmetrised) tangent stiffness, for modal analysis.
+  Eigen::MatrixXd dense_mass(const BeamState& s) const;
+  Eigen::MatrixXd dense_stiffness(const BeamState& s) const;
+  // Consistent nodal loads of a uniform load q (force per initial length, global frame) on
+  // element e: q l0 / 2 per node (lumped).
+  void add_distributed_load(int e, const Vec3& q, Eigen::VectorXd& f) const;
+  BandMatrix make_band() const;
+
+ private:
+  std::vector<Vec3> X_;
+  std::vector<CorotationalBeam> beams_;
+  std::vector<std::array<int, 2>> conn_;
+  std::vector<char> fixed_;
+};
+
+}  // namespace flapwing::beam
