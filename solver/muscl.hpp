@@ -4,7 +4,11 @@
 //   qL = q_i     + 1/2 L(d_{i-1/2}, d_{i+1/2}),   d_{j+1/2} = q_{j+1} - q_j
 //   qR = q_{i+1} - 1/2 L(d_{i+3/2}, d_{i+1/2})
 // with the limited slope L(a, b) (a: the outer difference, b: the difference across the face)
-//   VanAlbada (default): a b (a + b) / (a^2 + b^2) if a b > 0 else 0   (van Albada et al. 1982)
+//   VanAlbada (default): a b (a + b) / (a^2 + b^2) if a b > 0 else 0   (van Albada et al. 1982);
+//                        with van_albada_eps2 = e^2 > 0 the classical smooth form
+//                        (a (b^2 + e^2) + b (a^2 + e^2)) / (a^2 + b^2 + 2 e^2), which does not
+//                        clip smooth extrema whose differences are below e (not TVD there;
+//                        e^2 ~ (K dx)^3 in the usual choice)
 //   Minmod:              sign(a) min(|a|, |b|) if a b > 0 else 0
 //   None:                the unlimited kappa scheme 1/2 [(1 - kappa) a + (1 + kappa) b]
 //                        (kappa = 1/3: third-order upwind-biased, kappa = 0: Fromm, -1: upwind)
@@ -22,7 +26,8 @@ enum class Limiter { None, Minmod, VanAlbada };
 
 struct MusclSettings {
   Limiter limiter = Limiter::VanAlbada;
-  double kappa = 1.0 / 3.0;  // only for Limiter::None
+  double kappa = 1.0 / 3.0;       // only for Limiter::None
+  double van_albada_eps2 = 0.0;   // only for Limiter::VanAlbada; 0: strict TVD form
 };
 
 inline double minmod_slope(double a, double b) {
@@ -36,13 +41,19 @@ inline double van_albada_slope(double a, double b) {
   return ab * (a + b) / (a * a + b * b);
 }
 
+// Classical van Albada average with e^2 > 0 (smooth, also for a b <= 0).
+inline double van_albada_slope(double a, double b, double eps2) {
+  return (a * (b * b + eps2) + b * (a * a + eps2)) / (a * a + b * b + 2.0 * eps2);
+}
+
 // Limited slope L(a, b): a = outer difference, b = difference across the face.
 inline double limited_slope(double a, double b, const MusclSettings& s) {
   switch (s.limiter) {
     case Limiter::Minmod:
       return minmod_slope(a, b);
     case Limiter::VanAlbada:
-      return van_albada_slope(a, b);
+      return s.van_albada_eps2 > 0.0 ? van_albada_slope(a, b, s.van_albada_eps2)
+                                     : van_albada_slope(a, b);
     case Limiter::None:
     default:
       return 0.5 * ((1.0 - s.kappa) * a + (1.0 + s.kappa) * b);

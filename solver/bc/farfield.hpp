@@ -10,6 +10,7 @@
 // preconditioned pseudo-time iteration sees, which keeps the boundary transparent at low Mach
 // (cf. Turkel, Ann. Rev. Fluid Mech. 1999; Venkateswaran & Merkle 1995). With precondition =
 // false the split is the classical Riemann-invariant-like linear characteristic condition.
+#include "solver/roe.hpp"
 #include "solver/weiss_smith.hpp"
 
 namespace flapwing::solver {
@@ -26,6 +27,12 @@ inline Vec5 ghost_far_field(const GasModel& gas, const Vec5& qi, const Vec5& q_i
   auto incoming = [](double lambda) { return lambda < 0.0 ? 1.0 : 0.0; };
   return qi +
          es.apply(q_inf - qi, incoming(es.convective()), incoming(es.plus()), incoming(es.minus()));
+}
+
+// Same, with the preconditioning switch of the Roe flux that will see the ghost state.
+inline Vec5 ghost_far_field(const PreconditionedRoe& roe, const Vec5& qi, const Vec5& q_inf,
+                            const Vec3& S, double vgn, double ur_floor) {
+  return ghost_far_field(roe.gas(), qi, q_inf, S, vgn, ur_floor, roe.settings().precondition);
 }
 
 }  // namespace flapwing::solver

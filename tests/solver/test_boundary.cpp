@@ -4,6 +4,7 @@
 #include <random>
 
 #include "solver/bc/farfield.hpp"
+#include "solver/bc/ghost_jacobian.hpp"
 #include "solver/bc/inlet.hpp"
 #include "solver/bc/outlet.hpp"
 #include "solver/bc/symmetry.hpp"
@@ -164,4 +165,89 @@ TEST_CASE("inlets and pressure outlet", "[solver][bc]") {
     const Vec5 gm = ghost_pressure_outlet(gas, qi, Vec3(0.5, 0, 0), 0.5 * 1.5, pb, 1.0);
     CHECK(gm[kU] < 0.0);
   }
+}
+
+namespace {
+
+template <class F>
+Mat5 fd_ghost_jacobian(F&& ghost, const Vec5& q) {
+  Mat5 j;
+  for (int k = 0; k < 5; ++k) {
+    const double h = 1e-5 * std::max(std::abs(q[k]), 1.0);
+    Vec5 qp = q, qm = q;
+    qp[k] += h;
+    qm[k] -= h;
+    j.col(k) = (ghost(qp) - ghost(qm)) / (2 * h);
+  }
+  return j;
+}
+
+double jac_err(const Mat5& a, const Mat5& fd) {
+  return (a - fd).cwiseAbs().maxCoeff() / std::max(1.0, fd.cwiseAbs().maxCoeff());
+}
+
+}  // namespace
+
+TEST_CASE("ghost-state Jacobians match finite differences", "[solver][bc]") {
+  std::mt19937 rng(44);
+  double worst = 0;
+  for (double mach : {0.02, 0.3}) {
+    const GasModel gas = gas_at(mach);
+    for (int k = 0; k < 10; ++k) {
+      const Vec5 qi = random_state(rng, gas, 0.8);
+      const Vec3 S = random_vector(rng);
+      const double vgn = random_vector(rng, 0.2).dot(S);
+      const Vec3 vw = random_vector(rng, 0.3);
+      worst = std::max(
+          worst,
+          jac_err(ghost_no_slip_adiabatic_wall_jacobian(),
+                  fd_ghost_jacobian(
+                      [&](const Vec5& x) { return ghost_no_slip_adiabatic_wall(x, vw); }, qi)));
+      worst = std::max(
+          worst,
+          jac_err(
+              ghost_no_slip_isothermal_wall_jacobian(),
+              fd_ghost_jacobian(
+                  [&](const Vec5& x) { return ghost_no_slip_isothermal_wall(x, vw, 1.1); }, qi)));
+      worst = std::max(
+          worst,
+          jac_err(ghost_symmetry_jacobian(S),
+                  fd_ghost_jacobian([&](const Vec5& x) { return ghost_symmetry(x, S, vgn); }, qi)));
+      worst = std::max(
+          worst,
+          jac_err(
+              ghost_velocity_inlet_jacobian(),
+              fd_ghost_jacobian(
+                  [&](const Vec5& x) { return ghost_velocity_inlet(x, Vec3(1, 0, 0), 1.0); }, qi)));
+      const double p0 = qi[kP] * 1.01, T0 = 1.05;
+      const Vec3 dir(1.0, 0.2, -0.1);
+      worst = std::max(
+          worst,
+          jac_err(ghost_total_inlet_jacobian(gas, qi, p0, T0, dir),
+                  fd_ghost_jacobian(
+                      [&](const Vec5& x) { return ghost_total_inlet(gas, x, p0, T0, dir); }, qi)));
+      for (double pb_factor : {0.99, 1.01}) {
+        const double pb = qi[kP] * pb_factor;
+        worst = std::max(worst, jac_err(ghost_pressure_outlet_jacobian(gas, qi, S, vgn, pb, 1.0),
+                                        fd_ghost_jacobian(
+                                            [&](const Vec5& x) {
+                                              return ghost_pressure_outlet(gas, x, S, vgn, pb, 1.0);
+                                            },
+                                            qi)));
+      }
+      // far field: exact derivative at the free stream (frozen eigen-system multiplies a zero jump)
+      const Vec5 qinf = free_stream(gas, random_vector(rng).normalized());
+      for (bool pre : {true, false}) {
+        worst =
+            std::max(worst, jac_err(ghost_far_field_jacobian(gas, qinf, S, vgn, 1e-3, pre),
+                                    fd_ghost_jacobian(
+                                        [&](const Vec5& x) {
+                                          return ghost_far_field(gas, x, qinf, S, vgn, 1e-3, pre);
+                                        },
+                                        qinf)));
+      }
+    }
+  }
+  std::printf("[bc] ghost Jacobians vs FD max rel %.2e\n", worst);
+  CHECK(worst < 1e-6);
 }

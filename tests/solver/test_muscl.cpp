@@ -74,4 +74,11 @@ TEST_CASE("van Albada and minmod slopes", "[solver][muscl]") {
   CHECK(minmod_slope(1.0, 2.0) == 1.0);
   CHECK(minmod_slope(-3.0, -2.0) == -2.0);
   CHECK(minmod_slope(0.0, 2.0) == 0.0);
+  // classical form: e^2 >> a^2, b^2 gives the central average, e^2 -> 0 the TVD form for a b > 0
+  CHECK(van_albada_slope(-1e-4, 3e-4, 1.0) == Approx(1e-4).epsilon(1e-6));
+  CHECK(van_albada_slope(1.0, 2.0, 1e-30) == Approx(van_albada_slope(1.0, 2.0)).epsilon(1e-14));
+  MusclSettings s{Limiter::VanAlbada, 0.0, 1e-6};
+  const auto [l, r] = muscl(0.0, 1e-4, 0.5e-4, 0.0, s);  // small extremum: not clipped
+  CHECK(l > 1e-4);
+  (void)r;
 }
