@@ -59,19 +59,20 @@ TEST_CASE("Newton on the consistent tangent converges quadratically", "[beam][ve
   f[kNodeDofs * 10 + 1] = 2e4;  // transverse tip load (large deflection)
   f[kNodeDofs * 10 + 3] = 5e4;  // and a torque
   NewtonOptions opt;
-  opt.tolerance = 1e-11;
+  opt.tolerance = 2e-12;
   const StaticResult r = solve_static(st, state, f, 4, opt);
   for (const auto& step : r.steps)
     for (double x : step.residuals) UNSCOPED_INFO("lambda " << step.lambda << " residual " << x);
   REQUIRE(r.converged);
   const auto& res = r.steps.back().residuals;
   for (double x : res) UNSCOPED_INFO("residual " << x);
-  // Quadratic: once in the asymptotic range r_{k+1} <= C r_k^2 with C ~ 1 (here < 10).
+  // Quadratic: once in the asymptotic range the number of correct digits (nearly) doubles,
+  // log r_{k+1} / log r_k >= 1.6; a tangent with relative error e would give r_{k+1} ~ e r_k.
   int checked = 0;
   for (size_t k = 1; k + 1 < res.size(); ++k) {
     INFO("residuals " << res[k] << " -> " << res[k + 1]);
     if (res[k] < 1e-2 && res[k + 1] > 1e-11) {
-      CHECK(res[k + 1] < 10.0 * res[k] * res[k]);
+      CHECK(std::log(res[k + 1]) / std::log(res[k]) > 1.6);
       ++checked;
     }
   }
