@@ -1,1 +1,29 @@
-# io: targets are added as the module grows
+# io: CGNS case files, CGNS time-series solution output and HDF5 checkpoints. Only this module
+# includes cgnslib.h / hdf5.h.
+set(FLAPWING_IO_SOURCES
+    cgns_file.cpp
+    cgns_bc.cpp
+    cgns_ranges.cpp
+    cgns_read.cpp
+    cgns_read_bc.cpp
+    cgns_read_conn.cpp
+    cgns_write_parts.cpp
+    cgns_write.cpp
+    solution_series.cpp
+    solution_writer.cpp
+    surface_writer.cpp
+    h5_file.cpp
+    checkpoint.cpp)
+# The settings files belong to the lead; they join the library once they exist.
+foreach(src settings.cpp settings_schema.cpp)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})
+    list(APPEND FLAPWING_IO_SOURCES ${src})
+  endif()
+endforeach()
+
+add_library(flapwing_io ${FLAPWING_IO_SOURCES})
+add_library(flapwing::io ALIAS flapwing_io)
+target_link_libraries(flapwing_io PUBLIC flapwing::mesh flapwing_root PRIVATE flapwing_cgns
+                      flapwing_hdf5)
+# Settings (lead): TOML through toml++.
+target_link_libraries(flapwing_io PUBLIC tomlplusplus::tomlplusplus)

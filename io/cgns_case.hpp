@@ -18,8 +18,8 @@ struct ReferenceValues {  // from FlowEquationSet_t / ReferenceState_t when the 
 
 struct CaseFile {
   std::string path;
-  mesh::MultiBlock grid;     // every zone, with node coordinates; ids = zone order in the file
-  std::string settings_toml; // empty when the file has no FlapwingSettings descriptor
+  mesh::MultiBlock grid;      // every zone, with node coordinates; ids = zone order in the file
+  std::string settings_toml;  // empty when the file has no FlapwingSettings descriptor
   ReferenceValues reference;
 };
 
@@ -28,6 +28,11 @@ struct CaseFile {
 // GridConnectivity1to1 nodes. Unsupported content gets an InputError naming the file and node.
 // Also calls mesh::complete_interfaces and mesh::validate_topology.
 CaseFile read_case(const std::string& path);
+
+// As read_case, but without mesh::complete_interfaces and mesh::validate_topology: the zones,
+// coordinates, patches and interfaces exactly as the file has them (for tools that complete an
+// incomplete case, e.g. a grid without BCs, before validating it).
+CaseFile read_case_unchecked(const std::string& path);
 
 // Writes a case file: one zone per block, every BC through a Family_t with FamilyBC_t, both
 // sides of every interface as GridConnectivity1to1, and the settings descriptor.

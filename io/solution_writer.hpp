@@ -4,6 +4,7 @@
 // (TimeValues, IterationValues) and ZoneIterativeData (GridCoordinatesPointers,
 // FlowSolutionPointers). A separate surface file holds the wall patches as 2D zones.
 // Only the writer rank (rank 0) uses these classes; the caller gathers zone data first.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,13 @@ struct ZoneSolution {
   std::vector<double> xyz;                  // node coordinates (3 per node, i fastest)
   std::vector<std::vector<double>> fields;  // fields[v][cell]
 };
+
+// The two index directions of a patch on `face`, in increasing order (e.g. j, k on imin): the
+// surface zone of the patch runs along them, the first fastest.
+std::array<int, 2> patch_directions(mesh::Face face);
+// Node coordinates of a patch (3 per node) in that order, for SurfaceWriter::write. Face data
+// of the patch go in the same order: face (p, q) of the patch at index p + q * (n0 - 1).
+std::vector<double> patch_coordinates(const mesh::Block& block, const mesh::Patch& patch);
 
 class VolumeWriter {
  public:

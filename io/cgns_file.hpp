@@ -1,0 +1,40 @@
+#pragma once
+// Private helpers of the io module: an owning handle of an open CGNS file whose checks throw
+// InputErrors naming the file and the CGNS node at fault.
+#include <string>
+
+namespace flapwing::io::detail {
+
+// Keeps the HDF5 library from printing error stacks for files it cannot read; we report the
+// failure ourselves.
+void silence_hdf5_errors();
+
+class CgnsFile {
+ public:
+  // mode: CG_MODE_READ, CG_MODE_WRITE or CG_MODE_MODIFY. For reading and modifying, the file
+  // must exist and be a CGNS file; otherwise InputError naming the file.
+  CgnsFile(std::string path, int mode);
+  ~CgnsFile();
+  CgnsFile(const CgnsFile&) = delete;
+  CgnsFile& operator=(const CgnsFile&) = delete;
+
+  int fn() const { return fn_; }
+  const std::string& path() const { return path_; }
+  // Closes the file (writing it out); throws if the library reports a failure.
+  void close();
+
+  // Throws InputError "<file>: <node>: <what> (<CGNS message>)" unless ier == CG_OK.
+  void check(int ier, const std::string& node, const std::string& what) const;
+  [[noreturn]] void fail(const std::string& node, const std::string& what) const;
+
+ private:
+  std::string path_;
+  int fn_ = -1;
+};
+
+// Copies a CGNS name (at most 32 characters) from a fixed buffer.
+std::string cgns_name(const char* buffer);
+// Shortens `name` to a valid CGNS node name (at most 32 characters, no '/').
+std::string valid_node_name(const std::string& name);
+
+}  // namespace flapwing::io::detail

@@ -1,0 +1,127 @@
+#include "io/solution_series.hpp"
+
+#include <cgnslib.h>
+
+#include <cstring>
+
+#include "io/cgns_write_parts.hpp"
+#include "mesh/error.hpp"
+
+namespace flapwing::io::detail {
+
+std::string grid_name(int step) {
+  return "GridCoordinates_" + std::to_string(step);
+}
+std::string solution_name(int step) {
+  return "FlowSolution_" + std::to_string(step);
+}
+
+long SeriesZone::num_nodes() const {
+  long n = 1;
+  for (int v : nodes) n *= v;
+  return n;
+}
+
+long SeriesZone::num_cells() const {
+  long n = 1;
+  for (int v : nodes) n *= v - 1;
+  return n;
+}
+
+namespace {
+
+void check_sizes(const std::vector<SeriesZone>& zones, const std::vector<std::string>& variables,
+                 const std::vector<ZoneSolution>& data) {
+  FLAPWING_ASSERT(data.size() == zones.size());
+  for (std::size_t z = 0; z < zones.size(); ++z) {
+    FLAPWING_ASSERT(long(data[z].xyz.size()) == 3 * zones[z].num_nodes());
+    FLAPWING_ASSERT(data[z].fields.size() == variables.size());
+    for (const auto& v : data[z].fields) FLAPWING_ASSERT(long(v.size()) == zones[z].num_cells());
+  }
+}
+
+void write_solution(const CgnsFile& f, int B, int Z, const std::string& node, int step,
+                    const std::vector<std::string>& variables, const ZoneSolution& data) {
+  int S = 0;
+  f.check(cg_sol_write(f.fn(), B, Z, solution_name(step).c_str(), CGNS_ENUMV(CellCenter), &S), node,
+          "cannot write FlowSolution_t");
+  for (std::size_t v = 0; v < variables.size(); ++v) {
+    int F = 0;
+    f.check(cg_field_write(f.fn(), B, Z, S, CGNS_ENUMV(RealDouble), variables[v].c_str(),
+                           data.fields[v].data(), &F),
+            node + "/" + variables[v], "cannot write DataArray_t");
+    write_exponents(f, node + "/" + variables[v]);
+  }
+}
+
+// Blank-padded 32-character names, one per step, as the pointer arrays of ZoneIterativeData.
+std::vector<char> name_array(const std::vector<int>& steps, std::string (*name)(int)) {
+  std::vector<char> chars(32 * steps.size(), ' ');
+  for (std::size_t s = 0; s < steps.size(); ++s) {
+    const std::string n = name(steps[s]);
+    std::memcpy(&chars[32 * s], n.data(), std::min<std::size_t>(n.size(), 32));
+  }
+  return chars;
+}
+
+void write_base_iterative(const CgnsFile& f, int B, const std::vector<int>& steps,
+                          const std::vector<double>& times) {
+  const std::string node = "/Base/BaseIterativeData";
+  f.check(cg_goto(f.fn(), B, "end"), "/Base", "cannot open the base");
+  if (steps.size() > 1) {
+    f.check(cg_delete_node("BaseIterativeData"), node, "cannot replace BaseIterativeData_t");
+  }
+  f.check(cg_biter_write(f.fn(), B, "BaseIterativeData", int(steps.size())), node,
+          "cannot write BaseIterativeData_t");
+  f.check(cg_goto(f.fn(), B, "BaseIterativeData_t", 1, "end"), node, "cannot open it");
+  const cgsize_t n = cgsize_t(steps.size());
+  f.check(cg_array_write("TimeValues", CGNS_ENUMV(RealDouble), 1, &n, times.data()),
+          node + "/TimeValues", "cannot write");
+  f.check(cg_array_write("IterationValues", CGNS_ENUMV(Integer), 1, &n, steps.data()),
+          node + "/IterationValues", "cannot write");
+}
+
+void write_zone_iterative(const CgnsFile& f, int B, int Z, const std::string& zone_node,
+                          const std::vector<int>& steps) {
+  const std::string node = zone_node + "/ZoneIterativeData";
+  f.check(cg_goto(f.fn(), B, "Zone_t", Z, "end"), zone_node, "cannot open the zone");
+  if (steps.size() > 1) {
+    f.check(cg_delete_node("ZoneIterativeData"), node, "cannot replace ZoneIterativeData_t");
+  }
+  f.check(cg_ziter_write(f.fn(), B, Z, "ZoneIterativeData"), node,
+          "cannot write ZoneIterativeData_t");
+  f.check(cg_goto(f.fn(), B, "Zone_t", Z, "ZoneIterativeData_t", 1, "end"), node, "cannot open it");
+  const cgsize_t dims[2] = {32, cgsize_t(steps.size())};
+  const std::vector<char> grids = name_array(steps, grid_name);
+  const std::vector<char> sols = name_array(steps, solution_name);
+  f.check(cg_array_write("GridCoordinatesPointers", CGNS_ENUMV(Character), 2, dims, grids.data()),
+          node + "/GridCoordinatesPointers", "cannot write");
+  f.check(cg_array_write("FlowSolutionPointers", CGNS_ENUMV(Character), 2, dims, sols.data()),
+          node + "/FlowSolutionPointers", "cannot write");
+}
+
+}  // namespace
+
+void append_step(const std::string& path, const std::vector<SeriesZone>& zones,
+                 const std::vector<std::string>& variables, const std::vector<int>& steps,
+                 const std::vector<double>& times, const std::vector<ZoneSolution>& data) {
+  check_sizes(zones, variables, data);
+  FLAPWING_ASSERT(!steps.empty() && steps.size() == times.size());
+  const int step = steps.back();
+  CgnsFile f(path, CG_MODE_MODIFY);
+  const int B = 1;
+  for (std::size_t z = 0; z < zones.size(); ++z) {
+    const int Z = int(z) + 1;
+    const std::string node = "/Base/" + zones[z].name;
+    if (steps.size() == 1) {
+      write_coordinates(f, B, Z, zones[z].name, "GridCoordinates", zones[z].nodes, data[z].xyz);
+    }
+    write_coordinates(f, B, Z, zones[z].name, grid_name(step), zones[z].nodes, data[z].xyz);
+    write_solution(f, B, Z, node + "/" + solution_name(step), step, variables, data[z]);
+    write_zone_iterative(f, B, Z, node, steps);
+  }
+  write_base_iterative(f, B, steps, times);
+  f.close();
+}
+
+}  // namespace flapwing::io::detail

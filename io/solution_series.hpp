@@ -1,0 +1,29 @@
+#pragma once
+// Private: the time-series layout shared by the volume and surface solution files.
+#include <string>
+#include <vector>
+
+#include "io/cgns_file.hpp"
+#include "io/solution_writer.hpp"
+
+namespace flapwing::io::detail {
+
+std::string grid_name(int step);      // "GridCoordinates_<step>"
+std::string solution_name(int step);  // "FlowSolution_<step>"
+
+// A zone of a solution file: its name and node counts per index direction (2 or 3).
+struct SeriesZone {
+  std::string name;
+  std::vector<int> nodes;
+  long num_nodes() const;
+  long num_cells() const;
+};
+
+// Writes one output step of every zone: GridCoordinates (the first time), GridCoordinates_<step>
+// and FlowSolution_<step> (CellCenter), then rewrites BaseIterativeData and ZoneIterativeData
+// for all `steps` / `times` (which include this step). Asserts matching data sizes.
+void append_step(const std::string& path, const std::vector<SeriesZone>& zones,
+                 const std::vector<std::string>& variables, const std::vector<int>& steps,
+                 const std::vector<double>& times, const std::vector<ZoneSolution>& data);
+
+}  // namespace flapwing::io::detail

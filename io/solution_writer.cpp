@@ -1,0 +1,57 @@
+// VolumeWriter: the time-series volume file (one 3D zone per block, BCs through families).
+#include "io/solution_writer.hpp"
+
+#include <cgnslib.h>
+
+#include "io/cgns_write_parts.hpp"
+#include "io/solution_series.hpp"
+#include "mesh/error.hpp"
+
+namespace flapwing::io {
+
+using detail::CgnsFile;
+
+namespace {
+
+std::vector<detail::SeriesZone> series_zones(const mesh::MultiBlock& grid) {
+  std::vector<detail::SeriesZone> zones;
+  for (const auto& b : grid.blocks) {
+    const mesh::Ijk n = b.nodes();
+    zones.push_back({b.name, {n[0], n[1], n[2]}});
+  }
+  return zones;
+}
+
+}  // namespace
+
+VolumeWriter::VolumeWriter(std::string path, const mesh::MultiBlock& zones,
+                           std::vector<std::string> variables, const std::string& settings_toml)
+    : path_(std::move(path)), variables_(std::move(variables)), zones_(zones) {
+  for (auto& b : zones_.blocks) b.xyz.clear();  // only the topology is kept
+  CgnsFile f(path_, CG_MODE_WRITE);
+  const int B = detail::write_base(f, 3);
+  f.check(cg_simulation_type_write(f.fn(), B, CGNS_ENUMV(TimeAccurate)), "/Base",
+          "cannot write SimulationType");
+  detail::write_families(f, B, detail::families_of(f, zones_));
+  for (const auto& z : series_zones(zones_)) {
+    const int Z = detail::write_zone(f, B, z.name, z.nodes);
+    detail::write_patches(f, B, Z, zones_.blocks[Z - 1]);
+  }
+  detail::write_settings_descriptor(f, B, settings_toml, false);
+  f.close();
+}
+
+void VolumeWriter::write(int step, double time, const std::vector<ZoneSolution>& data) {
+  FLAPWING_ASSERT(steps_.empty() || step > steps_.back());
+  steps_.push_back(step);
+  times_.push_back(time);
+  try {
+    detail::append_step(path_, series_zones(zones_), variables_, steps_, times_, data);
+  } catch (...) {
+    steps_.pop_back();
+    times_.pop_back();
+    throw;
+  }
+}
+
+}  // namespace flapwing::io

@@ -1,0 +1,15 @@
+# Tests of the io module. They call cgnslib / HDF5 directly to build and inspect files
+# independently of flapwing's own reader and writer.
+add_library(io_test_support STATIC io_support.cpp raw_cgns.cpp)
+target_link_libraries(io_test_support PUBLIC flapwing::io flapwing_test_main flapwing_cgns)
+
+flapwing_add_test(NAME io_case_read SOURCES test_read_raw.cpp test_plot3d.cpp
+                  LIBS io_test_support LABELS unit)
+flapwing_add_test(NAME io_case_write SOURCES test_case_roundtrip.cpp
+                  LIBS io_test_support LABELS unit)
+flapwing_add_test(NAME io_bad_inputs SOURCES test_bad_inputs.cpp
+                  LIBS io_test_support LABELS unit)
+flapwing_add_test(NAME io_solution_writer SOURCES test_solution_writer.cpp
+                  LIBS io_test_support LABELS unit)
+flapwing_add_test(NAME io_checkpoint SOURCES test_checkpoint.cpp
+                  LIBS io_test_support flapwing_hdf5 LABELS unit)

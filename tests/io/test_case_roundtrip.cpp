@@ -1,0 +1,115 @@
+// write_case -> read_case round trip and cgnscheck on the written file.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <map>
+
+#include "io/cgns_case.hpp"
+#include "io_support.hpp"
+
+using namespace flapwing;
+
+namespace {
+
+const std::string kSettings =
+    "[flow]\nmach = 0.25\nreynolds = 5.0e4\n\n[output]\nprefix = \"wing\" # comment\n";
+
+template <class T>
+std::vector<T> by_name(std::vector<T> v) {
+  std::sort(v.begin(), v.end(), [](const T& a, const T& b) { return a.name < b.name; });
+  return v;
+}
+
+void check_patches_equal(const mesh::Block& got, const mesh::Block& want) {
+  const auto g = by_name(got.patches), w = by_name(want.patches);
+  REQUIRE(g.size() == w.size());
+  for (std::size_t p = 0; p < g.size(); ++p) {
+    INFO("zone " << want.name << " patch " << w[p].name);
+    CHECK(g[p].name == w[p].name);
+    CHECK(g[p].family == w[p].family);
+    CHECK(g[p].kind == w[p].kind);
+    CHECK(g[p].face == w[p].face);
+    CHECK(g[p].range == w[p].range);
+  }
+}
+
+void check_interfaces_equal(const mesh::Block& got, const mesh::Block& want) {
+  const auto g = by_name(got.interfaces), w = by_name(want.interfaces);
+  REQUIRE(g.size() == w.size());
+  for (std::size_t q = 0; q < g.size(); ++q) {
+    INFO("zone " << want.name << " interface " << w[q].name);
+    CHECK(g[q].name == w[q].name);
+    CHECK(g[q].donor == w[q].donor);
+    CHECK(g[q].face == w[q].face);
+    CHECK(g[q].donor_face == w[q].donor_face);
+    CHECK(g[q].range == w[q].range);
+    CHECK(g[q].donor_range == w[q].donor_range);
+    CHECK(g[q].transform == w[q].transform);
+  }
+}
+
+// The sample grid has the same BC name on several faces of a block; the writer makes names
+// unique within a zone: rename the same way to compare.
+mesh::MultiBlock with_unique_patch_names(mesh::MultiBlock grid) {
+  for (auto& b : grid.blocks) {
+    std::map<std::string, int> seen;
+    for (auto& p : b.patches) {
+      const int n = ++seen[p.name];
+      if (n > 1) p.name += "_" + std::to_string(n);
+    }
+  }
+  return grid;
+}
+
+}  // namespace
+
+TEST_CASE("write_case -> read_case round trips grid, BCs, interfaces and settings", "[io][cgns]") {
+  const mesh::MultiBlock grid = test::sample_grid();
+  REQUIRE_NOTHROW(mesh::validate_topology(grid, "sample grid"));
+  const std::string path = test::scratch_dir("case_roundtrip") + "/case.cgns";
+  io::write_case(path, grid, kSettings);
+
+  const io::CaseFile c = io::read_case(path);
+  CHECK(c.path == path);
+  CHECK(c.settings_toml == kSettings);
+  const mesh::MultiBlock want = with_unique_patch_names(grid);
+  REQUIRE(c.grid.blocks.size() == want.blocks.size());
+  for (std::size_t z = 0; z < want.blocks.size(); ++z) {
+    const auto& g = c.grid.blocks[z];
+    const auto& w = want.blocks[z];
+    CHECK(g.name == w.name);
+    CHECK(g.id == int(z));
+    CHECK(g.cells == w.cells);
+    CHECK(g.xyz == w.xyz);  // bit for bit
+    check_patches_equal(g, w);
+    check_interfaces_equal(g, w);
+  }
+
+  const auto check = test::cgnscheck(path);
+  INFO(check.output);
+  CHECK(check.exit_code == 0);
+  CHECK(check.output.find("ERROR") == std::string::npos);
+  CHECK(check.output.find("WARNING") == std::string::npos);
+}
+
+TEST_CASE("write_case writes missing interface reverses; write_settings replaces the settings",
+          "[io][cgns]") {
+  mesh::MultiBlock one_sided = test::sample_grid();
+  mesh::MultiBlock complete = one_sided;
+  for (auto& b : one_sided.blocks) {
+    auto& itf = b.interfaces;
+    itf.erase(std::remove_if(itf.begin(), itf.end(), [&](const auto& c) { return c.donor < b.id; }),
+              itf.end());
+  }
+  const std::string path = test::scratch_dir("case_settings") + "/case.cgns";
+  io::write_case(path, one_sided, "a = 1\n");
+  const io::CaseFile c = io::read_case_unchecked(path);
+  for (std::size_t z = 0; z < complete.blocks.size(); ++z) {
+    CHECK(c.grid.blocks[z].interfaces.size() == complete.blocks[z].interfaces.size());
+  }
+  CHECK(c.settings_toml == "a = 1\n");
+  io::write_settings(path, kSettings);
+  CHECK(io::read_case(path).settings_toml == kSettings);
+  io::write_settings(path, "");
+  CHECK(io::read_case(path).settings_toml.empty());
+  CHECK(test::cgnscheck(path).exit_code == 0);
+}
