@@ -4,6 +4,8 @@ target_link_libraries(flapwing_tools PUBLIC flapwing::io flapwing::mesh flapwing
 
 add_executable(flapwing-case flapwing_case.cpp)
 target_link_libraries(flapwing-case PRIVATE flapwing_tools CLI11::CLI11)
-install(TARGETS flapwing-case)
+add_executable(flapwing-checkpoint flapwing_checkpoint.cpp)
+target_link_libraries(flapwing-checkpoint PRIVATE flapwing::io CLI11::CLI11)
+install(TARGETS flapwing-case flapwing-checkpoint)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/wing.cmake OPTIONAL)

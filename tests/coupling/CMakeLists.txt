@@ -1,0 +1,9 @@
+flapwing_add_test(NAME coupling_checkpoint_partition SOURCES test_checkpoint_partition.cpp
+                  LIBS flapwing::coupling LABELS regression RANKS 1 2 3 4)
+
+# The program end to end (build a case, run, restart on another rank count, bad input).
+add_test(NAME program_restart
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/program_restart.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(program_restart PROPERTIES LABELS "regression;mpi" RESOURCE_LOCK mpi
+                     ENVIRONMENT "${FLAPWING_MPIEXEC_ENV}")

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Regression: the flapwing program end to end on the channel example. A run on 2 ranks writes
+# volume, surface and checkpoint files that pass cgnscheck; a restart from its checkpoint on 3
+# ranks (other pieces, other owners) writes a checkpoint identical to the bit; bad input fails
+# with a message naming what is wrong.
+# Arguments: <build dir> <source dir>
+set -euo pipefail
+build=$1
+src=$2
+work=$(mktemp -d "${TMPDIR:-/tmp}/flapwing-program.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+run() { mpirun -np "$1" --oversubscribe "$build/coupling/flapwing" "${@:2}"; }
+fail() { echo "FAILED: $*"; exit 1; }
+
+"$build/tools/flapwing-case" "$src/examples/channel/case.toml" -o case.cgns
+"$build/coupling/flapwing" --version | grep -q "flapwing 0" || fail "--version"
+"$build/coupling/flapwing" --help | grep -q -- "--restart" || fail "--help"
+run 2 case.cgns --check | grep -q "case checked: OK" || fail "--check"
+
+run 2 case.cgns --set output.prefix=a > a.log
+cat a.log
+grep -q "imbalance 0 %" a.log || fail "partition summary"
+for f in a.volume.cgns a.surface.cgns; do
+  cgnscheck "$f" > "$f.check" 2>&1 || { cat "$f.check"; fail "cgnscheck $f"; }
+  if grep -q "^ERROR" "$f.check"; then cat "$f.check"; fail "cgnscheck errors in $f"; fi
+done
+[ -f a.checkpoint_00000000.h5 ] || fail "no checkpoint"
+ls ./*.tmp 2>/dev/null && fail "temporary checkpoint left behind"
+
+run 3 case.cgns --restart a.checkpoint_00000000.h5 --set output.prefix=b --set partition.min_pieces=5 > b.log
+grep -q "restarted from" b.log || fail "restart not reported"
+"$build/tools/flapwing-checkpoint" diff a.checkpoint_00000000.h5 b.checkpoint_00000000.h5 ||
+  fail "restart on another rank count changed the state"
+
+# Bad input: every rank stops with one clear message and exit code 1, nothing hangs.
+expect_error() {
+  local want=$1; shift
+  if out=$(run 2 "$@" 2>&1); then fail "expected failure: $*"; fi
+  echo "$out" | grep -qF -- "$want" || { echo "$out"; fail "message '$want' missing for: $*"; }
+}
+expect_error "unknown setting 'flow.mahc' (did you mean 'flow.mach'?)" case.cgns --set flow.mahc=3
+expect_error "flow.mach' = -2.0 is out of range" case.cgns --set flow.mach=-2
+echo "not a cgns file" > text.cgns
+expect_error "text.cgns" text.cgns
+head -c 3000 case.cgns > truncated.cgns
+expect_error "truncated.cgns" truncated.cgns
+expect_error "a.volume.cgns" case.cgns --restart a.volume.cgns
+echo "program_restart: all checks passed"
