@@ -3,3 +3,5 @@ foreach(t flux preconditioning jacobian viscous boundary muscl)
   flapwing_add_test(NAME solver_${t}_test SOURCES test_${t}.cpp LIBS flapwing::solver
                     LABELS unit)
 endforeach()
+flapwing_add_test(NAME solver_shock_tube_test SOURCES test_shock_tube.cpp LIBS flapwing::solver
+                  LABELS verification)

@@ -216,3 +216,21 @@ TEST_CASE("split Jacobians: A+ >= 0, A- <= 0, A+ + A- = A", "[solver][jacobian]"
   CHECK(max_minus < 1e-7);
   CHECK(worst_abs < 1e-7);
 }
+
+TEST_CASE("preconditioning removes the low-Mach stiffness of the wave speeds",
+          "[solver][weiss-smith]") {
+  // condition number max|lambda| / |U| of Gamma^-1 A along the flow: O(1) with Ur = |u|,
+  // O(1/M) without preconditioning
+  for (double mach : {1e-1, 1e-2, 1e-3}) {
+    const GasModel gas = gas_at(mach);
+    const Vec5 q = free_stream(gas, Vec3(1, 0, 0));
+    const double c = sound_speed(gas, 1.0);
+    const WeissSmithEigensystem pre(gas, q, Vec3(1, 0, 0), 1.0, reference_velocity(1.0, c, 1e-3));
+    const WeissSmithEigensystem std_roe(gas, q, Vec3(1, 0, 0), 1.0, c);
+    const double kp = pre.spectral_radius() / 1.0, ks = std_roe.spectral_radius() / 1.0;
+    std::printf("[weiss-smith] M %.0e: max eigenvalue / U: preconditioned %.3f, standard %.1f\n",
+                mach, kp, ks);
+    CHECK(kp < 2.0);  // u' + c' = (1+b)/2 + sqrt(((1-b)/2)^2 + 1), b = M^2 -> 1.618 as M -> 0
+    CHECK(ks == Approx(1.0 + 1.0 / mach).epsilon(1e-12));
+  }
+}
