@@ -200,10 +200,14 @@ std::string write_rotating_checkpoint(const std::string& prefix, const Checkpoin
   write_checkpoint(path, c);
   const std::filesystem::path p(prefix);
   const std::filesystem::path dir = p.has_parent_path() ? p.parent_path() : ".";
+  // The file just written always stays (after a restart it need not have the highest step);
+  // of the others, the newest keep - 1 stay.
   auto files = rotation_files(dir, p.filename().string());
+  std::erase_if(files, [&](const auto& f) { return f.first == c.step; });
   std::error_code ec;
-  for (std::size_t i = 0; i + keep < files.size(); ++i)
+  for (std::size_t i = 0; i + keep - 1 < files.size(); ++i) {
     std::filesystem::remove(files[i].second, ec);
+  }
   return path;
 }
 

@@ -28,7 +28,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c);  // atomic 
 Checkpoint read_checkpoint(const std::string& path);  // InputError naming file/dataset on failure
 
 // Writes "<prefix>_<step 8 digits>.h5" and deletes all but the newest `keep` files of that
-// prefix. Returns the path written.
+// prefix (by step; the file just written is always kept). Returns the path written.
 std::string write_rotating_checkpoint(const std::string& prefix, const Checkpoint& c, int keep);
 
 }  // namespace flapwing::io

@@ -113,7 +113,9 @@ void append_step(const std::string& path, const std::vector<SeriesZone>& zones,
   for (std::size_t z = 0; z < zones.size(); ++z) {
     const int Z = int(z) + 1;
     const std::string node = "/Base/" + zones[z].name;
-    if (steps.size() == 1) {
+    int ncoords = 0;
+    f.check(cg_ncoords(f.fn(), B, Z, &ncoords), node, "cannot count coordinates");
+    if (ncoords == 0) {  // the writer's constructor had no coordinates
       write_coordinates(f, B, Z, zones[z].name, "GridCoordinates", zones[z].nodes, data[z].xyz);
     }
     write_coordinates(f, B, Z, zones[z].name, grid_name(step), zones[z].nodes, data[z].xyz);

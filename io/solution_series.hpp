@@ -19,7 +19,7 @@ struct SeriesZone {
   long num_cells() const;
 };
 
-// Writes one output step of every zone: GridCoordinates (the first time), GridCoordinates_<step>
+// Writes one output step of every zone: GridCoordinates (if still missing), GridCoordinates_<step>
 // and FlowSolution_<step> (CellCenter), then rewrites BaseIterativeData and ZoneIterativeData
 // for all `steps` / `times` (which include this step). Asserts matching data sizes.
 void append_step(const std::string& path, const std::vector<SeriesZone>& zones,

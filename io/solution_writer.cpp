@@ -36,6 +36,10 @@ VolumeWriter::VolumeWriter(std::string path, const mesh::MultiBlock& zones,
   for (const auto& z : series_zones(zones_)) {
     const int Z = detail::write_zone(f, B, z.name, z.nodes);
     detail::write_patches(f, B, Z, zones_.blocks[Z - 1]);
+    if (zones.blocks[Z - 1].has_coordinates()) {
+      detail::write_coordinates(f, B, Z, z.name, "GridCoordinates", z.nodes,
+                                zones.blocks[Z - 1].xyz);
+    }
   }
   detail::write_settings_descriptor(f, B, settings_toml, false);
   f.close();

@@ -28,7 +28,9 @@ std::vector<double> patch_coordinates(const mesh::Block& block, const mesh::Patc
 class VolumeWriter {
  public:
   // `zones` gives names, sizes and BCs (zone topology as read from the case); the variable names
-  // are CGNS SIDS names (Density, VelocityX, ..., Pressure, Temperature).
+  // are CGNS SIDS names (Density, VelocityX, ..., Pressure, Temperature). Zones that come with
+  // coordinates get them as GridCoordinates now (the file is then valid at once); otherwise
+  // the first write() adds them.
   VolumeWriter(std::string path, const mesh::MultiBlock& zones, std::vector<std::string> variables,
                const std::string& settings_toml);
   // Appends one time level: data[z] for every zone. Safe to interrupt: the file is complete and

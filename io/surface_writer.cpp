@@ -86,6 +86,11 @@ SurfaceWriter::SurfaceWriter(std::string path, const mesh::MultiBlock& zones,
     f.check(cg_goto(f.fn(), B, "Zone_t", Z, "end"), node, "cannot open the zone");
     const auto& patch = zones_.blocks[walls_[w].zone].patches[walls_[w].patch];
     detail::write_family_name(f, node, detail::family_of(patch));
+    const mesh::Block& block = zones.blocks[walls_[w].zone];
+    if (block.has_coordinates()) {
+      detail::write_coordinates(f, B, Z, series[w].name, "GridCoordinates", series[w].nodes,
+                                patch_coordinates(block, patch));
+    }
   }
   detail::write_settings_descriptor(f, B, settings_toml, false);
   f.close();

@@ -98,6 +98,11 @@ void reference(int fn, int B, const std::string& settings) {
   CG(cg_model_write("GasModel_t", CGNS_ENUMV(Ideal)));
   CG(cg_goto(fn, B, "FlowEquationSet_t", 1, "GasModel_t", 1, "end"));
   CG(cg_array_write("SpecificHeatRatio", CGNS_ENUMV(RealDouble), 1, &one, &gamma));
+  CG(cg_goto(fn, B, "FlowEquationSet_t", 1, "end"));
+  CG(cg_model_write("ThermalConductivityModel_t", CGNS_ENUMV(ConstantPrandtl)));
+  CG(cg_goto(fn, B, "FlowEquationSet_t", 1, "ThermalConductivityModel_t", 1, "end"));
+  const float prandtl = 0.72f;  // single precision: read_case converts
+  CG(cg_array_write("Prandtl", CGNS_ENUMV(RealSingle), 1, &one, &prandtl));
 }
 
 void family_bc(int fn, int B, int Z, const char* name, const std::array<int, 6>& range,

@@ -24,7 +24,8 @@ namespace flapwing::test {
 // BCs through families Inflow (BCInflowSubsonic), Wing (BCWallViscous), Far (BCFarfield),
 // Outflow (BCOutflowSubsonic); A kmin is BCSymmetryPlane directly, B kmin is BCWallInviscid
 // directly with a FaceCenter range. ReferenceState (Mach 0.3, Reynolds 1e4), GasModel
-// SpecificHeatRatio 1.4 and the settings descriptor `settings`.
+// SpecificHeatRatio 1.4, ThermalConductivityModel Prandtl 0.72f and the settings descriptor
+// `settings`.
 void write_raw_case(const std::string& path, const std::string& settings);
 std::array<double, 3> raw_node(char zone, int i, int j, int k);  // exact coordinates
 

@@ -142,6 +142,12 @@ TEST_CASE("rotating checkpoints keep the newest N files of the prefix", "[io][hd
   CHECK(fs::exists(dir + "/wing_notes.txt"));
   CHECK(fs::exists(dir + "/other_00000001.h5"));
   CHECK(io::read_checkpoint(prefix + "_00000020.h5").step == 20);
+  // After a restart from an older step, the file just written survives the rotation.
+  io::write_rotating_checkpoint(prefix, sample_checkpoint(17), 2);
+  CHECK(fs::exists(prefix + "_00000017.h5"));
+  CHECK(fs::exists(prefix + "_100000000.h5"));
+  CHECK_FALSE(fs::exists(prefix + "_00000020.h5"));
+  CHECK_FALSE(fs::exists(prefix + "_00000015.h5"));
   CHECK_THROWS_WITH(io::write_rotating_checkpoint(prefix, sample_checkpoint(1), 0),
                     Contains("at least 1"));
 }

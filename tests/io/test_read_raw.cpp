@@ -70,7 +70,8 @@ TEST_CASE("read_case reads zones, coordinates, families and reference values of 
   CHECK(*c.reference.reynolds == 1e4);
   REQUIRE(c.reference.gamma);
   CHECK(*c.reference.gamma == 1.4);
-  CHECK_FALSE(c.reference.prandtl);
+  REQUIRE(c.reference.prandtl);
+  CHECK(*c.reference.prandtl == double(0.72f));
 }
 
 TEST_CASE("read_case maps BC types directly and through Family_t / FamilyBC_t", "[io][cgns]") {

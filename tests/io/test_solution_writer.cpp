@@ -175,8 +175,13 @@ void check_series(const std::string& path, int nzones,
 TEST_CASE("VolumeWriter writes a ParaView time series with moving grids", "[io][cgns]") {
   const mesh::MultiBlock grid = test::sample_grid();
   const std::string path = test::scratch_dir("volume") + "/flow.cgns";
-  io::VolumeWriter writer(path, grid, kVariables, "a = 1\n");
+  mesh::MultiBlock topology = grid;  // what a writer rank without blocks passes
+  for (auto& b : topology.blocks) b.xyz.clear();
+  const bool with_coordinates = GENERATE(true, false);
+  INFO("coordinates given to the constructor: " << with_coordinates);
+  io::VolumeWriter writer(path, with_coordinates ? grid : topology, kVariables, "a = 1\n");
   CHECK(writer.path() == path);
+  if (with_coordinates) check_clean(path);  // valid before the first write
   auto expected = [&](int z, int level) {
     const auto& b = grid.blocks[z];
     return make_data(b.xyz, b.num_cells(), z, level);
@@ -210,6 +215,7 @@ TEST_CASE("SurfaceWriter writes the wall patches as 2D zones", "[io][cgns]") {
   const mesh::MultiBlock grid = test::sample_grid();
   const std::string path = test::scratch_dir("surface") + "/surface.cgns";
   io::SurfaceWriter writer(path, grid, kVariables, "a = 1\n");
+  check_clean(path);
   const auto& walls = writer.wall_patches();
   REQUIRE(walls.size() == 4);  // every block touches the box jmin side (the wing)
   for (const auto& w : walls)
