@@ -31,20 +31,9 @@ const std::vector<KeySpec>& settings_schema() {
        "reference length L in grid units (grid coordinates are metres)"},
       {"flow.velocity", T::Real, "1.0", 1e-9, 1e9, {}, "free-stream speed U, m/s"},
       {"flow.density", T::Real, "1.0", 1e-9, 1e9, {}, "free-stream density rho, kg/m^3"},
-      // Time stepping.
-      {"time.mode", T::String, "\"steady\"", -kInf, kInf, {"steady", "unsteady"},
-       "steady (pseudo time only) or unsteady (dual time stepping)"},
-      {"time.steps", T::Integer, "0", 0, 1e9, {}, "physical time steps (or steady cycles) to run"},
-      {"time.dt", T::Real, "0.01", 1e-12, 1e9, {}, "physical time step, s"},
       // Output.
       {"output.directory", T::String, "\".\"", -kInf, kInf, {}, "where outputs are written"},
       {"output.prefix", T::String, "\"flapwing\"", -kInf, kInf, {}, "file name prefix"},
-      {"output.volume_interval", T::Integer, "0", 0, 1e9, {},
-       "steps between volume outputs (0: first and last only)"},
-      {"output.surface_interval", T::Integer, "0", 0, 1e9, {},
-       "steps between wall-surface outputs (0: first and last only)"},
-      {"output.checkpoint_interval", T::Integer, "0", 0, 1e9, {},
-       "steps between checkpoints (0: last step only)"},
       {"output.checkpoint_keep", T::Integer, "3", 1, 1000, {}, "checkpoints kept on disk"},
       // Partition.
       {"partition.min_pieces", T::Integer, "0", 0, 1e6, {},

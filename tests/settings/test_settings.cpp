@@ -9,13 +9,13 @@ using Catch::Matchers::Contains;
 
 TEST_CASE("settings: defaults, document values and overrides", "[unit]") {
   const Settings s = Settings::parse("[flow]\nmach = 0.02\nreynolds = 30000\n", "case.cgns",
-                                     {"time.steps=12", "output.prefix=run1", "flow.mach=0.03"});
+                                     {"output.checkpoint_keep=12", "output.prefix=run1", "flow.mach=0.03"});
   CHECK(s.real("flow.mach") == 0.03);          // override wins
   CHECK(s.real("flow.reynolds") == 30000.0);   // integer accepted for a real
-  CHECK(s.integer("time.steps") == 12);
+  CHECK(s.integer("output.checkpoint_keep") == 12);
   CHECK(s.text("output.prefix") == "run1");    // bare word for a string key
   CHECK(s.real("flow.prandtl") == 0.72);       // schema default
-  CHECK(s.text("time.mode") == "steady");
+  CHECK(s.text("flow.viscosity") == "constant");
 }
 
 TEST_CASE("settings: to_toml round trips every value exactly", "[unit]") {
@@ -38,10 +38,10 @@ TEST_CASE("settings: errors name the key and the value", "[unit]") {
                     Contains("setting 'flow.mach' must be a number"));
   CHECK_THROWS_WITH(Settings::parse("[flow]\nmach = -1.0\n", "case.cgns"),
                     Contains("flow.mach' = -1.0 is out of range"));
-  CHECK_THROWS_WITH(Settings::parse("[time]\nsteps = 2.5\n", "case.cgns"),
-                    Contains("'time.steps' must be an integer"));
-  CHECK_THROWS_WITH(Settings::parse("[time]\nmode = \"sometimes\"\n", "case.cgns"),
-                    Contains("\"sometimes\" is not one of: steady, unsteady"));
+  CHECK_THROWS_WITH(Settings::parse("[output]\ncheckpoint_keep = 2.5\n", "case.cgns"),
+                    Contains("'output.checkpoint_keep' must be an integer"));
+  CHECK_THROWS_WITH(Settings::parse("[flow]\nviscosity = \"sometimes\"\n", "case.cgns"),
+                    Contains("\"sometimes\" is not one of: constant, sutherland, inviscid"));
   CHECK_THROWS_WITH(Settings::parse("", "case.cgns", {"flow.mach"}),
                     Contains("expected section.key=value"));
   CHECK_THROWS_WITH(Settings::parse("", "case.cgns", {"flow.mach=abc"}),
