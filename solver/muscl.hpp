@@ -26,8 +26,8 @@ enum class Limiter { None, Minmod, VanAlbada };
 
 struct MusclSettings {
   Limiter limiter = Limiter::VanAlbada;
-  double kappa = 1.0 / 3.0;       // only for Limiter::None
-  double van_albada_eps2 = 0.0;   // only for Limiter::VanAlbada; 0: strict TVD form
+  double kappa = 1.0 / 3.0;      // only for Limiter::None
+  double van_albada_eps2 = 0.0;  // only for Limiter::VanAlbada; 0: strict TVD form
 };
 
 inline double minmod_slope(double a, double b) {

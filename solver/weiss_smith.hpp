@@ -48,9 +48,11 @@ inline double reference_velocity(double speed, double c, double eps_uinf, double
   return reference_velocity(speed, c, reference_velocity_floor(eps_uinf, nu, dx));
 }
 
-// Theta = 1/Ur^2 - rho_T/(rho c_p) = 1/Ur^2 + 1/(c_p T).
+// Theta = 1/Ur^2 - rho_T/(rho c_p) = 1/Ur^2 + 1/(c_p T), with Ur capped at c (as in
+// WeissSmithEigensystem) so that Gamma never falls below dW/dQ.
 inline double weiss_smith_theta(const GasModel& gas, const Vec5& q, double ur) {
-  return 1.0 / (ur * ur) + 1.0 / (gas.cp() * q[kT]);
+  const double inv_ur2 = std::max(1.0 / (ur * ur), 1.0 / sound_speed_squared(gas, q[kT]));
+  return inv_ur2 + 1.0 / (gas.cp() * q[kT]);
 }
 
 // Gamma (5x5), WS95 eq. 8.

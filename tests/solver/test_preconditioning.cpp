@@ -63,6 +63,8 @@ TEST_CASE("Weiss-Smith Gamma reduces to dW/dQ when Ur = c", "[solver][weiss-smit
       const Vec5 q = random_state(rng, gas);
       const double c = sound_speed(gas, q[kT]);
       worst = std::max(worst, rel_err(weiss_smith_matrix(gas, q, c), dw_dq(gas, q)));
+      // Ur above c is capped at c
+      worst = std::max(worst, rel_err(weiss_smith_matrix(gas, q, 3.0 * c), dw_dq(gas, q)));
       // Theta = rho_p exactly at Ur = c
       CHECK(weiss_smith_theta(gas, q, c) == Approx(density(gas, q) / q[kP]).epsilon(1e-13));
     }
