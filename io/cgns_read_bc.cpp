@@ -38,11 +38,12 @@ std::optional<std::string> family_name(const BaseRef& base, int Z, int BC,
   const CgnsFile& f = base.file;
   base.file.check(cg_goto(f.fn(), base.B, "Zone_t", Z, "ZoneBC_t", 1, "BC_t", BC, "end"), node,
                   "cannot open the BC node");
-  char name[33] = {0};
+  // Family names may be family-tree paths ("/Base/Wing"): room for the deepest path.
+  char name[CG_MAX_GOTO_DEPTH * 33 + 1] = {0};
   const int ier = cg_famname_read(name);
   if (ier == CG_NODE_NOT_FOUND) return std::nullopt;
   f.check(ier, node, "cannot read FamilyName");
-  return cgns_name(name);
+  return std::string(name);
 }
 
 mesh::BcKind kind_of(const BaseRef& base, CGNS_ENUMT(BCType_t) type, const std::string& node) {
@@ -60,16 +61,19 @@ void resolve_kind(const BaseRef& base, int Z, int BC, CGNS_ENUMT(BCType_t) type,
                   const FamilyTypes& families, const std::string& node, mesh::Patch& patch) {
   const std::optional<std::string> family = family_name(base, Z, BC, node);
   patch.family = family.value_or("");
+  // A family-tree path names a family of this base as "/<base>/<family>".
+  const std::string top = base.path + "/";
+  if (patch.family.compare(0, top.size(), top) == 0) patch.family.erase(0, top.size());
   if (type != CGNS_ENUMV(FamilySpecified)) {
     patch.kind = kind_of(base, type, node);
     return;
   }
   if (!family) base.file.fail(node, "BCType FamilySpecified but no FamilyName");
-  const auto it = families.find(*family);
+  const auto it = families.find(patch.family);
   if (it == families.end()) {
-    base.file.fail(node, "FamilyName " + *family + " names no Family_t in " + base.path);
+    base.file.fail(node, "FamilyName " + *family + " names no Family_t of " + base.path);
   }
-  const std::string family_node = base.path + "/" + *family;
+  const std::string family_node = base.path + "/" + patch.family;
   if (!it->second)
     base.file.fail(family_node, "Family_t has no FamilyBC_t (needed by " + node + ")");
   patch.kind = kind_of(base, *it->second, family_node + "/FamilyBC");

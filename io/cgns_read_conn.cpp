@@ -62,7 +62,7 @@ void reject_general_connectivity(const BaseRef& base, int Z, const mesh::Block& 
   const std::string parent = base.zone_path(block) + "/ZoneGridConnectivity";
   f.check(cg_nconns(f.fn(), base.B, Z, &nconns), parent, "cannot count GridConnectivity_t nodes");
   if (nconns == 0) return;
-  char name[33] = {0}, donor[33] = {0};
+  char name[33] = {0}, donor[66] = {0};
   CGNS_ENUMT(GridLocation_t) location;
   CGNS_ENUMT(GridConnectivityType_t) type;
   CGNS_ENUMT(PointSetType_t) ptset, donor_ptset;

@@ -18,9 +18,9 @@ std::array<double, 3> raw_node(char zone, int i, int j, int k) {
   }
 }
 
-int raw_open(const std::string& path, int cell_dim, int& B) {
+int raw_open(const std::string& path, int cell_dim, int& B, bool adf) {
   int fn = 0;
-  CG(cg_set_file_type(CG_FILE_HDF5));
+  CG(cg_set_file_type(adf ? CG_FILE_ADF : CG_FILE_HDF5));
   CG(cg_open(path.c_str(), CG_MODE_WRITE, &fn));
   CG(cg_base_write(fn, "Base", cell_dim, 3, &B));
   return fn;
@@ -133,9 +133,9 @@ int raw_box_zone(int fn, int B, const char* name, int ni, int nj, int nk) {
   return Z;
 }
 
-void write_raw_case(const std::string& path, const std::string& settings) {
+void write_raw_case(const std::string& path, const std::string& settings, bool adf) {
   int B = 0;
-  const int fn = raw_open(path, 3, B);
+  const int fn = raw_open(path, 3, B, adf);
   families(fn, B);
   const int A = zone(fn, B, "A", {5, 4, 3});
   write_coordinates<double>(fn, B, A, 'A', {5, 4, 3}, CGNS_ENUMV(RealDouble));

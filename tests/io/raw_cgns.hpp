@@ -26,11 +26,12 @@ namespace flapwing::test {
 // directly with a FaceCenter range. ReferenceState (Mach 0.3, Reynolds 1e4), GasModel
 // SpecificHeatRatio 1.4, ThermalConductivityModel Prandtl 0.72f and the settings descriptor
 // `settings`.
-void write_raw_case(const std::string& path, const std::string& settings);
+// `adf`: the older ADF file format instead of HDF5.
+void write_raw_case(const std::string& path, const std::string& settings, bool adf = false);
 std::array<double, 3> raw_node(char zone, int i, int j, int k);  // exact coordinates
 
 // Opens `path` for writing and writes a base of the given cell dimension; returns fn, sets B.
-int raw_open(const std::string& path, int cell_dim, int& B);
+int raw_open(const std::string& path, int cell_dim, int& B, bool adf = false);
 // Writes a structured 3D zone with coordinates x = i, y = j, z = k; returns its index.
 int raw_box_zone(int fn, int B, const char* name, int ni, int nj, int nk);
 // Adds a BC with a FamilyName on a whole face ("imin", ...; CGNS PointRange).

@@ -52,12 +52,18 @@ TEST_CASE("missing, truncated and non-CGNS files are reported with the file name
   test::write_text_file(text, "this is not a CGNS file\n");
   CHECK_THROWS_WITH(io::read_case(text), Contains(text) && Contains("not a readable CGNS file"));
 
-  const std::string truncated = dir + "/truncated.cgns";
-  io::write_case(truncated, test::sample_grid(), "a = 1\n");
-  REQUIRE_NOTHROW(io::read_case(truncated));
-  std::filesystem::resize_file(truncated, std::filesystem::file_size(truncated) / 2);
-  CHECK_THROWS_AS(io::read_case(truncated), InputError);
-  CHECK_THROWS_WITH(io::read_case(truncated), Contains(truncated));
+  const std::string whole = dir + "/whole.cgns";
+  io::write_case(whole, test::sample_grid(), "a = 1\n");
+  REQUIRE_NOTHROW(io::read_case(whole));
+  for (const double fraction : {0.5, 0.02, 0.9, 0.99}) {
+    INFO("truncated to " << fraction);
+    const std::string truncated = dir + "/truncated.cgns";
+    std::filesystem::copy_file(whole, truncated, std::filesystem::copy_options::overwrite_existing);
+    std::filesystem::resize_file(truncated,
+                                 std::uintmax_t(fraction * std::filesystem::file_size(whole)));
+    CHECK_THROWS_AS(io::read_case(truncated), InputError);
+    CHECK_THROWS_WITH(io::read_case(truncated), Contains(truncated));
+  }
 
   CHECK_THROWS_WITH(io::read_case(dir), Contains(dir) && Contains("not a regular file"));
   CHECK_THROWS_WITH(io::write_settings(missing, "x"), Contains(missing));
@@ -154,6 +160,37 @@ TEST_CASE("unsupported BC types, point lists and overset connectivity are reject
     test::raw_close(fn);
     CHECK_THROWS_WITH(io::read_case(path), Contains("/Base/Odd/FamilyBC") &&
                                                Contains("BCDegeneratePoint is not supported"));
+  }
+  SECTION("unknown family") {
+    CG(cg_open(path.c_str(), CG_MODE_MODIFY, &fn));
+    const cgsize_t r[6] = {1, 1, 1, 1, 1, 1};
+    int BC = 0;
+    CG(cg_boco_write(fn, 1, 1, "lost", CGNS_ENUMV(FamilySpecified), CGNS_ENUMV(PointRange), 2, r,
+                     &BC));
+    CG(cg_goto(fn, 1, "Zone_t", 1, "ZoneBC_t", 1, "BC_t", BC, "end"));
+    CG(cg_famname_write("Nowhere"));
+    test::raw_close(fn);
+    CHECK_THROWS_WITH(io::read_case(path), Contains("/Base/L/ZoneBC/lost") &&
+                                               Contains("FamilyName Nowhere names no Family_t"));
+  }
+  SECTION("family without FamilyBC") {
+    CG(cg_open(path.c_str(), CG_MODE_MODIFY, &fn));
+    int F = 0;
+    CG(cg_family_write(fn, 1, "Bare", &F));
+    CG(cg_goto(fn, 1, "Zone_t", 2, "ZoneBC_t", 1, "BC_t", 1, "end"));
+    CG(cg_delete_node("FamilyName"));
+    CG(cg_famname_write("Bare"));
+    test::raw_close(fn);
+    CHECK_THROWS_WITH(io::read_case(path), Contains("/Base/Bare") && Contains("has no FamilyBC_t"));
+  }
+  SECTION("range inside the zone") {
+    CG(cg_open(path.c_str(), CG_MODE_MODIFY, &fn));
+    const cgsize_t r[6] = {2, 1, 1, 2, 3, 3};
+    int BC = 0;
+    CG(cg_boco_write(fn, 1, 1, "inner", CGNS_ENUMV(BCWall), CGNS_ENUMV(PointRange), 2, r, &BC));
+    test::raw_close(fn);
+    CHECK_THROWS_WITH(io::read_case(path),
+                      Contains("/Base/L/ZoneBC/inner") && Contains("does not lie on a face of L"));
   }
   SECTION("PointList") {
     CG(cg_open(path.c_str(), CG_MODE_MODIFY, &fn));

@@ -148,3 +148,18 @@ TEST_CASE("read_case reads 1-to-1 interfaces and completes one-sided ones", "[io
     CHECK(c.grid.blocks[2].interfaces.size() == 1);
   }
 }
+
+TEST_CASE("read_case reads ADF files like HDF5 files", "[io][cgns]") {
+  const std::string dir = test::scratch_dir("read_adf");
+  test::write_raw_case(dir + "/adf.cgns", kSettings, true);
+  test::write_raw_case(dir + "/hdf5.cgns", kSettings, false);
+  const io::CaseFile adf = io::read_case(dir + "/adf.cgns");
+  const io::CaseFile hdf5 = io::read_case(dir + "/hdf5.cgns");
+  REQUIRE(adf.grid.blocks.size() == hdf5.grid.blocks.size());
+  for (std::size_t z = 0; z < adf.grid.blocks.size(); ++z) {
+    CHECK(adf.grid.blocks[z].xyz == hdf5.grid.blocks[z].xyz);
+    CHECK(adf.grid.blocks[z].patches.size() == hdf5.grid.blocks[z].patches.size());
+    CHECK(adf.grid.blocks[z].interfaces.size() == hdf5.grid.blocks[z].interfaces.size());
+  }
+  CHECK(adf.settings_toml == kSettings);
+}
