@@ -81,6 +81,20 @@ inline Vec5 weiss_smith_apply(const GasModel& gas, const Vec5& q, double ur, con
   return y;
 }
 
+// Gamma^{-1} x without forming or factorising Gamma: Gamma = M P (header comment), so
+//   Gamma^{-1} x = P^{-1} M^{-1} x,  P^{-1} y = y - (c^2 - Ur^2)/c^4 y_p (c^2, 0, 0, 0, (gamma-1)T/rho),
+// i.e. (P^{-1} y)_p = (Ur^2/c^2) y_p and (P^{-1} y)_T = y_T - (1 - Ur^2/c^2) phi y_p, phi =
+// (gamma-1) T/(rho c^2). For the explicit pseudo-time update dQ = -dtau/V Gamma^{-1} R.
+inline Vec5 weiss_smith_solve(const GasModel& gas, const Vec5& q, double ur, const Vec5& x) {
+  Vec5 y = dq_from_dw(gas, q, x);
+  const double c2 = sound_speed_squared(gas, q[kT]);
+  const double b = std::min(1.0, ur * ur / c2);
+  const double phi = (gas.gamma - 1.0) * q[kT] / (density(gas, q) * c2);
+  y[kT] -= (1.0 - b) * phi * y[kP];
+  y[kP] *= b;
+  return y;
+}
+
 // Harten's entropy fix: |lambda| -> (lambda^2 + delta^2)/(2 delta) for |lambda| < delta.
 inline double harten_abs(double lambda, double delta) {
   const double a = std::abs(lambda);

@@ -5,3 +5,5 @@ foreach(t flux preconditioning jacobian viscous boundary muscl)
 endforeach()
 flapwing_add_test(NAME solver_shock_tube_test SOURCES test_shock_tube.cpp LIBS flapwing::solver
                   LABELS verification)
+flapwing_add_test(NAME solver_pseudo_time_test SOURCES test_pseudo_time.cpp LIBS flapwing::solver
+                  LABELS verification)

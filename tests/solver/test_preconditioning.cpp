@@ -86,6 +86,26 @@ TEST_CASE("Weiss-Smith apply equals the matrix product", "[solver][weiss-smith]"
   CHECK(worst < 1e-12);
 }
 
+TEST_CASE("Weiss-Smith solve inverts Gamma", "[solver][weiss-smith]") {
+  std::mt19937 rng(16);
+  double worst = 0;
+  for (double mach : {0.001, 0.05, 0.8}) {
+    for (int k = 0; k < 50; ++k) {
+      const Sample s = sample(rng, mach);
+      Vec5 x;
+      for (int i = 0; i < 5; ++i) x[i] = random_vector(rng)[0];
+      const Vec5 y = weiss_smith_solve(s.gas, s.q, s.ur, x);
+      // backward error |Gamma y - x| / (|Gamma| |y|) (Gamma is ill-conditioned at low Mach)
+      const Mat5 g = weiss_smith_matrix(s.gas, s.q, s.ur);
+      const double norm_g = g.cwiseAbs().rowwise().sum().maxCoeff();
+      worst = std::max(worst, (g * y - x).cwiseAbs().maxCoeff() /
+                                  (norm_g * y.cwiseAbs().maxCoeff()));
+    }
+  }
+  std::printf("[weiss-smith] Gamma^-1: backward error max %.2e\n", worst);
+  CHECK(worst < 1e-14);
+}
+
 TEST_CASE("reference velocity", "[solver][weiss-smith]") {
   CHECK(reference_velocity(0.3, 10.0, 1e-3, 1e-4, 1e-2) == 0.3);
   CHECK(reference_velocity(1e-5, 10.0, 1e-3, 1e-4, 1e-2) == Approx(1e-2));  // viscous limit
