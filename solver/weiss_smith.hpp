@@ -82,7 +82,8 @@ inline Vec5 weiss_smith_apply(const GasModel& gas, const Vec5& q, double ur, con
 }
 
 // Gamma^{-1} x without forming or factorising Gamma: Gamma = M P (header comment), so
-//   Gamma^{-1} x = P^{-1} M^{-1} x,  P^{-1} y = y - (c^2 - Ur^2)/c^4 y_p (c^2, 0, 0, 0, (gamma-1)T/rho),
+//   Gamma^{-1} x = P^{-1} M^{-1} x,  P^{-1} y = y - (c^2 - Ur^2)/c^4 y_p (c^2, 0, 0, 0,
+//   (gamma-1)T/rho),
 // i.e. (P^{-1} y)_p = (Ur^2/c^2) y_p and (P^{-1} y)_T = y_T - (1 - Ur^2/c^2) phi y_p, phi =
 // (gamma-1) T/(rho c^2). For the explicit pseudo-time update dQ = -dtau/V Gamma^{-1} R.
 inline Vec5 weiss_smith_solve(const GasModel& gas, const Vec5& q, double ur, const Vec5& x) {

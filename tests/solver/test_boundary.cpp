@@ -10,6 +10,7 @@
 #include "solver/bc/symmetry.hpp"
 #include "solver/bc/wall.hpp"
 #include "solver/roe.hpp"
+#include "solver/surface_loads.hpp"
 #include "tests/solver/random_states.hpp"
 
 using namespace flapwing::solver;
@@ -250,4 +251,23 @@ TEST_CASE("ghost-state Jacobians match finite differences", "[solver][bc]") {
   }
   std::printf("[bc] ghost Jacobians vs FD max rel %.2e\n", worst);
   CHECK(worst < 1e-6);
+}
+
+TEST_CASE("surface loads: pressure and viscous force on a wall face", "[solver][bc]") {
+  GasModel gas = gas_at(0.05);
+  gas.reynolds = 100.0;
+  // wall y = 0 below the fluid: S points out of the fluid, into the body: (0, -A, 0)
+  const double area = 0.2, a = 3.0;
+  const Vec3 S(0, -area, 0);
+  const Vec5 q = primitive(gas.free_stream_pressure() + 0.25, Vec3::Zero(), 1.0);
+  // pressure above the free stream pushes the body down (into -y)
+  const Vec3 fp = pressure_force(q[kP], gas.free_stream_pressure(), S);
+  CHECK(fp.y() == Approx(-0.25 * area));
+  CHECK(pressure_coefficient(gas, q[kP]) == Approx(0.5));
+  // Couette u = a y: the fluid drags the body along +x with tau_xy = mu a
+  PrimitiveGradient g{Vec3(0, a, 0), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  const Vec3 fv = viscous_force(gas, q, g, S);
+  CHECK(fv.x() == Approx(a / gas.reynolds * area).epsilon(1e-14));
+  CHECK(std::abs(fv.y()) < 1e-16);
+  CHECK(skin_friction(gas, q, g, S).x() == Approx(2.0 * a / gas.reynolds).epsilon(1e-14));
 }

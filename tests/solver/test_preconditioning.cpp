@@ -98,8 +98,8 @@ TEST_CASE("Weiss-Smith solve inverts Gamma", "[solver][weiss-smith]") {
       // backward error |Gamma y - x| / (|Gamma| |y|) (Gamma is ill-conditioned at low Mach)
       const Mat5 g = weiss_smith_matrix(s.gas, s.q, s.ur);
       const double norm_g = g.cwiseAbs().rowwise().sum().maxCoeff();
-      worst = std::max(worst, (g * y - x).cwiseAbs().maxCoeff() /
-                                  (norm_g * y.cwiseAbs().maxCoeff()));
+      worst =
+          std::max(worst, (g * y - x).cwiseAbs().maxCoeff() / (norm_g * y.cwiseAbs().maxCoeff()));
     }
   }
   std::printf("[weiss-smith] Gamma^-1: backward error max %.2e\n", worst);

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <random>
 
+#include "solver/face_gradient.hpp"
 #include "solver/viscous_flux.hpp"
 #include "tests/solver/random_states.hpp"
 
@@ -89,4 +90,25 @@ TEST_CASE("thin-layer viscous Jacobian reproduces the normal-gradient flux", "[s
   const Vec5 q = free_stream(gas, Vec3(1, 0, 0));
   CHECK(viscous_spectral_radius(gas, q, Vec3(0, 2, 0), 0.5) ==
         Approx(gas.gamma / gas.prandtl / gas.reynolds * 4.0 / 0.5));
+}
+
+TEST_CASE("corrected face gradient: exact for linear fields, compact along the centre line",
+          "[solver][viscous]") {
+  std::mt19937 rng(33);
+  const GasModel gas = gas_at(0.1);
+  PrimitiveGradient g;
+  for (auto& x : g) x = random_vector(rng);
+  const Vec5 ql = random_state(rng, gas);
+  const Vec3 dr = random_vector(rng, 0.1);
+  Vec5 qr = ql;
+  for (int k = 0; k < 4; ++k) qr[kU + k] += g[k].dot(dr);  // linear field
+  const PrimitiveGradient f = corrected_face_gradient(g, g, ql, qr, dr);
+  for (int k = 0; k < 4; ++k) CHECK((f[k] - g[k]).norm() < 1e-14);
+  // odd-even mode: cell gradients (0) miss the jump; the correction sees it along dr
+  const PrimitiveGradient zero{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  const PrimitiveGradient c = corrected_face_gradient(zero, zero, ql, qr, dr);
+  for (int k = 0; k < 4; ++k) {
+    CHECK(c[k].dot(dr) == Approx(qr[kU + k] - ql[kU + k]).epsilon(1e-12));
+    CHECK((c[k] - c[k].dot(dr.normalized()) * dr.normalized()).norm() < 1e-14);
+  }
 }
