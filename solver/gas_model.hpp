@@ -149,6 +149,11 @@ inline double conductivity(const GasModel& gas, double T) {
   return viscosity(gas, T) * gas.cp() / gas.prandtl;
 }
 
+// A state the gas model can use: finite, p > 0 and T > 0 (for run-time checks by the caller).
+inline bool is_physical(const Vec5& q) {
+  return q.allFinite() && q[kP] > 0.0 && q[kT] > 0.0;
+}
+
 // Free-stream primitive state moving along the unit vector `direction` (|u| = 1, T = 1).
 inline Vec5 free_stream(const GasModel& gas, const Vec3& direction) {
   return primitive(gas.free_stream_pressure(), direction.normalized(), 1.0);

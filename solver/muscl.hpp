@@ -37,8 +37,9 @@ inline double minmod_slope(double a, double b) {
 
 inline double van_albada_slope(double a, double b) {
   const double ab = a * b;
-  if (ab <= 0.0) return 0.0;
-  return ab * (a + b) / (a * a + b * b);
+  // the select keeps the division unconditional (no 0/0: a^2 + b^2 > 0 whenever a b > 0)
+  const double den = ab > 0.0 ? a * a + b * b : 1.0;
+  return ab > 0.0 ? ab * (a + b) / den : 0.0;
 }
 
 // Classical van Albada average with e^2 > 0 (smooth, also for a b <= 0).
@@ -67,16 +68,41 @@ inline std::pair<double, double> muscl(double qm1, double q0, double q1, double 
   return {q0 + 0.5 * limited_slope(dm, dc, s), q1 - 0.5 * limited_slope(dp, dc, s)};
 }
 
-// Component-wise reconstruction of primitive states (p,u,v,w,T).
-inline std::pair<Vec5, Vec5> muscl(const Vec5& qm1, const Vec5& q0, const Vec5& q1, const Vec5& q2,
-                                   const MusclSettings& s) {
+namespace detail {
+template <class Slope>
+inline std::pair<Vec5, Vec5> muscl5(const Vec5& qm1, const Vec5& q0, const Vec5& q1, const Vec5& q2,
+                                    Slope&& slope) {
   std::pair<Vec5, Vec5> lr;
   for (int k = 0; k < 5; ++k) {
-    const auto [l, r] = muscl(qm1[k], q0[k], q1[k], q2[k], s);
-    lr.first[k] = l;
-    lr.second[k] = r;
+    const double dm = q0[k] - qm1[k], dc = q1[k] - q0[k], dp = q2[k] - q1[k];
+    lr.first[k] = q0[k] + 0.5 * slope(dm, dc);
+    lr.second[k] = q1[k] - 0.5 * slope(dp, dc);
   }
   return lr;
+}
+}  // namespace detail
+
+// Component-wise reconstruction of primitive states (p,u,v,w,T); the limiter is chosen once.
+inline std::pair<Vec5, Vec5> muscl(const Vec5& qm1, const Vec5& q0, const Vec5& q1, const Vec5& q2,
+                                   const MusclSettings& s) {
+  switch (s.limiter) {
+    case Limiter::Minmod:
+      return detail::muscl5(qm1, q0, q1, q2, [](double a, double b) { return minmod_slope(a, b); });
+    case Limiter::VanAlbada:
+      if (s.van_albada_eps2 > 0.0) {
+        const double e2 = s.van_albada_eps2;
+        return detail::muscl5(qm1, q0, q1, q2,
+                              [e2](double a, double b) { return van_albada_slope(a, b, e2); });
+      }
+      return detail::muscl5(qm1, q0, q1, q2,
+                            [](double a, double b) { return van_albada_slope(a, b); });
+    case Limiter::None:
+    default: {
+      const double wm = 0.5 * (1.0 - s.kappa), wc = 0.5 * (1.0 + s.kappa);
+      return detail::muscl5(qm1, q0, q1, q2,
+                            [wm, wc](double a, double b) { return wm * a + wc * b; });
+    }
+  }
 }
 
 }  // namespace flapwing::solver

@@ -46,6 +46,11 @@ TEST_CASE("gas model: non-dimensional free stream and conversions", "[solver][ga
   std::printf("[gas] primitive<->conservative round trip max rel err %.2e\n", worst);
   CHECK(worst < 1e-13);
 
+  CHECK(is_physical(qinf));
+  CHECK_FALSE(is_physical(primitive(-1.0, Vec3::Zero(), 1.0)));
+  CHECK_FALSE(is_physical(primitive(1.0, Vec3::Zero(), 0.0)));
+  CHECK_FALSE(is_physical(primitive(1.0, Vec3(std::nan(""), 0, 0), 1.0)));
+
   GasModel bad = gas;
   bad.mach = 0.0;
   CHECK_THROWS_AS(bad.validate(), flapwing::InputError);
