@@ -131,7 +131,7 @@ inline mesh::BoxGridSpec rotated_box_spec(int seed = 0) {
   s.bc[2] = {mesh::BcKind::Wall, "wall"};
   const auto all = all_orientations();
   s.orientation = [all, seed](int bi, int bj, int bk) {
-    return all[(7 * (bi + 2 * bj + 4 * bk) + 5 * seed + 3) % 48];
+    return all[(8 * seed + bi + 2 * bj + 4 * bk) % 48];
   };
   return s;
 }

@@ -81,7 +81,7 @@ void run_case(const mesh::MultiBlock& zones, const test::VirtualNodes& nodes, in
 }  // namespace
 
 TEST_CASE("halo: rotated and flipped 2x2x2 box reproduces an analytic field", "[halo]") {
-  for (int seed = 0; seed < 6; ++seed) {  // 6 x 8 blocks: all 48 orientations appear
+  for (int seed = 0; seed < 6; ++seed) {  // 6 x 8 blocks: each of the 48 orientations once
     const auto spec = test::rotated_box_spec(seed);
     const mesh::MultiBlock zones = mesh::make_box_grid(spec);
     mesh::validate_topology(zones, "box");
