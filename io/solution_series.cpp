@@ -67,10 +67,11 @@ std::vector<char> name_array(const std::vector<int>& steps, std::string (*name)(
 void write_base_iterative(const CgnsFile& f, int B, const std::vector<int>& steps,
                           const std::vector<double>& times) {
   const std::string node = "/Base/BaseIterativeData";
+  char old[33] = {0};
+  int nsteps = 0;
+  const bool exists = cg_biter_read(f.fn(), B, old, &nsteps) == CG_OK;
   f.check(cg_goto(f.fn(), B, "end"), "/Base", "cannot open the base");
-  if (steps.size() > 1) {
-    f.check(cg_delete_node("BaseIterativeData"), node, "cannot replace BaseIterativeData_t");
-  }
+  if (exists) f.check(cg_delete_node(old), node, "cannot replace BaseIterativeData_t");
   f.check(cg_biter_write(f.fn(), B, "BaseIterativeData", int(steps.size())), node,
           "cannot write BaseIterativeData_t");
   f.check(cg_goto(f.fn(), B, "BaseIterativeData_t", 1, "end"), node, "cannot open it");
@@ -84,10 +85,10 @@ void write_base_iterative(const CgnsFile& f, int B, const std::vector<int>& step
 void write_zone_iterative(const CgnsFile& f, int B, int Z, const std::string& zone_node,
                           const std::vector<int>& steps) {
   const std::string node = zone_node + "/ZoneIterativeData";
+  char old[33] = {0};
+  const bool exists = cg_ziter_read(f.fn(), B, Z, old) == CG_OK;
   f.check(cg_goto(f.fn(), B, "Zone_t", Z, "end"), zone_node, "cannot open the zone");
-  if (steps.size() > 1) {
-    f.check(cg_delete_node("ZoneIterativeData"), node, "cannot replace ZoneIterativeData_t");
-  }
+  if (exists) f.check(cg_delete_node(old), node, "cannot replace ZoneIterativeData_t");
   f.check(cg_ziter_write(f.fn(), B, Z, "ZoneIterativeData"), node,
           "cannot write ZoneIterativeData_t");
   f.check(cg_goto(f.fn(), B, "Zone_t", Z, "ZoneIterativeData_t", 1, "end"), node, "cannot open it");
@@ -100,13 +101,20 @@ void write_zone_iterative(const CgnsFile& f, int B, int Z, const std::string& zo
           node + "/FlowSolutionPointers", "cannot write");
 }
 
-}  // namespace
+// Deletes GridCoordinates_<step> and FlowSolution_<step> of zone Z, if present.
+void delete_level(const CgnsFile& f, int B, int Z, const std::string& zone_node, int step) {
+  for (const std::string& name : {grid_name(step), solution_name(step)}) {
+    f.check(cg_goto(f.fn(), B, "Zone_t", Z, "end"), zone_node, "cannot open the zone");
+    const int ier = cg_delete_node(name.c_str());
+    if (ier != CG_OK && ier != CG_NODE_NOT_FOUND)
+      f.check(ier, zone_node + "/" + name, "cannot delete");
+  }
+}
 
-void append_step(const std::string& path, const std::vector<SeriesZone>& zones,
-                 const std::vector<std::string>& variables, const std::vector<int>& steps,
-                 const std::vector<double>& times, const std::vector<ZoneSolution>& data) {
-  check_sizes(zones, variables, data);
-  FLAPWING_ASSERT(!steps.empty() && steps.size() == times.size());
+void append_level(const std::string& path, const std::vector<SeriesZone>& zones,
+                  const std::vector<std::string>& variables, const std::vector<int>& steps,
+                  const std::vector<double>& times, bool replace,
+                  const std::vector<ZoneSolution>& data) {
   const int step = steps.back();
   CgnsFile f(path, CG_MODE_MODIFY);
   const int B = 1;
@@ -118,12 +126,38 @@ void append_step(const std::string& path, const std::vector<SeriesZone>& zones,
     if (ncoords == 0) {  // the writer's constructor had no coordinates
       write_coordinates(f, B, Z, zones[z].name, "GridCoordinates", zones[z].nodes, data[z].xyz);
     }
+    if (replace) delete_level(f, B, Z, node, step);
     write_coordinates(f, B, Z, zones[z].name, grid_name(step), zones[z].nodes, data[z].xyz);
     write_solution(f, B, Z, node + "/" + solution_name(step), step, variables, data[z]);
     write_zone_iterative(f, B, Z, node, steps);
   }
   write_base_iterative(f, B, steps, times);
   f.close();
+}
+
+}  // namespace
+
+void write_level(const std::string& path, const std::vector<SeriesZone>& zones,
+                 const std::vector<std::string>& variables, std::vector<int>& steps,
+                 std::vector<double>& times, int step, double time,
+                 const std::vector<ZoneSolution>& data) {
+  check_sizes(zones, variables, data);
+  if (!steps.empty() && step < steps.back()) {
+    throw InputError(path + ": output step " + std::to_string(step) +
+                     " lies before the last step written, " + std::to_string(steps.back()));
+  }
+  const bool replace = !steps.empty() && step == steps.back();
+  std::vector<int> new_steps = steps;
+  std::vector<double> new_times = times;
+  if (replace) {
+    new_times.back() = time;
+  } else {
+    new_steps.push_back(step);
+    new_times.push_back(time);
+  }
+  append_level(path, zones, variables, new_steps, new_times, replace, data);
+  steps = std::move(new_steps);
+  times = std::move(new_times);
 }
 
 }  // namespace flapwing::io::detail

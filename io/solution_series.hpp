@@ -19,11 +19,14 @@ struct SeriesZone {
   long num_cells() const;
 };
 
-// Writes one output step of every zone: GridCoordinates (if still missing), GridCoordinates_<step>
-// and FlowSolution_<step> (CellCenter), then rewrites BaseIterativeData and ZoneIterativeData
-// for all `steps` / `times` (which include this step). Asserts matching data sizes.
-void append_step(const std::string& path, const std::vector<SeriesZone>& zones,
-                 const std::vector<std::string>& variables, const std::vector<int>& steps,
-                 const std::vector<double>& times, const std::vector<ZoneSolution>& data);
+// Writes one output level of every zone: GridCoordinates (if still missing),
+// GridCoordinates_<step> and FlowSolution_<step> (CellCenter), then rewrites BaseIterativeData
+// and ZoneIterativeData. `steps` / `times` are the levels in the file so far; the new level is
+// appended to them, or replaces the last one when `step` repeats it. InputError naming the file
+// if `step` lies before the last level. Asserts matching data sizes.
+void write_level(const std::string& path, const std::vector<SeriesZone>& zones,
+                 const std::vector<std::string>& variables, std::vector<int>& steps,
+                 std::vector<double>& times, int step, double time,
+                 const std::vector<ZoneSolution>& data);
 
 }  // namespace flapwing::io::detail

@@ -34,7 +34,8 @@ class VolumeWriter {
   VolumeWriter(std::string path, const mesh::MultiBlock& zones, std::vector<std::string> variables,
                const std::string& settings_toml);
   // Appends one time level: data[z] for every zone. Safe to interrupt: the file is complete and
-  // valid after every call (BaseIterativeData rewritten each time).
+  // valid after every call (BaseIterativeData rewritten each time). Writing the last step again
+  // replaces that level; an earlier step is an InputError.
   void write(int step, double time, const std::vector<ZoneSolution>& data);
   const std::string& path() const { return path_; }
 
@@ -53,7 +54,7 @@ class SurfaceWriter {
   SurfaceWriter(std::string path, const mesh::MultiBlock& zones, std::vector<std::string> variables,
                 const std::string& settings_toml);
   // data[p] for every wall patch in the order of wall_patches(): xyz of the patch nodes, fields
-  // on patch faces.
+  // on patch faces. Steps as for VolumeWriter::write.
   void write(int step, double time, const std::vector<ZoneSolution>& data);
   struct WallPatch {
     int zone;

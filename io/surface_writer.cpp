@@ -97,16 +97,8 @@ SurfaceWriter::SurfaceWriter(std::string path, const mesh::MultiBlock& zones,
 }
 
 void SurfaceWriter::write(int step, double time, const std::vector<ZoneSolution>& data) {
-  FLAPWING_ASSERT(steps_.empty() || step > steps_.back());
-  steps_.push_back(step);
-  times_.push_back(time);
-  try {
-    detail::append_step(path_, surface_zones(zones_, walls_), variables_, steps_, times_, data);
-  } catch (...) {
-    steps_.pop_back();
-    times_.pop_back();
-    throw;
-  }
+  detail::write_level(path_, surface_zones(zones_, walls_), variables_, steps_, times_, step, time,
+                      data);
 }
 
 }  // namespace flapwing::io

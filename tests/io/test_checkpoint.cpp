@@ -41,7 +41,8 @@ io::Checkpoint sample_checkpoint(std::int64_t step) {
 }
 
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
 }
 
 void check_equal(const io::Checkpoint& got, const io::Checkpoint& want) {

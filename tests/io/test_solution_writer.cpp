@@ -243,3 +243,26 @@ TEST_CASE("SurfaceWriter writes the wall patches as 2D zones", "[io][cgns]") {
   CHECK(phys_dim == 3);
   CG(cg_close(fn));
 }
+
+TEST_CASE("VolumeWriter replaces a repeated last step and refuses earlier steps", "[io][cgns]") {
+  const mesh::MultiBlock grid = test::sample_grid();
+  const std::string path = test::scratch_dir("volume_replace") + "/flow.cgns";
+  io::VolumeWriter writer(path, grid, kVariables, "");
+  auto data_at = [&](int level) {
+    std::vector<io::ZoneSolution> data;
+    for (int z = 0; z < int(grid.blocks.size()); ++z) {
+      data.push_back(make_data(grid.blocks[z].xyz, grid.blocks[z].num_cells(), z, level));
+    }
+    return data;
+  };
+  writer.write(kSteps[0], kTimes[0], data_at(0));
+  writer.write(kSteps[1], 99.0, data_at(7));  // replaced just below
+  writer.write(kSteps[1], kTimes[1], data_at(1));
+  CHECK_THROWS_WITH(writer.write(kSteps[0], kTimes[0], data_at(0)),
+                    Catch::Contains(path) && Catch::Contains("lies before the last step"));
+  writer.write(kSteps[2], kTimes[2], data_at(2));
+  check_clean(path);
+  check_series(path, int(grid.blocks.size()), [&](int z, int level) {
+    return make_data(grid.blocks[z].xyz, grid.blocks[z].num_cells(), z, level);
+  });
+}
