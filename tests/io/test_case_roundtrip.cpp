@@ -113,3 +113,63 @@ TEST_CASE("write_case writes missing interface reverses; write_settings replaces
   CHECK(io::read_case(path).settings_toml.empty());
   CHECK(test::cgnscheck(path).exit_code == 0);
 }
+
+namespace {
+
+// One C-grid block around a slit: (u, v) in [-1.5, 1.5] x [0, 1] mapped by (u + i v)^2, so the
+// jmin face folds onto itself (wake cut, Transform [-1, -2, 3], written on one side only).
+mesh::MultiBlock c_grid() {
+  mesh::Block b;
+  b.id = b.zone = 0;
+  b.name = "cgrid";
+  b.cells = {8, 3, 2};
+  b.xyz.resize(3 * b.num_nodes());
+  for (int k = 0; k <= 2; ++k)
+    for (int j = 0; j <= 3; ++j)
+      for (int i = 0; i <= 8; ++i) {
+        const double u = -1.5 + 1.5 * i / 4.0, v = j / 3.0;
+        double* x = b.node(i, j, k);
+        x[0] = u * u - v * v;
+        x[1] = 2 * u * v;
+        x[2] = 0.2 * k;
+      }
+  using mesh::Face;
+  b.patches.push_back(
+      {"outflow_lower", "outflow", mesh::BcKind::Outlet, Face::IMin, {{0, 0, 0}, {0, 3, 2}}});
+  b.patches.push_back(
+      {"outflow_upper", "outflow", mesh::BcKind::Outlet, Face::IMax, {{8, 0, 0}, {8, 3, 2}}});
+  b.patches.push_back({"far", "far", mesh::BcKind::Farfield, Face::JMax, {{0, 3, 0}, {8, 3, 2}}});
+  b.patches.push_back({"sym0", "sym", mesh::BcKind::Symmetry, Face::KMin, {{0, 0, 0}, {8, 3, 0}}});
+  b.patches.push_back({"sym1", "sym", mesh::BcKind::Symmetry, Face::KMax, {{0, 0, 2}, {8, 3, 2}}});
+  mesh::Interface wake;
+  wake.name = "wake";
+  wake.donor = 0;
+  wake.face = wake.donor_face = Face::JMin;
+  wake.range = {{0, 0, 0}, {4, 0, 2}};
+  wake.donor_range = {{8, 0, 0}, {4, 0, 2}};
+  wake.transform.t = {-1, -2, 3};
+  b.interfaces.push_back(wake);
+  mesh::MultiBlock grid;
+  grid.blocks.push_back(b);
+  return grid;
+}
+
+}  // namespace
+
+TEST_CASE("a zone connected to itself (C-grid wake cut) round trips", "[io][cgns]") {
+  mesh::MultiBlock grid = c_grid();
+  const std::string path = test::scratch_dir("case_cgrid") + "/cgrid.cgns";
+  io::write_case(path, grid, "");
+  const io::CaseFile c = io::read_case(path);
+  mesh::complete_interfaces(grid);
+  REQUIRE(grid.blocks[0].interfaces.size() == 2);
+  REQUIRE(c.grid.blocks.size() == 1);
+  CHECK(c.grid.blocks[0].xyz == grid.blocks[0].xyz);
+  check_patches_equal(c.grid.blocks[0], grid.blocks[0]);
+  check_interfaces_equal(c.grid.blocks[0], grid.blocks[0]);
+  const auto check = test::cgnscheck(path);
+  INFO(check.output);
+  CHECK(check.exit_code == 0);
+  CHECK(check.output.find("ERROR") == std::string::npos);
+  CHECK(check.output.find("WARNING") == std::string::npos);
+}
