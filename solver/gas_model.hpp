@@ -98,7 +98,7 @@ inline Vec5 to_primitive(const GasModel& gas, const Vec5& w) {
 //   [ rho_p v        0      rho    0      rho_T v            ]
 //   [ rho_p w        0      0      rho    rho_T w            ]
 //   [ rho_p H - 1    rho u  rho v  rho w  rho_T H + rho c_p  ]
-// (Weiss & Smith, AIAA J. 33(11), 1995, eq. 6; Gamma differs only in the first column.)
+// (Weiss & Smith, AIAA J. 33(11), 1995; their Gamma differs only in the first column.)
 inline Mat5 dw_dq(const GasModel& gas, const Vec5& q) {
   const double rho = density(gas, q);
   const double rho_p = rho / q[kP];

@@ -1,13 +1,12 @@
 #pragma once
 // Preconditioned Roe flux (Roe, J. Comput. Phys. 43:357-372, 1981, with the Weiss-Smith
-// preconditioned dissipation of WS95 eq. 15):
+// preconditioned dissipation of Weiss & Smith 1995, see solver/weiss_smith.hpp):
 //   F = 1/2 (F(Q_L) + F(Q_R)) - 1/2 |S| Gamma |Gamma^{-1} A_n| dQ,
-// all frozen at the Roe-averaged state
-//   rho~ = sqrt(rho_L rho_R), u~ and H~ sqrt(rho)-weighted, T~ = (H~ - |u~|^2/2)/c_p, p~ = rho~ R
-//   T~,
-// and dQ = (dW/dQ)~^{-1} (W_R - W_L). With Ur = c (no preconditioning, or supersonic) this is
-// exactly Roe's flux |A~_W| (W_R - W_L), so the Roe property and exact upwinding hold; the moving
-// face uses the relative normal velocity (ALE) and F includes the grid flux terms.
+// all frozen at the Roe-averaged state (u~, H~ sqrt(rho)-weighted, rho~ = sqrt(rho_L rho_R),
+// T~ = (H~ - |u~|^2/2)/c_p, p~ = rho~ R T~) and dQ = (dW/dQ)~^{-1} (W_R - W_L). With Ur = c (no
+// preconditioning, or supersonic) this is exactly Roe's flux |A~_W| (W_R - W_L), so the Roe
+// property and exact upwinding hold; the moving face uses the relative normal velocity (ALE) and F
+// includes the grid flux terms.
 #include "solver/inviscid_flux.hpp"
 #include "solver/weiss_smith.hpp"
 

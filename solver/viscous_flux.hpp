@@ -58,10 +58,12 @@ inline Mat5 viscous_jacobian_thin_layer(const GasModel& gas, const Vec5& q, cons
   return (s2 / volume) * N;
 }
 
-// Viscous spectral radius for local time steps and diagonal implicit operators (Pulliam 1986 /
-// Blazek "Computational Fluid Dynamics", eq. 6.21): rho_v = max(4/(3 rho), gamma/(Pr rho)) mu
-// |S|^2/V. In conservative variables the diagonal viscous operator is rho_v I; in primitive
-// variables use rho_v * dw_dq(q).
+// Viscous spectral radius for local time steps and diagonal implicit operators:
+//   rho_v = max(4/3, gamma/Pr) mu |S|^2 / (rho V),
+// the larger of the momentum diffusivity 4/3 mu/rho and the thermal diffusivity of the energy
+// equation k/(rho c_v) = gamma mu/(Pr rho) (cf. Blazek, "Computational Fluid Dynamics: Principles
+// and Applications", ch. 6, whose max(4/3, gamma) mu/Pr agrees for Pr = 1). In conservative
+// variables the diagonal viscous operator is rho_v I; in primitive variables use rho_v dw_dq(q).
 inline double viscous_spectral_radius(const GasModel& gas, const Vec5& q, const Vec3& S,
                                       double volume) {
   const double rho = density(gas, q);

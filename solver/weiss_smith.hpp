@@ -4,12 +4,12 @@
 // Reference: J. M. Weiss and W. A. Smith, "Preconditioning applied to variable and constant
 // density flows", AIAA J. 33(11):2050-2057, 1995 (cited as WS95 below).
 //
-// Gamma (WS95 eq. 8) equals dW/dQ with the first column rho_p (1,u,v,w,H) replaced by
+// Gamma (WS95) equals dW/dQ with the first column rho_p (1,u,v,w,H) replaced by
 // Theta (1,u,v,w,H), Theta = 1/Ur^2 - rho_T/(rho c_p); for the ideal gas rho_T = -rho/T, so
 //   Theta = 1/Ur^2 + 1/(c_p T),
 // and Ur = c gives Theta = 1/c^2 + (gamma-1)/(gamma R T) = 1/(R T) = rho_p, i.e. Gamma = dW/dQ.
 //
-// Eigen-structure (derived here; WS95 eq. 13 gives the eigenvalues). Write Gamma = M P with
+// Eigen-structure (derived here; the eigenvalues are those given in WS95). Write Gamma = M P with
 // M = dW/dQ and P = I + (1/Ur^2 - 1/c^2) v e_p^T, v = M^{-1}(1,u,v,w,H) =
 // (c^2,0,0,0,(gamma-1)T/rho). Then Gamma^{-1} A = P^{-1} (M^{-1} A) and, for a unit normal n and
 // relative normal velocity U = u.n - vgn/|S|, it has the eigenvalues
@@ -55,7 +55,7 @@ inline double weiss_smith_theta(const GasModel& gas, const Vec5& q, double ur) {
   return inv_ur2 + 1.0 / (gas.cp() * q[kT]);
 }
 
-// Gamma (5x5), WS95 eq. 8.
+// Gamma (5x5), WS95.
 inline Mat5 weiss_smith_matrix(const GasModel& gas, const Vec5& q, double ur) {
   Mat5 g = dw_dq(gas, q);
   const double theta = weiss_smith_theta(gas, q, ur);
