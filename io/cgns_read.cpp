@@ -23,11 +23,18 @@ std::string open_first_base(const CgnsFile& f) {
   int cell_dim = 0, phys_dim = 0;
   f.check(cg_base_read(f.fn(), 1, name, &cell_dim, &phys_dim), "/", "cannot read CGNSBase_t 1");
   const std::string path = "/" + cgns_name(name);
-  if (cell_dim != 3 || phys_dim != 3) {
-    f.fail(path, "cell dimension " + std::to_string(cell_dim) + " and physical dimension " +
-                     std::to_string(phys_dim) + " are not supported (flapwing needs 3D zones)");
+  if (cell_dim == 3 && phys_dim == 3) return path;
+  // The base sets the dimensions of all its zones: name the first zone too.
+  std::string node = path;
+  int nzones = 0;
+  char zone[33] = {0};
+  cgsize_t size[9] = {0};
+  if (cg_nzones(f.fn(), 1, &nzones) == CG_OK && nzones > 0 &&
+      cg_zone_read(f.fn(), 1, 1, zone, size) == CG_OK) {
+    node += "/" + cgns_name(zone);
   }
-  return path;
+  f.fail(node, "cell dimension " + std::to_string(cell_dim) + " and physical dimension " +
+                   std::to_string(phys_dim) + " are not supported (flapwing needs 3D zones)");
 }
 
 mesh::Block read_zone_header(const BaseRef& base, int Z) {
@@ -52,7 +59,7 @@ mesh::Block read_zone_header(const BaseRef& base, int Z) {
     f.fail(node, "cell dimension " + std::to_string(index_dim) + " is not supported (need 3)");
   }
   for (int d = 0; d < 3; ++d) {
-    if (size[d] < 2) f.fail(node, "zone has fewer than 2 nodes in direction " + std::to_string(d));
+    if (size[d] < 2) f.fail(node, std::string("fewer than 2 nodes in direction ") + "ijk"[d]);
     b.cells[d] = int(size[d]) - 1;
   }
   return b;

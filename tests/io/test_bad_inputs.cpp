@@ -91,7 +91,7 @@ TEST_CASE("unstructured and 2D zones are rejected naming the node", "[io][cgns]"
     CG(cg_zone_write(fn, B, "plate", size, CGNS_ENUMV(Structured), &Z));
     test::raw_close(fn);
     CHECK_THROWS_WITH(io::read_case(path),
-                      Contains(path) && Contains("/Base") && Contains("cell dimension 2"));
+                      Contains(path) && Contains("/Base/plate") && Contains("cell dimension 2"));
   }
 }
 
