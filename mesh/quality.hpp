@@ -1,0 +1,47 @@
+#pragma once
+// Grid quality: cell volumes, aspect ratio, stretching and wall orthogonality, and the guard
+// that stops a run when a deformation folds a cell.
+#include <string>
+
+#include "mesh/block.hpp"
+
+namespace flapwing::mesh {
+
+struct CellRef {
+  int block = -1;
+  Ijk cell{0, 0, 0};
+};
+
+struct GridQuality {
+  long cells = 0;
+  long wall_nodes = 0;      // nodes of wall patches, counted per block (shared edges repeat)
+  long boundary_nodes = 0;  // nodes on patches of any kind, counted per block
+  double min_volume = 0.0, max_volume = 0.0;
+  CellRef min_volume_at;
+  double max_aspect_ratio = 0.0;  // max over cells of (longest / shortest face-to-face length)
+  // Max ratio of the face-to-face lengths of neighbouring cells along each index direction,
+  // within blocks, max(r, 1/r).
+  double max_stretching[3] = {0.0, 0.0, 0.0};
+  // Min over wall faces of cos(angle) between the face normal and the line from the face
+  // centre to the opposite face centre of the wall cell (1 = orthogonal).
+  double min_wall_orthogonality = 1.0;
+  double max_first_cell = 0.0, min_first_cell = 0.0;  // wall cell height V / A
+
+  double max_stretching_any() const;
+  std::string report(const MultiBlock& mb) const;  // a few lines of text
+};
+
+// Volume of cell (i, j, k) by the divergence formula of mesh/metrics, evaluated about the
+// cell's first node (translation invariant, so small cells far from the origin stay exact).
+double cell_volume(const Block& b, int i, int j, int k);
+
+GridQuality grid_quality(const MultiBlock& mb);  // blocks with coordinates only
+
+// Throws RunError naming the block and cell (1-based, as CGNS) of the first cell whose volume
+// is not positive; `when` says where in the run ("after the deformation at step 12").
+void check_cell_volumes(const MultiBlock& mb, const std::string& when);
+
+// min over cells of V(deformed) / V(reference); same block layout required.
+double min_volume_ratio(const MultiBlock& deformed, const MultiBlock& reference);
+
+}  // namespace flapwing::mesh

@@ -1,0 +1,9 @@
+# Issue 5: wing grids, prescribed motion, RBF deformation, GCL swept volumes, grid quality.
+target_sources(flapwing_mesh PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/naca.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/wing_spacing.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/wing_section.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/wing_blocks.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/wing_grid.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/quality.cpp)
+target_link_libraries(flapwing_mesh PUBLIC Eigen3::Eigen)

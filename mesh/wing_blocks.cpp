@@ -1,0 +1,162 @@
+#include "mesh/wing_blocks.hpp"
+
+#include <algorithm>
+#include <map>
+
+#include "mesh/error.hpp"
+
+namespace flapwing::mesh {
+
+namespace {
+
+struct Lattice {
+  std::array<std::vector<int>, 3> planes;  // 0, cuts..., cells[d]
+  int count(int d) const { return int(planes[d].size()) - 1; }
+  int id(const Ijk& a) const { return (a[2] * count(1) + a[1]) * count(0) + a[0]; }
+  Ijk lo(const Ijk& a) const { return {planes[0][a[0]], planes[1][a[1]], planes[2][a[2]]}; }
+  Ijk hi(const Ijk& a) const {
+    return {planes[0][a[0] + 1], planes[1][a[1] + 1], planes[2][a[2] + 1]};
+  }
+};
+
+// Intersection of two node boxes; false when it has no positive extent in both tangential
+// directions of a face of direction `dir`.
+bool intersect(const NodeRange& a, const NodeRange& b, int dir, NodeRange& out) {
+  for (int d = 0; d < 3; ++d) {
+    out.lo[d] = std::max(a.lo[d], b.lo[d]);
+    out.hi[d] = std::min(a.hi[d], b.hi[d]);
+    if (out.lo[d] > out.hi[d]) return false;
+    if (d != dir && out.lo[d] == out.hi[d]) return false;
+  }
+  return true;
+}
+
+NodeRange shift(const NodeRange& r, const Ijk& by) {
+  NodeRange s = r;
+  for (int d = 0; d < 3; ++d) {
+    s.lo[d] -= by[d];
+    s.hi[d] -= by[d];
+  }
+  return s;
+}
+
+// Node box of face f of a block occupying [lo, hi].
+NodeRange face_box(const Ijk& lo, const Ijk& hi, Face f) {
+  NodeRange r{lo, hi};
+  const int d = face_dir(f);
+  r.lo[d] = r.hi[d] = face_is_max(f) ? hi[d] : lo[d];
+  return r;
+}
+
+void make_names_unique(Block& b) {
+  std::map<std::string, int> seen;
+  for (Patch& p : b.patches)
+    if (int n = ++seen[p.name]; n > 1) p.name += "_" + std::to_string(n);
+  for (Interface& i : b.interfaces)
+    if (int n = ++seen[i.name]; n > 1) i.name += "_" + std::to_string(n);
+}
+
+// The zone interface `itf` restricted to the part of the zone face box `mine` of piece `self`,
+// split by the pieces that hold its donor side.
+void add_zone_interface(const Interface& itf, const NodeRange& mine, const Lattice& lat,
+                        const std::vector<Block>& pieces, Block& self, const Ijk& self_lo) {
+  const int dir = face_dir(itf.face);
+  NodeRange part;
+  if (!intersect(sorted(itf.range), mine, dir, part)) return;
+  const IndexMap to_donor = itf.index_map();
+  const NodeRange image = sorted({to_donor.map_node(part.lo), to_donor.map_node(part.hi)});
+  const IndexMap back{itf.transform.inverse(), to_donor.map_node(part.lo), part.lo};
+  const int ddir = face_dir(itf.donor_face);
+  for (int ak = 0; ak < lat.count(2); ++ak)
+    for (int aj = 0; aj < lat.count(1); ++aj)
+      for (int ai = 0; ai < lat.count(0); ++ai) {
+        const Ijk a{ai, aj, ak};
+        NodeRange dpart;
+        if (!intersect(image, face_box(lat.lo(a), lat.hi(a), itf.donor_face), ddir, dpart))
+          continue;
+        // Back to this side: the receiving sub-range and the donor nodes of its corners.
+        const NodeRange recv = sorted({back.map_node(dpart.lo), back.map_node(dpart.hi)});
+        Interface s;
+        s.donor = lat.id(a);
+        s.name = std::string(face_name(itf.face)) + "_to_" + pieces[s.donor].name;
+        s.face = itf.face;
+        s.range = shift(recv, self_lo);
+        s.donor_face = itf.donor_face;
+        const Ijk dlo = lat.lo(a);
+        s.donor_range = shift({to_donor.map_node(recv.lo), to_donor.map_node(recv.hi)}, dlo);
+        s.transform = itf.transform;
+        self.interfaces.push_back(s);
+      }
+}
+
+}  // namespace
+
+MultiBlock split_zone(const Block& zone, const ZoneCuts& cuts,
+                      const std::function<std::string(int, int, int)>& name) {
+  Lattice lat;
+  for (int d = 0; d < 3; ++d) {
+    lat.planes[d] = {0};
+    for (int c : cuts.at[d]) {
+      if (c <= lat.planes[d].back() || c >= zone.cells[d])
+        throw InputError("split_zone: cuts must be ascending and inside the zone");
+      lat.planes[d].push_back(c);
+    }
+    lat.planes[d].push_back(zone.cells[d]);
+  }
+  for (const Interface& itf : zone.interfaces) FLAPWING_ASSERT(itf.donor == zone.id);
+  MultiBlock mb;
+  mb.blocks.resize(std::size_t(lat.count(0)) * lat.count(1) * lat.count(2));
+  for (int ak = 0; ak < lat.count(2); ++ak)
+    for (int aj = 0; aj < lat.count(1); ++aj)
+      for (int ai = 0; ai < lat.count(0); ++ai) {
+        const Ijk a{ai, aj, ak}, lo = lat.lo(a), hi = lat.hi(a);
+        Block& b = mb.blocks[lat.id(a)];
+        b.id = lat.id(a);
+        b.zone = b.id;
+        b.name = name(ai, aj, ak);
+        b.cells = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
+        b.xyz.resize(std::size_t(3) * b.num_nodes());
+        for (int k = 0; k <= b.cells[2]; ++k)
+          for (int j = 0; j <= b.cells[1]; ++j)
+            for (int i = 0; i <= b.cells[0]; ++i)
+              std::copy_n(zone.node(lo[0] + i, lo[1] + j, lo[2] + k), 3, b.node(i, j, k));
+      }
+  for (int ak = 0; ak < lat.count(2); ++ak)
+    for (int aj = 0; aj < lat.count(1); ++aj)
+      for (int ai = 0; ai < lat.count(0); ++ai) {
+        const Ijk a{ai, aj, ak}, lo = lat.lo(a), hi = lat.hi(a);
+        Block& b = mb.blocks[lat.id(a)];
+        for (int f = 0; f < 6; ++f) {
+          const Face face = static_cast<Face>(f);
+          const int d = face_dir(face);
+          const NodeRange mine = face_box(lo, hi, face);
+          Ijk na = a;
+          na[d] += face_is_max(face) ? 1 : -1;
+          if (na[d] >= 0 && na[d] < lat.count(d)) {  // a cut: identity interface
+            Interface s;
+            s.donor = lat.id(na);
+            s.name = std::string(face_name(face)) + "_to_" + mb.blocks[s.donor].name;
+            s.face = face;
+            s.range = shift(mine, lo);
+            s.donor_face = make_face(d, !face_is_max(face));
+            s.donor_range = shift(mine, lat.lo(na));
+            b.interfaces.push_back(s);
+            continue;
+          }
+          for (const Patch& p : zone.patches) {
+            NodeRange part;
+            if (p.face != face || !intersect(p.range, mine, d, part)) continue;
+            Patch q = p;
+            q.range = shift(part, lo);
+            q.name = p.family + "_" + face_name(face);
+            b.patches.push_back(q);
+          }
+          for (const Interface& itf : zone.interfaces)
+            if (itf.face == face) add_zone_interface(itf, mine, lat, mb.blocks, b, lo);
+        }
+        make_names_unique(b);
+      }
+  return mb;
+}
+
+}  // namespace flapwing::mesh

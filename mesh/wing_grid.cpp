@@ -1,0 +1,185 @@
+#include "mesh/wing_grid.hpp"
+
+#include <cmath>
+#include <map>
+
+#include "mesh/error.hpp"
+#include "mesh/wing_blocks.hpp"
+#include "mesh/wing_section.hpp"
+#include "mesh/wing_spacing.hpp"
+
+namespace flapwing::mesh {
+
+WingLevel wing_level_from_name(const std::string& name) {
+  for (WingLevel l : {WingLevel::Coarse, WingLevel::Medium, WingLevel::Paper, WingLevel::Fine})
+    if (name == wing_level_name(l)) return l;
+  throw InputError("wing grid level '" + name + "' is not known (coarse, medium, paper, fine)");
+}
+
+const char* wing_level_name(WingLevel level) {
+  switch (level) {
+    case WingLevel::Coarse:
+      return "coarse";
+    case WingLevel::Medium:
+      return "medium";
+    case WingLevel::Paper:
+      return "paper";
+    case WingLevel::Fine:
+      return "fine";
+  }
+  return "?";
+}
+
+WingGridSpec wing_grid_spec(WingLevel level) {
+  WingGridSpec s;
+  switch (level) {
+    case WingLevel::Coarse:  // 56 x 54 x 9 = 27,216 cells, 8 blocks
+      break;
+    case WingLevel::Medium:  // 88 x 52 x 22 = 100,672 cells, 8 blocks
+      s.n_section = 28, s.n_wake = 16, s.n_normal = 52, s.n_span = 12, s.n_outboard = 10;
+      s.tip_spacing = 0.02;
+      break;
+    case WingLevel::Paper:  // 144 x 56 x 48 = 387,072 cells, 16 blocks
+      s.n_section = 44, s.n_wake = 28, s.n_normal = 56, s.n_span = 26, s.n_outboard = 22;
+      s.tip_spacing = 0.01;
+      s.normal_blocks = 2;
+      break;
+    case WingLevel::Fine:  // 208 x 72 x 80 = 1,198,080 cells, 24 blocks
+      s.n_section = 64, s.n_wake = 40, s.n_normal = 72, s.n_span = 42, s.n_outboard = 38;
+      s.tip_spacing = 0.005;
+      s.normal_blocks = 2;
+      s.span_blocks = 2;
+      break;
+  }
+  return s;
+}
+
+namespace {
+
+void check_spec(const WingGridSpec& s) {
+  auto need = [](bool ok, const std::string& what) {
+    if (!ok) throw InputError("wing grid: " + what);
+  };
+  need(s.thickness > 0.0 && s.thickness <= 0.3, "thickness must be in (0, 0.3]");
+  need(s.chord > 0.0 && s.semi_span > 0.0, "chord and semi_span must be positive");
+  need(s.far_field >= 15.0, "far_field must be at least 15 chords");
+  need(s.first_cell > 0.0 && s.first_cell < 0.05, "first_cell must be in (0, 0.05) chords");
+  need(s.te_clustering >= 0.0 && s.te_clustering < 1.0, "te_clustering must be in [0, 1)");
+  need(s.n_span >= 2 && s.n_outboard >= 2, "n_span and n_outboard must be at least 2");
+  need(s.span_blocks >= 1 && s.n_span / s.span_blocks >= 2, "too many span blocks");
+  need(s.normal_blocks >= 1 && s.n_normal / s.normal_blocks >= 2, "too many normal blocks");
+  const double tip = s.tip_length > 0.0 ? s.tip_length : 0.5 * s.thickness;
+  need(tip < s.semi_span / s.chord, "tip_length must be shorter than the span");
+  need(s.tip_spacing > 0.0 && s.tip_spacing * s.n_span < s.semi_span / s.chord,
+       "tip_spacing too large for n_span");
+}
+
+// Spanwise stations (chords): geometric towards the tip from both sides.
+std::vector<double> span_stations(const WingGridSpec& s) {
+  const double b = s.semi_span / s.chord;
+  const auto in = geometric_points(b, s.tip_spacing, s.n_span);
+  const auto out = geometric_points(s.far_field, s.tip_spacing, s.n_outboard);
+  std::vector<double> y;
+  for (int k = 0; k <= s.n_span; ++k) y.push_back(b - in[s.n_span - k]);
+  y.front() = 0.0;
+  for (int k = 1; k <= s.n_outboard; ++k) y.push_back(b + out[k]);
+  return y;
+}
+
+// Section thickness factor: 1 inboard, sqrt(1 - eta^2) over the rounded tip, 0 beyond it.
+double thickness_factor(double y, double b, double tip) {
+  if (y >= b) return 0.0;
+  const double eta = (y - (b - tip)) / tip;
+  return eta <= 0.0 ? 1.0 : std::sqrt(std::max(0.0, 1.0 - eta * eta));
+}
+
+Block wing_zone(const WingGridSpec& s) {
+  const double b = s.semi_span / s.chord;
+  const double tip = s.tip_length > 0.0 ? s.tip_length : 0.5 * s.thickness;
+  const auto y = span_stations(s);
+  SectionSpec sec;
+  sec.thickness = s.thickness;
+  sec.height = std::sqrt(1.0 + s.far_field);
+  sec.first_cell = s.first_cell;
+  sec.te_clustering = s.te_clustering;
+  sec.wake_growth = s.wake_growth;
+  sec.n_section = s.n_section;
+  sec.n_wake = s.n_wake;
+  sec.n_normal = s.n_normal;
+  Block z;
+  z.id = 0;
+  z.name = "wing";
+  z.cells = {2 * (s.n_section + s.n_wake), s.n_normal, int(y.size()) - 1};
+  z.xyz.resize(std::size_t(3) * z.num_nodes());
+  std::map<double, SectionGrid> cache;  // most stations share tau = 1 or tau = 0
+  for (int k = 0; k <= z.cells[2]; ++k) {
+    sec.scale = thickness_factor(y[k], b, tip);
+    auto it = cache.find(sec.scale);
+    if (it == cache.end()) it = cache.emplace(sec.scale, make_section_grid(sec)).first;
+    const SectionGrid& g = it->second;
+    for (int j = 0; j <= z.cells[1]; ++j)
+      for (int i = 0; i <= z.cells[0]; ++i) {
+        double* p = z.node(i, j, k);
+        p[0] = s.chord * g.at(i, j)[0];
+        p[1] = s.chord * y[k];
+        p[2] = s.chord * g.at(i, j)[1];
+      }
+  }
+  return z;
+}
+
+// Zone BCs and the cuts onto itself (see wing_grid.hpp).
+void zone_topology(Block& z, const WingGridSpec& s) {
+  const int ni = z.cells[0], nj = z.cells[1], nk = z.cells[2];
+  const int te = s.n_wake, le = ni / 2, kt = s.n_span;
+  auto patch = [&](const char* family, BcKind kind, Face f, NodeRange r) {
+    z.patches.push_back({family, family, kind, f, r});
+  };
+  patch("farfield", BcKind::Farfield, Face::IMin, {{0, 0, 0}, {0, nj, nk}});
+  patch("farfield", BcKind::Farfield, Face::IMax, {{ni, 0, 0}, {ni, nj, nk}});
+  patch("farfield", BcKind::Farfield, Face::JMax, {{0, nj, 0}, {ni, nj, nk}});
+  patch("farfield", BcKind::Farfield, Face::KMax, {{0, 0, nk}, {ni, nj, nk}});
+  patch("symmetry", BcKind::Symmetry, Face::KMin, {{0, 0, 0}, {ni, nj, 0}});
+  patch("wing", BcKind::Wall, Face::JMin, {{te, 0, 0}, {ni - te, 0, kt}});
+  // j = 0 folds onto itself: node (i, 0, k) coincides with (ni - i, 0, k), Transform [-1 -2 3].
+  auto cut = [&](const char* name, int i0, int i1, int k0, int k1) {
+    z.interfaces.push_back({name,
+                            0,
+                            Face::JMin,
+                            {{i0, 0, k0}, {i1, 0, k1}},
+                            Face::JMin,
+                            {{ni - i0, 0, k0}, {ni - i1, 0, k1}},
+                            {{-1, -2, 3}}});
+  };
+  cut("wake_upper", 0, te, 0, kt);
+  cut("wake_lower", ni - te, ni, 0, kt);
+  cut("outboard_upper", 0, le, kt, nk);
+  cut("outboard_lower", le, ni, kt, nk);
+}
+
+}  // namespace
+
+MultiBlock make_wing_grid(const WingGridSpec& s) {
+  check_spec(s);
+  Block z = wing_zone(s);
+  zone_topology(z, s);
+  ZoneCuts cuts;
+  const int ni = z.cells[0];
+  cuts.at[0] = {s.n_wake, ni / 2, ni - s.n_wake};
+  for (int q = 1; q < s.normal_blocks; ++q) cuts.at[1].push_back(q * s.n_normal / s.normal_blocks);
+  for (int q = 1; q < s.span_blocks; ++q) cuts.at[2].push_back(q * s.n_span / s.span_blocks);
+  cuts.at[2].push_back(s.n_span);
+  const int nspan = s.span_blocks;
+  auto name = [&](int ai, int aj, int ak) {
+    static const char* seg[] = {"wake_upper", "wing_upper", "wing_lower", "wake_lower"};
+    std::string n = seg[ai];
+    n += ak < nspan ? "_span" + std::to_string(ak + 1) : std::string("_outboard");
+    if (s.normal_blocks > 1) n += "_layer" + std::to_string(aj + 1);
+    return n;
+  };
+  MultiBlock mb = split_zone(z, cuts, name);
+  validate_topology(mb, "wing grid");
+  return mb;
+}
+
+}  // namespace flapwing::mesh

@@ -1,0 +1,2 @@
+flapwing_add_test(NAME mesh_wing_grid SOURCES test_wing_grid.cpp LIBS flapwing::mesh
+                  LABELS unit verification)
