@@ -7,3 +7,5 @@ flapwing_add_test(NAME solver_shock_tube_test SOURCES test_shock_tube.cpp LIBS f
                   LABELS verification)
 flapwing_add_test(NAME solver_pseudo_time_test SOURCES test_pseudo_time.cpp LIBS flapwing::solver
                   LABELS verification)
+flapwing_add_test(NAME solver_implicit_test SOURCES test_implicit.cpp LIBS flapwing::solver
+                  LABELS verification)

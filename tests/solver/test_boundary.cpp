@@ -9,6 +9,7 @@
 #include "solver/bc/outlet.hpp"
 #include "solver/bc/symmetry.hpp"
 #include "solver/bc/wall.hpp"
+#include "solver/flux_jacobian.hpp"
 #include "solver/roe.hpp"
 #include "solver/surface_loads.hpp"
 #include "tests/solver/random_states.hpp"
@@ -270,4 +271,32 @@ TEST_CASE("surface loads: pressure and viscous force on a wall face", "[solver][
   CHECK(fv.x() == Approx(a / gas.reynolds * area).epsilon(1e-14));
   CHECK(std::abs(fv.y()) < 1e-16);
   CHECK(skin_friction(gas, q, g, S).x() == Approx(2.0 * a / gas.reynolds).epsilon(1e-14));
+}
+
+TEST_CASE("far-field ghost Jacobian removes the incoming waves from the implicit operator",
+          "[solver][bc]") {
+  // Boundary face with outward area vector S: F(Q_i, Q_g(Q_i)), dF/dQ_i = A+(Q_i) + A-(Q_g) J.
+  // A- keeps the waves moving against S, i.e. into the domain, and J = dQ_g/dQ_i = I - P_in
+  // removes exactly those, so A-(q_inf) J = 0 at the free stream (without entropy fix).
+  std::mt19937 rng(45);
+  double worst = 0;
+  for (double mach : {0.01, 0.4}) {
+    const GasModel gas = gas_at(mach);
+    for (bool pre : {true, false}) {
+      for (int k = 0; k < 20; ++k) {
+        const Vec5 qinf = free_stream(gas, random_vector(rng).normalized());
+        const Vec3 S = random_vector(rng);  // outward normal of the boundary face
+        const double vgn = random_vector(rng, 0.2).dot(S);
+        const double u_rel = velocity(qinf).dot(S.normalized()) - vgn / S.norm();
+        const double ur = face_reference_velocity(gas, qinf, u_rel, 1e-3, pre);
+        const Mat5 j = ghost_far_field_jacobian(gas, qinf, S, vgn, 1e-3, pre);
+        // the interior is the L side of a face with area vector S: the ghost enters through A-
+        const SplitJacobians a = split_flux_jacobians(gas, qinf, S, vgn, ur);
+        worst =
+            std::max(worst, (a.minus * j).cwiseAbs().maxCoeff() / a.minus.cwiseAbs().maxCoeff());
+      }
+    }
+  }
+  std::printf("[bc] |A-(q_inf) dQg/dQi| / |A-| max %.2e\n", worst);
+  CHECK(worst < 1e-12);
 }

@@ -1,0 +1,53 @@
+#pragma once
+// Layer 3 of the flow solver: boundary plumbing. Physical boundaries become ghost states
+// (solver/bc/*.hpp) in both ghost layers, so that one Roe flux and one viscous flux serve every
+// face; interfaces are filled by the halo exchange. Per face cell of a block face we also keep
+// what lies beyond it, for the implicit operator.
+#include <cstdint>
+#include <vector>
+
+#include "mesh/block.hpp"
+#include "mesh/field.hpp"
+#include "mesh/metrics.hpp"
+#include "solver/block_data.hpp"
+#include "solver/flow_config.hpp"
+
+namespace flapwing::solver {
+
+// What lies beyond a face cell: another block (interface) or a boundary condition.
+enum class Beyond : std::int8_t { Interface = -1, Wall, Symmetry, Farfield, Outlet, Inlet };
+
+struct BoundaryMap {
+  // beyond[f][c0 + n0 * c1]: face f (CGNS order), c0/c1 the tangential cells, ascending dirs.
+  std::vector<Beyond> beyond[6];
+  mesh::Ijk cells{0, 0, 0};
+  Beyond at(mesh::Face f, int c0, int c1) const;
+};
+
+BoundaryMap make_boundary_map(const mesh::Block& b);
+
+// Outward area vector, outward grid volume flux and face grid velocity of a boundary face cell.
+struct BoundaryFace {
+  Vec3 S_out;
+  double vgn_out;
+  Vec3 v_face;
+};
+BoundaryFace boundary_face(const mesh::BlockMetrics& m, const GridMotion& gm, mesh::Face f,
+                           const mesh::Ijk& face_index);
+
+// Ghost state of boundary kind `k` for interior state qi at a boundary face (depth 1).
+Vec5 ghost_state(const FlowConfig& cfg, Beyond k, const Vec5& qi, const BoundaryFace& bf,
+                 double ur_floor);
+// dQ_ghost / dQ_interior of the same (for the implicit operator).
+Mat5 ghost_state_jacobian(const FlowConfig& cfg, Beyond k, const Vec5& qi, const BoundaryFace& bf,
+                          double ur_floor);
+
+// Fills both ghost layers of every physical boundary patch of the block.
+void fill_boundary_ghosts(const FlowConfig& cfg, const mesh::Block& b, const mesh::BlockMetrics& m,
+                          const GridMotion& gm, const mesh::CellView& q);
+
+// Ghost-cell gradients at physical boundaries by linear extrapolation, g_ghost = 2 g_1 - g_2,
+// so the two-cell face average is a second-order estimate at the boundary face.
+void extrapolate_boundary_gradients(const mesh::Block& b, const mesh::CellView& grad);
+
+}  // namespace flapwing::solver

@@ -1,0 +1,27 @@
+#pragma once
+// Settings of the flow solver (layers 2-4), filled by the program from the case settings.
+#include "solver/gas_model.hpp"
+#include "solver/muscl.hpp"
+#include "solver/roe.hpp"
+
+namespace flapwing::solver {
+
+struct FlowConfig {
+  GasModel gas;
+  RoeSettings roe;
+  MusclSettings muscl;
+  bool second_order = true;  // MUSCL reconstruction (false: first-order upwind)
+  bool viscous = true;       // Navier-Stokes (false: Euler; walls become slip walls)
+  double cfl = 20.0;         // pseudo-time CFL number of the local time steps
+  double ur_epsilon = 1e-3;  // Weiss-Smith floor Ur >= eps U_inf (U_inf = 1)
+  // Dual time stepping: BDF2 in physical time (BDF1 on the first step), dt non-dimensional.
+  bool unsteady = false;
+  double dt = 0.0;
+  // Boundary data.
+  Vec5 q_inf = Vec5::Zero();   // free-stream primitive state (far field, inlet velocity)
+  double outlet_pressure = 0;  // static pressure of pressure outlets
+  // Implicit operator: thin-layer viscous Jacobians in the AF-ADI factors.
+  bool implicit_viscous = true;
+};
+
+}  // namespace flapwing::solver

@@ -1,0 +1,49 @@
+#pragma once
+// Layer 2 of the flow solver: sweeps over one block through views. Each kernel takes sizes,
+// metrics and arrays; ghosts must be filled before (boundary ghost states + halo exchange);
+// no kernel communicates.
+//   R = sum_faces F . S  -  sum_faces F_v . S  (+ physical time term),   eq. (1)
+#include "mesh/field.hpp"
+#include "mesh/metrics.hpp"
+#include "solver/block_data.hpp"
+#include "solver/flow_config.hpp"
+
+namespace flapwing::solver {
+
+// Grid volume flux and face velocity of face (d, i, j, k) (zero on a grid at rest).
+inline double face_vgn(const GridMotion& gm, const mesh::BlockMetrics& m, int d, int i, int j,
+                       int k) {
+  return gm.moving() ? gm.vgn[d][m.face_index(d, i, j, k)] : 0.0;
+}
+
+// Lower bound of the Weiss-Smith reference velocity at a face: max(eps U_inf, nu/dx, L/(pi dt)).
+double face_ur_floor(const FlowConfig& cfg, const Vec5& q, double area, double volume);
+
+// res = 0 on the interior, then adds the Roe fluxes (MUSCL states) of every face.
+void inviscid_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m, const GridMotion& gm,
+                       const mesh::CellView& q, const mesh::CellView& res);
+
+// Green-Gauss gradients of (u, v, w, T) on the interior cells (face values: two-cell averages).
+void cell_gradients(const mesh::BlockMetrics& m, const mesh::CellView& q,
+                    const mesh::CellView& grad);
+
+// Subtracts the viscous fluxes: face gradient = mean of the two cell gradients with the
+// difference across the face replacing its component along the line of centres.
+void viscous_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m,
+                      const mesh::CellView& q, const mesh::CellView& grad,
+                      const mesh::CellView& res);
+
+// Adds the physical time derivative of V W (BDF1 or BDF2; eq. (1) first term).
+void time_residual(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMetrics& m,
+                   const mesh::CellView& q, const mesh::CellView& vw_n,
+                   const mesh::CellView& vw_nm1, const mesh::CellView& res);
+
+// V W of every interior cell (a physical time level).
+void volume_times_conservative(const FlowConfig& cfg, const mesh::BlockMetrics& m,
+                               const mesh::CellView& q, const mesh::CellView& vw);
+
+// Local pseudo time steps dtau = CFL V / sum_d (|S_d| (|u'| + c') + viscous radius).
+void local_time_steps(const FlowConfig& cfg, const mesh::BlockMetrics& m, const GridMotion& gm,
+                      const mesh::CellView& q, const mesh::CellView& dtau);
+
+}  // namespace flapwing::solver
