@@ -11,6 +11,11 @@
 namespace flapwing::io::detail {
 
 void silence_hdf5_errors() {
+  // HDF5 1.10 crashes in its exit handler when a file ever failed to write (disk full, quota):
+  // keep it from installing that handler. This only works before the library initialises, so
+  // it comes first; all our files are closed explicitly anyway.
+  static const bool no_atexit = [] { return H5dont_atexit() >= 0; }();
+  (void)no_atexit;
   H5Eset_auto(H5E_DEFAULT, nullptr, nullptr);
 }
 

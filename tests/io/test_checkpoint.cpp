@@ -1,5 +1,8 @@
 // HDF5 checkpoints: exact round trip, atomic replacement, rotation and read errors.
 #include <hdf5.h>
+#include <sys/resource.h>
+
+#include <csignal>
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -116,6 +119,23 @@ TEST_CASE("a failed checkpoint write keeps the previous checkpoint", "[io][hdf5]
                     Contains(path + ".tmp") && Contains("cannot create"));
   check_equal(io::read_checkpoint(path), old);
   fs::remove(path + ".tmp");
+
+  // A write that fails half-way (file size limit: the data no longer fit) leaves no trace.
+  {
+    io::Checkpoint big = sample_checkpoint(10);
+    big.global["large"] = std::vector<double>(1 << 18, 0.5);  // 2 MiB
+    struct rlimit old_limit;
+    REQUIRE(getrlimit(RLIMIT_FSIZE, &old_limit) == 0);
+    struct rlimit small = old_limit;
+    small.rlim_cur = 256 * 1024;
+    const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+    REQUIRE(setrlimit(RLIMIT_FSIZE, &small) == 0);
+    CHECK_THROWS_WITH(io::write_checkpoint(path, big), Contains(path + ".tmp"));
+    REQUIRE(setrlimit(RLIMIT_FSIZE, &old_limit) == 0);
+    std::signal(SIGXFSZ, old_handler);
+    check_equal(io::read_checkpoint(path), old);
+    CHECK_FALSE(fs::exists(path + ".tmp"));
+  }
 
   // A name HDF5 cannot store fails before anything is written.
   io::Checkpoint bad = sample_checkpoint(9);
