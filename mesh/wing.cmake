@@ -7,3 +7,6 @@ target_sources(flapwing_mesh PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/wing_grid.cpp
   ${CMAKE_CURRENT_LIST_DIR}/quality.cpp)
 target_link_libraries(flapwing_mesh PUBLIC Eigen3::Eigen)
+target_sources(flapwing_mesh PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/motion.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/deform_gcl.cpp)
