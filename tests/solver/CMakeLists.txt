@@ -9,3 +9,5 @@ flapwing_add_test(NAME solver_pseudo_time_test SOURCES test_pseudo_time.cpp LIBS
                   LABELS verification)
 flapwing_add_test(NAME solver_implicit_test SOURCES test_implicit.cpp LIBS flapwing::solver
                   LABELS verification)
+flapwing_add_test(NAME solver_couette_test SOURCES test_couette.cpp LIBS flapwing::solver
+                  LABELS verification)

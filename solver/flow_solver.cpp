@@ -1,0 +1,179 @@
+#include "solver/flow_solver.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "mesh/error.hpp"
+#include "solver/residual.hpp"
+
+namespace flapwing::solver {
+
+double ResidualNorms::total() const {
+  double s = 0.0;
+  for (double r : rms) s += r * r;
+  return std::sqrt(s);
+}
+
+double PseudoReport::drop_decades() const {
+  const double a = first.total(), b = last.total();
+  return (a > 0.0 && b > 0.0) ? std::log10(a / b) : 0.0;
+}
+
+FlowSolver::FlowSolver(const mesh::Partition& part, const mesh::HaloExchange& halo,
+                       const mesh::Comm& comm, const FlowConfig& cfg)
+    : part_(part), halo_(halo), comm_(comm), cfg_(cfg) {
+  for (int p : part.local) {
+    const mesh::Block& b = part.pieces.blocks[p];
+    blocks_.emplace_back(b.cells);
+    bmaps_.push_back(make_boundary_map(b));
+    adi_.emplace_back();
+    at_rest_.emplace_back();
+  }
+}
+
+void FlowSolver::set_geometry(const std::vector<mesh::BlockMetrics>* metrics,
+                              const std::vector<GridMotion>* motion) {
+  FLAPWING_ASSERT(metrics && metrics->size() == blocks_.size());
+  FLAPWING_ASSERT(!motion || motion->size() == blocks_.size());
+  metrics_ = metrics;
+  motion_ = motion;
+}
+
+void FlowSolver::set_uniform_state(const Vec5& q) {
+  for (BlockFlow& b : blocks_) {
+    auto& raw = b.q.raw();
+    for (std::size_t c = 0; c < raw.size(); c += 5)
+      for (int v = 0; v < 5; ++v) raw[c + v] = q[v];
+  }
+}
+
+void FlowSolver::start_time_step() {
+  FLAPWING_ASSERT(metrics_);
+  for (std::size_t l = 0; l < blocks_.size(); ++l) {
+    BlockFlow& b = blocks_[l];
+    std::swap(b.vw_n, b.vw_nm1);
+    volume_times_conservative(cfg_, (*metrics_)[l], b.q.view(), b.vw_n.view());
+  }
+  levels_ = levels_ == TimeLevels::Steady ? TimeLevels::Bdf1 : TimeLevels::Bdf2;
+}
+
+void FlowSolver::fill_ghosts() {
+  for (std::size_t l = 0; l < blocks_.size(); ++l) {
+    const GridMotion& gm = motion_ ? (*motion_)[l] : at_rest_[l];
+    fill_boundary_ghosts(cfg_, part_.pieces.blocks[part_.local[l]], (*metrics_)[l], gm,
+                         blocks_[l].q.view());
+    if (ghost_hook) ghost_hook(int(l), blocks_[l].q.view());
+  }
+  std::vector<mesh::CellField*> q;
+  for (BlockFlow& b : blocks_) q.push_back(&b.q);
+  halo_.exchange(q);
+}
+
+void FlowSolver::assemble_residual() {
+  FLAPWING_ASSERT(metrics_);
+  fill_ghosts();
+  for (std::size_t l = 0; l < blocks_.size(); ++l) {
+    const GridMotion& gm = motion_ ? (*motion_)[l] : at_rest_[l];
+    inviscid_residual(cfg_, (*metrics_)[l], gm, blocks_[l].q.view(), blocks_[l].res.view());
+  }
+  if (cfg_.viscous) {
+    std::vector<mesh::CellField*> g;
+    for (std::size_t l = 0; l < blocks_.size(); ++l) {
+      cell_gradients((*metrics_)[l], blocks_[l].q.view(), blocks_[l].grad.view());
+      extrapolate_boundary_gradients(part_.pieces.blocks[part_.local[l]],
+                                     blocks_[l].grad.view());
+      g.push_back(&blocks_[l].grad);
+    }
+    halo_.exchange(g);
+    for (std::size_t l = 0; l < blocks_.size(); ++l)
+      viscous_residual(cfg_, (*metrics_)[l], blocks_[l].q.view(), blocks_[l].grad.view(),
+                       blocks_[l].res.view());
+  }
+  for (std::size_t l = 0; l < blocks_.size(); ++l) {
+    BlockFlow& b = blocks_[l];
+    time_residual(cfg_, levels_, (*metrics_)[l], b.q.view(), b.vw_n.view(), b.vw_nm1.view(),
+                  b.res.view());
+    if (residual_hook) residual_hook(int(l), b.res.view());
+  }
+}
+
+ResidualNorms FlowSolver::norms() const {
+  std::vector<double> s(6, 0.0);
+  for (std::size_t l = 0; l < blocks_.size(); ++l) {
+    const mesh::Ijk& n = (*metrics_)[l].cells;
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i) {
+          const double inv = 1.0 / (*metrics_)[l].volume(i, j, k, 0);
+          const double* r = blocks_[l].res(i, j, k);
+          for (int e = 0; e < 5; ++e) s[e] += (r[e] * inv) * (r[e] * inv);
+        }
+    s[5] += double(n[0]) * n[1] * n[2];
+  }
+  const std::vector<double> t = comm_.sum_ordered(s);
+  ResidualNorms out;
+  for (int e = 0; e < 5; ++e) out.rms[e] = std::sqrt(t[e] / t[5]);
+  return out;
+}
+
+ResidualNorms FlowSolver::residual() {
+  assemble_residual();
+  return norms();
+}
+
+void FlowSolver::update() {
+  std::string bad;
+  for (std::size_t l = 0; l < blocks_.size() && bad.empty(); ++l) {
+    BlockFlow& b = blocks_[l];
+    const mesh::Ijk& n = (*metrics_)[l].cells;
+    for (int k = 0; k < n[2] && bad.empty(); ++k)
+      for (int j = 0; j < n[1] && bad.empty(); ++j)
+        for (int i = 0; i < n[0] && bad.empty(); ++i) {
+          double* q = b.q(i, j, k);
+          const double* d = b.dq(i, j, k);
+          for (int v = 0; v < 5; ++v) q[v] += d[v];
+          if (q[kP] > 0.0 && q[kT] > 0.0 && std::isfinite(q[kP] + q[kU] + q[kV] + q[kW] + q[kT]))
+            continue;
+          const mesh::Block& piece = part_.pieces.blocks[part_.local[l]];
+          const double* x = (*metrics_)[l].centre(i, j, k);
+          std::ostringstream o;
+          o << "non-physical flow state in zone '"
+            << (piece.zone < int(zone_names.size()) ? zone_names[piece.zone] : piece.name)
+            << "' cell (" << i + piece.zone_offset[0] + 1 << ", " << j + piece.zone_offset[1] + 1
+            << ", " << k + piece.zone_offset[2] + 1 << ") at (" << x[0] << ", " << x[1] << ", "
+            << x[2] << "): p = " << q[kP] << ", T = " << q[kT] << ", u = (" << q[kU] << ", "
+            << q[kV] << ", " << q[kW] << ")";
+          bad = o.str();
+        }
+  }
+  const std::string first = comm_.first_message(bad, !bad.empty());
+  if (!first.empty()) throw RunError(first);
+}
+
+ResidualNorms FlowSolver::iterate() {
+  assemble_residual();
+  const ResidualNorms r = norms();
+  for (std::size_t l = 0; l < blocks_.size(); ++l) {
+    BlockFlow& b = blocks_[l];
+    const GridMotion& gm = motion_ ? (*motion_)[l] : at_rest_[l];
+    local_time_steps(cfg_, (*metrics_)[l], gm, b.q.view(), b.dtau.view());
+    adi_[l].solve(cfg_, levels_, (*metrics_)[l], gm, bmaps_[l], b.q.view(), b.dtau.view(),
+                  b.res.view(), b.dq.view());
+  }
+  update();
+  return r;
+}
+
+PseudoReport FlowSolver::solve(int max_iter, double drop) {
+  PseudoReport rep;
+  for (int it = 0; it < max_iter; ++it) {
+    const ResidualNorms r = iterate();
+    if (it == 0) rep.first = r;
+    rep.last = r;
+    rep.iterations = it + 1;
+    if (rep.drop_decades() >= drop) break;
+  }
+  return rep;
+}
+
+}  // namespace flapwing::solver

@@ -1,0 +1,88 @@
+#pragma once
+// Layer 4 of the flow solver: pseudo-time iterations over all local pieces with the halo
+// exchange between them and global (ordered, reproducible) residual norms. One iteration:
+//   ghosts (boundary states, halo) -> gradients (+ halo) -> residual -> norms -> AF-ADI -> update.
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "mesh/comm.hpp"
+#include "mesh/halo.hpp"
+#include "mesh/metrics.hpp"
+#include "mesh/partition.hpp"
+#include "solver/af_adi.hpp"
+#include "solver/block_data.hpp"
+#include "solver/boundary.hpp"
+#include "solver/flow_config.hpp"
+
+namespace flapwing::solver {
+
+// Global residual norms: RMS over all cells of R_e / V for the five equations.
+struct ResidualNorms {
+  std::array<double, 5> rms{0, 0, 0, 0, 0};
+  double total() const;  // sqrt of the sum of squares
+};
+
+struct PseudoReport {
+  int iterations = 0;
+  ResidualNorms first, last;
+  double drop_decades() const;  // log10(first.total() / last.total())
+};
+
+class FlowSolver {
+ public:
+  FlowSolver(const mesh::Partition& part, const mesh::HaloExchange& halo, const mesh::Comm& comm,
+             const FlowConfig& cfg);
+
+  const FlowConfig& config() const { return cfg_; }
+  FlowConfig& config() { return cfg_; }
+  // Geometry of the local pieces at the current (new) time level; the vectors must outlive the
+  // solver's use of them. motion may be null (grid at rest).
+  void set_geometry(const std::vector<mesh::BlockMetrics>* metrics,
+                    const std::vector<GridMotion>* motion);
+  void set_uniform_state(const Vec5& q);
+  std::vector<BlockFlow>& blocks() { return blocks_; }
+  const std::vector<BlockFlow>& blocks() const { return blocks_; }
+
+  // Physical time: stores V W of the current solution (with the current geometry) as level n
+  // (and the previous level n as n-1), then the next residuals contain the BDF term.
+  void start_time_step();
+  TimeLevels time_levels() const { return levels_; }
+  void set_time_levels(TimeLevels l) { levels_ = l; }
+
+  // Residual of the current state (ghosts filled, halos exchanged), without updating.
+  ResidualNorms residual();
+  // One pseudo-time iteration; returns the norms of the residual it started from.
+  ResidualNorms iterate();
+  // Iterates until the residual dropped by `drop` decades or `max_iter` iterations.
+  PseudoReport solve(int max_iter, double drop);
+
+  // Verification hooks: after the boundary ghosts are filled (e.g. exact Dirichlet ghosts of a
+  // manufactured solution) and after the residual is assembled (e.g. minus its source term).
+  std::function<void(int slot, const mesh::CellView& q)> ghost_hook;
+  std::function<void(int slot, const mesh::CellView& res)> residual_hook;
+
+  // Zone names for messages (bad cells are reported in zone indices).
+  std::vector<std::string> zone_names;
+
+ private:
+  void fill_ghosts();
+  void assemble_residual();
+  ResidualNorms norms() const;
+  void update();
+
+  const mesh::Partition& part_;
+  const mesh::HaloExchange& halo_;
+  mesh::Comm comm_;
+  FlowConfig cfg_;
+  std::vector<BlockFlow> blocks_;
+  std::vector<BoundaryMap> bmaps_;
+  std::vector<AfAdi> adi_;
+  const std::vector<mesh::BlockMetrics>* metrics_ = nullptr;
+  const std::vector<GridMotion>* motion_ = nullptr;
+  std::vector<GridMotion> at_rest_;
+  TimeLevels levels_ = TimeLevels::Steady;
+};
+
+}  // namespace flapwing::solver
