@@ -113,7 +113,7 @@ void delete_level(const CgnsFile& f, int B, int Z, const std::string& zone_node,
 
 void append_level(const std::string& path, const std::vector<SeriesZone>& zones,
                   const std::vector<std::string>& variables, const std::vector<int>& steps,
-                  const std::vector<double>& times, bool replace,
+                  const std::vector<double>& times, const std::vector<int>& dropped,
                   const std::vector<ZoneSolution>& data) {
   const int step = steps.back();
   CgnsFile f(path, CG_MODE_MODIFY);
@@ -126,7 +126,7 @@ void append_level(const std::string& path, const std::vector<SeriesZone>& zones,
     if (ncoords == 0) {  // the writer's constructor had no coordinates
       write_coordinates(f, B, Z, zones[z].name, "GridCoordinates", zones[z].nodes, data[z].xyz);
     }
-    if (replace) delete_level(f, B, Z, node, step);
+    for (int old : dropped) delete_level(f, B, Z, node, old);
     write_coordinates(f, B, Z, zones[z].name, grid_name(step), zones[z].nodes, data[z].xyz);
     write_solution(f, B, Z, node + "/" + solution_name(step), step, variables, data[z]);
     write_zone_iterative(f, B, Z, node, steps);
@@ -140,24 +140,89 @@ void append_level(const std::string& path, const std::vector<SeriesZone>& zones,
 void write_level(const std::string& path, const std::vector<SeriesZone>& zones,
                  const std::vector<std::string>& variables, std::vector<int>& steps,
                  std::vector<double>& times, int step, double time,
-                 const std::vector<ZoneSolution>& data) {
+                 const std::vector<ZoneSolution>& data, bool rewind) {
   check_sizes(zones, variables, data);
-  if (!steps.empty() && step < steps.back()) {
+  if (!rewind && !steps.empty() && step < steps.back()) {
     throw InputError(path + ": output step " + std::to_string(step) +
                      " lies before the last step written, " + std::to_string(steps.back()));
   }
-  const bool replace = !steps.empty() && step == steps.back();
-  std::vector<int> new_steps = steps;
-  std::vector<double> new_times = times;
-  if (replace) {
-    new_times.back() = time;
-  } else {
-    new_steps.push_back(step);
-    new_times.push_back(time);
+  // Levels at or after `step` go (without rewind: at most the last one, repeated).
+  std::vector<int> new_steps, dropped;
+  std::vector<double> new_times;
+  for (std::size_t s = 0; s < steps.size(); ++s) {
+    if (steps[s] >= step) {
+      dropped.push_back(steps[s]);
+      continue;
+    }
+    new_steps.push_back(steps[s]);
+    new_times.push_back(times[s]);
   }
-  append_level(path, zones, variables, new_steps, new_times, replace, data);
+  new_steps.push_back(step);
+  new_times.push_back(time);
+  append_level(path, zones, variables, new_steps, new_times, dropped, data);
   steps = std::move(new_steps);
   times = std::move(new_times);
+}
+
+namespace {
+
+template <class T>
+std::vector<T> read_values(const CgnsFile& f, const std::string& node, const char* name,
+                           CGNS_ENUMT(DataType_t) type, int n) {
+  int narrays = 0;
+  f.check(cg_narrays(&narrays), node, "cannot count DataArray_t nodes");
+  for (int A = 1; A <= narrays; ++A) {
+    char aname[33] = {0};
+    CGNS_ENUMT(DataType_t) stored;
+    int rank = 0;
+    cgsize_t dims[12] = {0};
+    f.check(cg_array_info(A, aname, &stored, &rank, dims), node, "cannot read DataArray_t");
+    if (cgns_name(aname) != name) continue;
+    if (rank != 1 || dims[0] != n) f.fail(node + "/" + name, "does not have NumberOfSteps values");
+    std::vector<T> v(n);
+    f.check(cg_array_read_as(A, type, v.data()), node + "/" + name, "cannot read");
+    return v;
+  }
+  f.fail(node + "/" + name, "missing");
+}
+
+void check_zones(const CgnsFile& f, int cell_dim, const std::vector<SeriesZone>& zones) {
+  const std::string why = " (the file was written for another case: remove it or write elsewhere)";
+  char name[33] = {0};
+  int dim = 0, phys = 0, nzones = 0;
+  f.check(cg_base_read(f.fn(), 1, name, &dim, &phys), "/", "cannot read CGNSBase_t 1");
+  if (dim != cell_dim) f.fail("/" + cgns_name(name), "cell dimension differs" + why);
+  f.check(cg_nzones(f.fn(), 1, &nzones), "/Base", "cannot count zones");
+  if (nzones != int(zones.size())) f.fail("/Base", "number of zones differs" + why);
+  for (int Z = 1; Z <= nzones; ++Z) {
+    cgsize_t size[9] = {0};
+    f.check(cg_zone_read(f.fn(), 1, Z, name, size), "/Base", "cannot read Zone_t");
+    const SeriesZone& z = zones[Z - 1];
+    bool same = cgns_name(name) == z.name;
+    for (std::size_t d = 0; d < z.nodes.size(); ++d) same = same && size[d] == z.nodes[d];
+    if (!same) f.fail("/Base/" + cgns_name(name), "zone differs from " + z.name + why);
+  }
+}
+
+}  // namespace
+
+void continue_series(const std::string& path, int cell_dim, const std::vector<SeriesZone>& zones,
+                     const std::string& settings_toml, std::vector<int>& steps,
+                     std::vector<double>& times) {
+  CgnsFile f(path, CG_MODE_MODIFY);
+  check_zones(f, cell_dim, zones);
+  char name[33] = {0};
+  int n = 0;
+  steps.clear();
+  times.clear();
+  if (cg_biter_read(f.fn(), 1, name, &n) == CG_OK && n > 0) {
+    const std::string node = "/Base/" + cgns_name(name);
+    f.check(cg_goto(f.fn(), 1, "BaseIterativeData_t", 1, "end"), node, "cannot open");
+    times = read_values<double>(f, node, "TimeValues", CGNS_ENUMV(RealDouble), n);
+    steps = read_values<int>(f, node, "IterationValues", CGNS_ENUMV(Integer), n);
+  }
+  write_settings_descriptor(f, 1, settings_toml, true);
+  f.close();
 }
 
 }  // namespace flapwing::io::detail

@@ -22,11 +22,19 @@ struct SeriesZone {
 // Writes one output level of every zone: GridCoordinates (if still missing),
 // GridCoordinates_<step> and FlowSolution_<step> (CellCenter), then rewrites BaseIterativeData
 // and ZoneIterativeData. `steps` / `times` are the levels in the file so far; the new level is
-// appended to them, or replaces the last one when `step` repeats it. InputError naming the file
-// if `step` lies before the last level. Asserts matching data sizes.
+// appended to them, or replaces the last one when `step` repeats it. If `step` lies before the
+// last level: with `rewind` all levels from `step` on are dropped first, without it is an
+// InputError naming the file. Asserts matching data sizes.
 void write_level(const std::string& path, const std::vector<SeriesZone>& zones,
                  const std::vector<std::string>& variables, std::vector<int>& steps,
                  std::vector<double>& times, int step, double time,
-                 const std::vector<ZoneSolution>& data);
+                 const std::vector<ZoneSolution>& data, bool rewind);
+
+// Opens an existing solution file to continue its series: checks that its base and zones match
+// (cell dimension, zone names and node counts; InputError naming the file and node if not),
+// reads the levels it has into steps / times and replaces its settings descriptor.
+void continue_series(const std::string& path, int cell_dim, const std::vector<SeriesZone>& zones,
+                     const std::string& settings_toml, std::vector<int>& steps,
+                     std::vector<double>& times);
 
 }  // namespace flapwing::io::detail

@@ -3,6 +3,8 @@
 
 #include <cgnslib.h>
 
+#include <filesystem>
+
 #include "io/cgns_write_parts.hpp"
 #include "io/solution_series.hpp"
 #include "mesh/error.hpp"
@@ -25,9 +27,16 @@ std::vector<detail::SeriesZone> series_zones(const mesh::MultiBlock& grid) {
 }  // namespace
 
 VolumeWriter::VolumeWriter(std::string path, const mesh::MultiBlock& zones,
-                           std::vector<std::string> variables, const std::string& settings_toml)
+                           std::vector<std::string> variables, const std::string& settings_toml,
+                           SeriesStart start)
     : path_(std::move(path)), variables_(std::move(variables)), zones_(zones) {
   for (auto& b : zones_.blocks) b.xyz.clear();  // only the topology is kept
+  std::error_code ec;
+  if (start == SeriesStart::Continue && std::filesystem::exists(path_, ec)) {
+    detail::continue_series(path_, 3, series_zones(zones_), settings_toml, steps_, times_);
+    rewind_ = true;
+    return;
+  }
   CgnsFile f(path_, CG_MODE_WRITE);
   const int B = detail::write_base(f, 3);
   f.check(cg_simulation_type_write(f.fn(), B, CGNS_ENUMV(TimeAccurate)), "/Base",
@@ -46,7 +55,9 @@ VolumeWriter::VolumeWriter(std::string path, const mesh::MultiBlock& zones,
 }
 
 void VolumeWriter::write(int step, double time, const std::vector<ZoneSolution>& data) {
-  detail::write_level(path_, series_zones(zones_), variables_, steps_, times_, step, time, data);
+  detail::write_level(path_, series_zones(zones_), variables_, steps_, times_, step, time, data,
+                      rewind_);
+  rewind_ = false;
 }
 
 }  // namespace flapwing::io

@@ -25,6 +25,13 @@ std::array<int, 2> patch_directions(mesh::Face face);
 // of the patch go in the same order: face (p, q) of the patch at index p + q * (n0 - 1).
 std::vector<double> patch_coordinates(const mesh::Block& block, const mesh::Patch& patch);
 
+// What a writer does with an existing file at its path.
+enum class SeriesStart {
+  New,       // start a new file (an existing one is replaced)
+  Continue,  // continue the series of the existing file (restart): it must hold the same zones;
+             // the first write() drops its levels at or after that step. No file: as New.
+};
+
 class VolumeWriter {
  public:
   // `zones` gives names, sizes and BCs (zone topology as read from the case); the variable names
@@ -32,7 +39,7 @@ class VolumeWriter {
   // coordinates get them as GridCoordinates now (the file is then valid at once); otherwise
   // the first write() adds them.
   VolumeWriter(std::string path, const mesh::MultiBlock& zones, std::vector<std::string> variables,
-               const std::string& settings_toml);
+               const std::string& settings_toml, SeriesStart start = SeriesStart::New);
   // Appends one time level: data[z] for every zone. Safe to interrupt: the file is complete and
   // valid after every call (BaseIterativeData rewritten each time). Writing the last step again
   // replaces that level; an earlier step is an InputError.
@@ -44,6 +51,7 @@ class VolumeWriter {
   std::vector<std::string> variables_;
   std::vector<int> steps_;
   std::vector<double> times_;
+  bool rewind_ = false;  // continuing a file: the first write may go back in steps
   mesh::MultiBlock zones_;
 };
 
@@ -52,7 +60,7 @@ class VolumeWriter {
 class SurfaceWriter {
  public:
   SurfaceWriter(std::string path, const mesh::MultiBlock& zones, std::vector<std::string> variables,
-                const std::string& settings_toml);
+                const std::string& settings_toml, SeriesStart start = SeriesStart::New);
   // data[p] for every wall patch in the order of wall_patches(): xyz of the patch nodes, fields
   // on patch faces. Steps as for VolumeWriter::write.
   void write(int step, double time, const std::vector<ZoneSolution>& data);
@@ -67,6 +75,7 @@ class SurfaceWriter {
   std::vector<std::string> variables_;
   std::vector<int> steps_;
   std::vector<double> times_;
+  bool rewind_ = false;
   std::vector<WallPatch> walls_;
   mesh::MultiBlock zones_;
 };

@@ -1,6 +1,7 @@
 // SurfaceWriter: the wall patches as 2D zones (cell dimension 2, physical dimension 3).
 #include <cgnslib.h>
 
+#include <filesystem>
 #include <set>
 
 #include "io/cgns_write_parts.hpp"
@@ -62,7 +63,8 @@ std::vector<detail::SeriesZone> surface_zones(const mesh::MultiBlock& grid,
 }  // namespace
 
 SurfaceWriter::SurfaceWriter(std::string path, const mesh::MultiBlock& zones,
-                             std::vector<std::string> variables, const std::string& settings_toml)
+                             std::vector<std::string> variables, const std::string& settings_toml,
+                             SeriesStart start)
     : path_(std::move(path)), variables_(std::move(variables)), zones_(zones) {
   for (auto& b : zones_.blocks) b.xyz.clear();  // only the topology is kept
   std::map<std::string, mesh::BcKind> families;
@@ -74,12 +76,18 @@ SurfaceWriter::SurfaceWriter(std::string path, const mesh::MultiBlock& zones,
       families.emplace(detail::family_of(patches[p]), mesh::BcKind::Wall);
     }
   }
+  const auto series = surface_zones(zones_, walls_);
+  std::error_code ec;
+  if (start == SeriesStart::Continue && std::filesystem::exists(path_, ec)) {
+    detail::continue_series(path_, 2, series, settings_toml, steps_, times_);
+    rewind_ = true;
+    return;
+  }
   CgnsFile f(path_, CG_MODE_WRITE);
   const int B = detail::write_base(f, 2);
   f.check(cg_simulation_type_write(f.fn(), B, CGNS_ENUMV(TimeAccurate)), "/Base",
           "cannot write SimulationType");
   detail::write_families(f, B, families);
-  const auto series = surface_zones(zones_, walls_);
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     const int Z = detail::write_zone(f, B, series[w].name, series[w].nodes);
     const std::string node = "/Base/" + series[w].name;
@@ -98,7 +106,8 @@ SurfaceWriter::SurfaceWriter(std::string path, const mesh::MultiBlock& zones,
 
 void SurfaceWriter::write(int step, double time, const std::vector<ZoneSolution>& data) {
   detail::write_level(path_, surface_zones(zones_, walls_), variables_, steps_, times_, step, time,
-                      data);
+                      data, rewind_);
+  rewind_ = false;
 }
 
 }  // namespace flapwing::io

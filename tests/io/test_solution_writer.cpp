@@ -119,16 +119,19 @@ int solution_index(int fn, int Z, const std::string& name) {
 
 // Reads the time series of `path` back and compares it with what `expected` produces.
 void check_series(const std::string& path, int nzones,
-                  const std::function<io::ZoneSolution(int zone, int level)>& expected) {
+                  const std::function<io::ZoneSolution(int zone, int level)>& expected,
+                  const std::vector<int>& steps = kSteps,
+                  const std::vector<double>& times = kTimes) {
+  const int n = int(steps.size());
   int fn = 0;
   CG(cg_open(path.c_str(), CG_MODE_READ, &fn));
   char name[33] = {0};
   int nsteps = 0;
   CG(cg_biter_read(fn, 1, name, &nsteps));
-  REQUIRE(nsteps == 3);
+  REQUIRE(nsteps == n);
   CG(cg_goto(fn, 1, "BaseIterativeData_t", 1, "end"));
-  CHECK(read_array<double>("TimeValues", CGNS_ENUMV(RealDouble)) == kTimes);
-  CHECK(read_array<int>("IterationValues", CGNS_ENUMV(Integer)) == kSteps);
+  CHECK(read_array<double>("TimeValues", CGNS_ENUMV(RealDouble)) == times);
+  CHECK(read_array<int>("IterationValues", CGNS_ENUMV(Integer)) == steps);
   CGNS_ENUMT(SimulationType_t) sim;
   CG(cg_simulation_type_read(fn, 1, &sim));
   CHECK(sim == CGNS_ENUMV(TimeAccurate));
@@ -140,10 +143,10 @@ void check_series(const std::string& path, int nzones,
     CG(cg_goto(fn, 1, "Zone_t", Z, "ZoneIterativeData_t", 1, "end"));
     const auto grids = pointer_names("GridCoordinatesPointers");
     const auto sols = pointer_names("FlowSolutionPointers");
-    REQUIRE(grids.size() == 3);
-    REQUIRE(sols.size() == 3);
+    REQUIRE(int(grids.size()) == n);
+    REQUIRE(int(sols.size()) == n);
     REQUIRE(grid_index(fn, Z, "GridCoordinates") > 0);
-    for (int level = 0; level < 3; ++level) {
+    for (int level = 0; level < n; ++level) {
       const io::ZoneSolution want = expected(Z - 1, level);
       const int G = grid_index(fn, Z, grids[level]);
       REQUIRE(G > 0);
@@ -265,4 +268,48 @@ TEST_CASE("VolumeWriter replaces a repeated last step and refuses earlier steps"
   check_series(path, int(grid.blocks.size()), [&](int z, int level) {
     return make_data(grid.blocks[z].xyz, grid.blocks[z].num_cells(), z, level);
   });
+}
+
+TEST_CASE("writers continue the series of an existing file after a restart", "[io][cgns]") {
+  const mesh::MultiBlock grid = test::sample_grid();
+  const std::string dir = test::scratch_dir("volume_continue");
+  const std::string path = dir + "/flow.cgns";
+  auto data_at = [&](int level) {
+    std::vector<io::ZoneSolution> data;
+    for (int z = 0; z < int(grid.blocks.size()); ++z) {
+      data.push_back(make_data(grid.blocks[z].xyz, grid.blocks[z].num_cells(), z, level));
+    }
+    return data;
+  };
+  {
+    io::VolumeWriter first(path, grid, kVariables, "run = 1\n");
+    for (int level = 0; level < 3; ++level)
+      first.write(kSteps[level], kTimes[level], data_at(level));
+  }
+  // Restart from step 20: the levels at 20 and 30 of the first run go.
+  io::VolumeWriter again(path, grid, kVariables, "run = 2\n", io::SeriesStart::Continue);
+  again.write(20, 0.5, data_at(5));
+  again.write(40, 0.75, data_at(6));
+  check_clean(path);
+  const std::vector<int> levels = {0, 5, 6};
+  check_series(path, int(grid.blocks.size()),
+               [&](int z, int level) {
+                 return make_data(grid.blocks[z].xyz, grid.blocks[z].num_cells(), z, levels[level]);
+               },
+               {10, 20, 40}, {0.125, 0.5, 0.75});
+  // After the first write the usual rule holds again.
+  CHECK_THROWS_WITH(again.write(30, 0.6, data_at(7)), Catch::Contains("lies before"));
+
+  SECTION("a file of another case is refused") {
+    mesh::MultiBlock other = grid;
+    other.blocks[1].name = "renamed";
+    CHECK_THROWS_WITH(io::VolumeWriter(path, other, kVariables, "", io::SeriesStart::Continue),
+                      Catch::Contains(path) && Catch::Contains("/Base/blk2") &&
+                          Catch::Contains("written for another case"));
+  }
+  SECTION("a missing file is started new") {
+    const std::string fresh = dir + "/fresh.cgns";
+    io::SurfaceWriter surface(fresh, grid, kVariables, "", io::SeriesStart::Continue);
+    CHECK(test::cgnscheck(fresh).exit_code == 0);
+  }
 }
