@@ -7,6 +7,8 @@ add_library(flapwing_beam
   banded.cpp
   structure.cpp
   statics.cpp
+  hht.cpp
+  modal.cpp
 )
 add_library(flapwing::beam ALIAS flapwing_beam)
 target_link_libraries(flapwing_beam PUBLIC flapwing_root Eigen3::Eigen)

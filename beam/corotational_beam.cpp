@@ -162,6 +162,8 @@ CorotationalBeam::CorotationalBeam(const Section& s, const Vec3& X1, const Vec3&
                                    const Vec3& yref) {
   const Vec3 d = X2 - X1;
   l0_ = d.norm();
+  X1_ = X1;
+  X2_ = X2;
   if (!(l0_ > 0.0)) throw InputError("beam: element of zero length");
   const Vec3 e1 = d / l0_;
   Vec3 e3 = e1.cross(yref);
@@ -187,19 +189,11 @@ Vec9 CorotationalBeam::local_displacements(const ElementConfig& c, Mat3* Rr) con
   return q;
 }
 
-double CorotationalBeam::internal(const ElementConfig& c, Vec14* f, Mat14* K) const {
-  const RigidFrame fr = rigid_frame(c, R0_);
+namespace {
+// Global force (eq. 19) and tangent (eq. 20) from the local force f_L and local tangent K_L.
+void to_global(const RigidFrame& fr, const Vec3& th1, const Vec3& th2, const Vec9& fL,
+               const Mat9* KLp, Vec14* f, Mat14* K) {
   const Mat3& Rr = fr.Rr;
-  Vec9 qL;
-  qL[0] = fr.ln - l0_;
-  const Vec3 th1 = log_so3(Rr.transpose() * c.R1 * R0_);
-  const Vec3 th2 = log_so3(Rr.transpose() * c.R2 * R0_);
-  qL << fr.ln - l0_, th1, th2, c.a1, c.a2;
-  Vec9 fL;
-  Mat9 KL;
-  const double energy = local_.evaluate(qL, &fL, K ? &KL : nullptr);
-  if (!f && !K) return energy;
-
   // Rotation-vector to spin transformation (Battini & Pacoste eq. 15): delta theta = Ts^-1 dw.
   const Mat3 T1 = ts_inv(th1), T2 = ts_inv(th2);
   Vec9 fa = fL;
@@ -224,7 +218,8 @@ double CorotationalBeam::internal(const ElementConfig& c, Vec14* f, Mat14* K) co
   fi[12] = fa[7];
   fi[13] = fa[8];
   if (f) *f = to_element(fi);
-  if (!K) return energy;
+  if (!K) return;
+  const Mat9& KL = *KLp;
 
   // K_a = H^T K_L H + K_h, H = diag(1, Ts^-1(th1), Ts^-1(th2), 1, 1).
   Mat9 H = Mat9::Identity();
@@ -260,7 +255,40 @@ double CorotationalBeam::internal(const ElementConfig& c, Vec14* f, Mat14* K) co
   Kg -= eta_variation_term(fr, fa.segment<3>(1) + fa.segment<3>(4), GtEt);
   Ki.topLeftCorner<12, 12>() += Kg;
   *K = to_element(Ki);
+}
+}  // namespace
+
+double CorotationalBeam::internal(const ElementConfig& c, Vec14* f, Mat14* K) const {
+  const RigidFrame fr = rigid_frame(c, R0_);
+  const Mat3& Rr = fr.Rr;
+  Vec9 qL;
+  const Vec3 th1 = log_so3(Rr.transpose() * c.R1 * R0_);
+  const Vec3 th2 = log_so3(Rr.transpose() * c.R2 * R0_);
+  qL << fr.ln - l0_, th1, th2, c.a1, c.a2;
+  Vec9 fL;
+  Mat9 KL;
+  const double energy = local_.evaluate(qL, &fL, K ? &KL : nullptr);
+  if (!f && !K) return energy;
+  to_global(fr, th1, th2, fL, K ? &KL : nullptr, f, K);
   return energy;
+}
+
+Vec9 CorotationalBeam::local_force(const ElementConfig& c) const {
+  Vec9 fL;
+  local_.evaluate(local_displacements(c), &fL, nullptr);
+  return fL;
+}
+
+Mat14 CorotationalBeam::stress_stiffness(const Vec9& fL) const {
+  ElementConfig c;
+  c.x1 = X1_;
+  c.x2 = X2_;
+  c.R1 = c.R2 = Mat3::Identity();
+  const RigidFrame fr = rigid_frame(c, R0_);
+  const Mat9 KL = local_.stress_stiffness(fL[0]);
+  Mat14 K;
+  to_global(fr, Vec3::Zero(), Vec3::Zero(), fL, &KL, nullptr, &K);
+  return K;
 }
 
 Mat14 CorotationalBeam::mass(const ElementConfig& c) const {

@@ -39,6 +39,13 @@ class CorotationalBeam {
   // Local displacements q_L (eq. 14) and the rigid frame R_r (eq. 7).
   Vec9 local_displacements(const ElementConfig& c, Mat3* Rr = nullptr) const;
 
+  // Initial-stress (geometric) stiffness at the initial configuration for the local forces
+  // f_L of a reference state: eq. (20) without the material part B^T K_L B, with the local
+  // stress matrix of LocalBeam::stress_stiffness. Used for linearised buckling.
+  Mat14 stress_stiffness(const Vec9& fL) const;
+  // Local force f_L (eq. 21) in configuration c.
+  Vec9 local_force(const ElementConfig& c) const;
+
   // Consistent mass of the co-rotated element, M_G = E M_L E^T (eq. 26).
   Mat14 mass(const ElementConfig& c) const;
   // Inertia force f_k = M_G a + g(v) from Lagrange's equations for T = v^T M_G v / 2 with
@@ -49,6 +56,7 @@ class CorotationalBeam {
 
  private:
   double l0_ = 0.0;
+  Vec3 X1_ = Vec3::Zero(), X2_ = Vec3::Zero();
   Mat3 R0_ = Mat3::Identity();
   LocalBeam local_;
   Mat14 ML_ = Mat14::Zero();  // local consistent mass in internal order {u1 w1 u2 w2 a1 a2}

@@ -61,7 +61,23 @@ LocalBeam::LocalBeam(const Section& s, double l0)
       GJ_(s.G * s.J),
       EIw_(s.E * s.Iw),
       EIp_(s.E * s.polar()),
-      EIrr_(s.E * s.Irr) {}
+      EIrr_(s.E * s.Irr) {
+  Ip_over_A_ = s.polar() / s.A;
+}
+
+Mat9 LocalBeam::stress_stiffness(double N) const {
+  Mat9 K = Mat9::Zero();
+  const Mat2 C = rotation_membrane_matrix();
+  const Mat4 Gt = twist_rate_matrix(l0_);
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) {
+      K(kBendY[i], kBendY[j]) = N * l0_ * C(i, j);
+      K(kBendZ[i], kBendZ[j]) = N * l0_ * C(i, j);
+    }
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) K(kTwist[i], kTwist[j]) = N * Ip_over_A_ * Gt(i, j);
+  return K;
+}
 
 double LocalBeam::evaluate(const Vec9& q, Vec9* f, Mat9* K) const {
   const double l = l0_;

@@ -32,11 +32,15 @@ class LocalBeam {
   double length() const { return l0_; }
   // Strain energy, local force f_L = dPhi/dq_L and tangent K_L = d2Phi/dq_L2 (eq. 21).
   double evaluate(const Vec9& q, Vec9* f, Mat9* K) const;
+  // Part of K_L proportional to the axial force N at q_L = 0: N l0 C on the bending rotations
+  // and N (Ip/A) int phi'^2 on the twist (Wagner), the local initial-stress matrix.
+  Mat9 stress_stiffness(double N) const;
   // Linear (small-displacement) stiffness at q_L = 0.
   Mat9 linear_stiffness() const;
 
  private:
   double l0_ = 0.0;
+  double Ip_over_A_ = 0.0;
   double EA_ = 0, EIy_ = 0, EIz_ = 0, GJ_ = 0, EIw_ = 0, EIp_ = 0, EIrr_ = 0;
 };
 

@@ -19,6 +19,16 @@ void zero_fixed(const Structure& st, Eigen::VectorXd& r) {
     if (st.fixed(i)) r[i] = 0.0;
 }
 
+}  // namespace
+
+bool converged(const std::vector<double>& residuals, double tolerance) {
+  const size_t k = residuals.size();
+  if (residuals[k - 1] < tolerance) return true;
+  // Round-off floor: the residual no longer decreases although it is already tiny.
+  return k >= 2 && residuals[k - 1] < 1e-5 && residuals[k - 1] > 0.5 * residuals[k - 2];
+}
+
+namespace {
 // Tangent with constrained rows/columns replaced by identity, factorised.
 void factor_tangent(const Structure& st, const BeamState& s, BandMatrix& K,
                     Eigen::VectorXd& f_int) {
@@ -48,7 +58,7 @@ StaticResult solve_static(const Structure& st, BeamState& s, const Eigen::Vector
       const double scale = std::max({free_norm(st, f), free_norm(st, f_int), 1e-30});
       const double res = free_norm(st, r) / scale;
       step.residuals.push_back(res);
-      if (res < opt.tolerance) {
+      if (converged(step.residuals, opt.tolerance)) {
         ok = true;
         break;
       }
@@ -85,7 +95,8 @@ StaticResult solve_displacement_control(const Structure& st, BeamState& s,
       const double scale = std::max({free_norm(st, lambda * f_ext), free_norm(st, f_int), 1e-30});
       const double res = free_norm(st, r) / scale;
       step.residuals.push_back(res);
-      if (it > 0 && res < opt.tolerance && std::abs(remaining) < 1e-14 * std::abs(target)) {
+      if (it > 0 && converged(step.residuals, opt.tolerance) &&
+          std::abs(remaining) < 1e-14 * std::abs(target)) {
         ok = true;
         break;
       }

@@ -25,6 +25,10 @@ struct StaticResult {
   std::vector<StaticStep> steps;
 };
 
+// Newton stopping rule on the relative residual history: below tolerance, or stagnating at
+// the round-off floor below 1e-5 (the correction no longer changes the state).
+bool converged(const std::vector<double>& residuals, double tolerance);
+
 // Applies lambda = k / steps, k = 1..steps, of the dead nodal load f_ext (7 per node). Fixed
 // DOFs keep the value they have in s.
 StaticResult solve_static(const Structure& st, BeamState& s, const Eigen::VectorXd& f_ext,

@@ -1,3 +1,7 @@
 flapwing_add_test(NAME beam_element_unit SOURCES test_element.cpp LIBS flapwing::beam LABELS unit)
 flapwing_add_test(NAME beam_statics_verification SOURCES test_statics.cpp LIBS flapwing::beam
                   LABELS verification)
+flapwing_add_test(NAME beam_modal_verification SOURCES test_modal.cpp LIBS flapwing::beam
+                  LABELS verification)
+flapwing_add_test(NAME beam_torsion_verification SOURCES test_torsion.cpp LIBS flapwing::beam
+                  LABELS verification)

@@ -1,0 +1,84 @@
+#pragma once
+// HHT-alpha time integration (Hilber, Hughes & Taylor 1977) of the co-rotational beam, paper
+// section 3.4, eqs. (28)-(37): Newmark kinematics (28)-(31) on the spatial incremental
+// rotation, the HHT equilibrium (35) solved by Newton-Raphson with the iteration matrix
+// (1 + alpha) K_G + K_Dyn (eqs. 32, 36). The first iteration from q_{n+1} = q_n is the
+// predictor of eqs. (36)-(37). Prescribed root motion (plunge z_m(t), pitch theta_m(t)) is
+// imposed on driven nodes as exact rigid-body kinematics, with loads supplied from outside
+// each step (the coupling may re-solve a step with new loads before accepting it).
+#include <Eigen/Dense>
+#include <vector>
+
+#include "beam/structure.hpp"
+
+namespace flapwing::beam {
+
+struct HhtOptions {
+  double alpha = -0.05;  // in [-1/3, 0]; gamma = 1/2 - alpha, beta = (1 - alpha)^2 / 4
+  int max_iterations = 30;
+  double tolerance = 1e-8;  // on |residual| / max(|f_k|, |f_int|, |f_ext|)
+};
+
+// Rigid motion of the root frame: plunge z_m(t) = z0 cos(2 pi f t + phase_z) along
+// `direction` and pitch theta_m(t) = theta0 sin(2 pi f t + phase_theta) about `axis` through
+// `pivot` (paper section 5: z_m = z0 cos(2 pi f_m t), theta_m = theta0 sin(2 pi f_m t)).
+struct RootMotion {
+  double z0 = 0.0, theta0 = 0.0, frequency = 0.0;
+  double phase_z = 0.0, phase_theta = 0.0;
+  Vec3 direction = Vec3(0.0, 0.0, 1.0);
+  Vec3 axis = Vec3(0.0, 1.0, 0.0);
+  Vec3 pivot = Vec3::Zero();
+
+  // Position, rotation, velocity (7) and acceleration (7) of a driven node at time t.
+  void evaluate(double t, const Vec3& X, Vec3& x, Mat3& R, Eigen::Matrix<double, 7, 1>& v,
+                Eigen::Matrix<double, 7, 1>& a) const;
+};
+
+struct StepReport {
+  bool converged = false;
+  int iterations = 0;
+  std::vector<double> residuals;
+};
+
+class HhtAlpha {
+ public:
+  HhtAlpha(const Structure& st, const HhtOptions& opt);
+  // Starts from `s` (velocities included) at time s.t; the initial acceleration follows from
+  // equilibrium with the loads set so far.
+  void initialize(const BeamState& s);
+  void set_root_motion(const RootMotion& m, const std::vector<int>& driven_nodes);
+  // External nodal forces and moments (7 per node, global frame) acting at t_{n+1}.
+  void set_loads(const Eigen::VectorXd& f);
+  // Solves t_n -> t_n + dt from the accepted state; may be called again (new loads) before
+  // accept(). The trial state is then current().
+  StepReport solve_step(double dt);
+  void accept();
+  StepReport step(double dt);
+
+  const BeamState& current() const { return trial_; }
+  const BeamState& accepted() const { return state_; }
+  double time() const { return state_.t; }
+  double strain_energy() const { return st_.internal(trial_, nullptr, nullptr); }
+  double kinetic_energy() const { return st_.kinetic_energy(trial_); }
+
+  // Checkpoint of the full accepted state as a flat vector; restore continues bit for bit.
+  std::vector<double> save() const;
+  void restore(const std::vector<double>& data);
+
+ private:
+  bool constrained(int dof) const { return constrained_[dof] != 0; }
+  void prescribe(BeamState& s, double t) const;
+  double free_norm(const Eigen::VectorXd& r) const;
+
+  const Structure& st_;
+  HhtOptions opt_;
+  double gamma_ = 0.5, beta_ = 0.25;
+  RootMotion motion_;
+  std::vector<int> driven_;
+  std::vector<char> constrained_, driven_dof_;
+  BeamState state_, trial_;
+  Eigen::VectorXd f_ext_n_, f_int_n_, f_ext_;
+  BandMatrix S_;
+};
+
+}  // namespace flapwing::beam
