@@ -11,13 +11,16 @@ using detail::CgnsFile;
 
 namespace {
 
-void check_zone_names(const CgnsFile& f, const mesh::MultiBlock& grid) {
+// Checked before the file is created, so that a bad grid leaves no file behind.
+void check_zone_names(const std::string& path, const mesh::MultiBlock& grid) {
   std::set<std::string> names;
   for (const auto& b : grid.blocks) {
     if (b.name.empty() || b.name.size() > 32 || b.name.find('/') != std::string::npos) {
-      f.fail("/Base", "zone name '" + b.name + "' is not a valid CGNS name");
+      throw InputError(path + ": /Base: zone name '" + b.name + "' is not a valid CGNS name");
     }
-    if (!names.insert(b.name).second) f.fail("/Base/" + b.name, "zone name used twice");
+    if (!names.insert(b.name).second) {
+      throw InputError(path + ": /Base/" + b.name + ": zone name used twice");
+    }
   }
 }
 
@@ -32,8 +35,8 @@ void write_case(const std::string& path, const mesh::MultiBlock& grid,
                 const std::string& settings_toml) {
   mesh::MultiBlock complete = grid;
   mesh::complete_interfaces(complete);
+  check_zone_names(path, complete);
   CgnsFile f(path, CG_MODE_WRITE);
-  check_zone_names(f, complete);
   const int B = detail::write_base(f, 3);
   detail::write_families(f, B, detail::families_of(f, complete));
   for (const auto& b : complete.blocks) {

@@ -5,7 +5,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <set>
 
@@ -89,16 +91,17 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
   check_content(c, path);
   const std::string tmp = path + ".tmp";
   std::error_code ec;
-  const bool tmp_was_there = std::filesystem::exists(tmp, ec);
   try {
     write_file(tmp, c);
   } catch (...) {
-    if (!tmp_was_there) std::filesystem::remove(tmp, ec);
+    // Our half-written file goes; whatever else blocks the name (a directory) stays.
+    if (std::filesystem::is_regular_file(tmp, ec)) std::filesystem::remove(tmp, ec);
     throw;
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
     std::filesystem::remove(tmp, ec);
-    throw InputError(path + ": cannot rename " + tmp + " to it");
+    throw InputError(path + ": cannot rename " + tmp + " to it (" + why + ")");
   }
   const std::string dir = std::filesystem::path(path).parent_path().string();
   sync_path(dir.empty() ? "." : dir);

@@ -69,6 +69,18 @@ TEST_CASE("missing, truncated and non-CGNS files are reported with the file name
   CHECK_THROWS_WITH(io::write_settings(missing, "x"), Contains(missing));
 }
 
+TEST_CASE("write_case refuses zone names CGNS cannot hold, before creating the file",
+          "[io][cgns]") {
+  const std::string path = test::scratch_dir("bad_names") + "/case.cgns";
+  mesh::MultiBlock grid = test::sample_grid();
+  grid.blocks[2].name = grid.blocks[0].name;
+  CHECK_THROWS_WITH(io::write_case(path, grid, ""),
+                    Contains(path) && Contains("/Base/blk1") && Contains("used twice"));
+  grid.blocks[2].name = std::string(33, 'z');
+  CHECK_THROWS_WITH(io::write_case(path, grid, ""), Contains("not a valid CGNS name"));
+  CHECK_FALSE(std::filesystem::exists(path));
+}
+
 TEST_CASE("unstructured and 2D zones are rejected naming the node", "[io][cgns]") {
   const std::string dir = test::scratch_dir("bad_zones");
   SECTION("unstructured") {

@@ -137,6 +137,12 @@ TEST_CASE("a failed checkpoint write keeps the previous checkpoint", "[io][hdf5]
     CHECK_FALSE(fs::exists(path + ".tmp"));
   }
 
+  // The rename fails when the name is taken by a non-empty directory: no temporary remains.
+  const std::string taken = dir + "/taken.h5";
+  fs::create_directories(taken + "/inside");
+  CHECK_THROWS_WITH(io::write_checkpoint(taken, old), Contains(taken) && Contains("cannot rename"));
+  CHECK_FALSE(fs::exists(taken + ".tmp"));
+
   // A name HDF5 cannot store fails before anything is written.
   io::Checkpoint bad = sample_checkpoint(9);
   bad.zone_names[1] = "a/b";
