@@ -19,15 +19,20 @@ struct GridMotion {
 };
 
 struct BlockFlow {
-  mesh::CellField q;     // primitive (p, u, v, w, T), 2 ghost layers
-  mesh::CellField grad;  // cell gradients of u, v, w, T (for viscous fluxes), ghosts filled
-  mesh::CellField res;   // residual R (steady + physical time term)
-  mesh::CellField dq;    // pseudo-time update
+  mesh::CellField q;             // primitive (p, u, v, w, T), 2 ghost layers
+  mesh::CellField grad;          // cell gradients of u, v, w, T (for viscous fluxes), ghosts filled
+  mesh::CellField res;           // residual R (steady + physical time term)
+  mesh::CellField dq;            // pseudo-time update
   mesh::CellField vw_n, vw_nm1;  // V W at physical time levels n and n-1 (BDF2)
   mesh::CellField dtau;          // local pseudo time step
   explicit BlockFlow(const mesh::Ijk& cells)
-      : q(cells, 5), grad(cells, kNumGradients), res(cells, 5), dq(cells, 5), vw_n(cells, 5),
-        vw_nm1(cells, 5), dtau(cells, 1) {}
+      : q(cells, 5),
+        grad(cells, kNumGradients),
+        res(cells, 5),
+        dq(cells, 5),
+        vw_n(cells, 5),
+        vw_nm1(cells, 5),
+        dtau(cells, 1) {}
 };
 
 // Time levels available for the physical time derivative.

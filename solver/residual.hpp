@@ -29,9 +29,8 @@ void cell_gradients(const mesh::BlockMetrics& m, const mesh::CellView& q,
 
 // Subtracts the viscous fluxes: face gradient = mean of the two cell gradients with the
 // difference across the face replacing its component along the line of centres.
-void viscous_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m,
-                      const mesh::CellView& q, const mesh::CellView& grad,
-                      const mesh::CellView& res);
+void viscous_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m, const mesh::CellView& q,
+                      const mesh::CellView& grad, const mesh::CellView& res);
 
 // Adds the physical time derivative of V W (BDF1 or BDF2; eq. (1) first term).
 void time_residual(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMetrics& m,

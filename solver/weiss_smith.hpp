@@ -24,6 +24,7 @@
 //             l.r = +-2 rho c' for lambda = u' +- c'.
 // The construction never diagonalises numerically.
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "solver/gas_model.hpp"
@@ -80,6 +81,36 @@ inline Vec5 weiss_smith_apply(const GasModel& gas, const Vec5& q, double ur, con
   y[4] = s * total_enthalpy(gas, q) - x[kP] + rho * (u.dot(xu) + gas.cp() * x[kT]);
   return y;
 }
+
+// Gamma frozen at one state, with the state-dependent coefficients computed once (for applying
+// Gamma to several vectors, e.g. the columns of a Jacobian).
+class WeissSmith {
+ public:
+  WeissSmith(const GasModel& gas, const Vec5& q, double ur)
+      : u_(velocity(q)),
+        rho_(density(gas, q)),
+        rho_T_(-rho_ / q[kT]),
+        theta_(weiss_smith_theta(gas, q, ur)),
+        H_(total_enthalpy(gas, q)),
+        rho_cp_(rho_ * gas.cp()) {}
+
+  double theta() const { return theta_; }
+
+  // Gamma x (same formula as weiss_smith_apply).
+  Vec5 apply(const Vec5& x) const {
+    const Vec3 xu = x.segment<3>(kU);
+    const double s = theta_ * x[kP] + rho_T_ * x[kT];
+    Vec5 y;
+    y[0] = s;
+    y.segment<3>(1) = s * u_ + rho_ * xu;
+    y[4] = s * H_ - x[kP] + rho_ * u_.dot(xu) + rho_cp_ * x[kT];
+    return y;
+  }
+
+ private:
+  Vec3 u_;
+  double rho_, rho_T_, theta_, H_, rho_cp_;
+};
 
 // Gamma^{-1} x without forming or factorising Gamma: Gamma = M P (header comment), so
 //   Gamma^{-1} x = P^{-1} M^{-1} x,  P^{-1} y = y - (c^2 - Ur^2)/c^4 y_p (c^2, 0, 0, 0,
@@ -145,15 +176,21 @@ class WeissSmithEigensystem {
     return out;
   }
 
-  // |Gamma^{-1} A| dq with Harten's fix: delta = eps (|u'| + c') on the acoustic and
-  // eps_convective (|u'| + c') on the convective eigenvalues.
-  Vec5 apply_abs(const Vec5& dq, double eps_acoustic, double eps_convective) const {
+  // Entropy-fixed |U|, |u'+c'|, |u'-c'|: Harten's fix with delta = eps (|u'| + c') on the
+  // acoustic and eps_convective (|u'| + c') on the convective eigenvalues (0: plain |.|).
+  std::array<double, 3> abs_eigenvalues(double eps_acoustic, double eps_convective) const {
     const double sr = spectral_radius();
     const double f0 = eps_convective > 0.0 ? harten_abs(U_, eps_convective * sr) : std::abs(U_);
     const double dac = eps_acoustic * sr;
     const double fp = eps_acoustic > 0.0 ? harten_abs(plus(), dac) : std::abs(plus());
     const double fm = eps_acoustic > 0.0 ? harten_abs(minus(), dac) : std::abs(minus());
-    return apply(dq, f0, fp, fm);
+    return {f0, fp, fm};
+  }
+
+  // |Gamma^{-1} A| dq with the entropy fix of abs_eigenvalues.
+  Vec5 apply_abs(const Vec5& dq, double eps_acoustic, double eps_convective) const {
+    const auto f = abs_eigenvalues(eps_acoustic, eps_convective);
+    return apply(dq, f[0], f[1], f[2]);
   }
 
   // Right eigenvector of an acoustic wave (sign = +1: u'+c', -1: u'-c'), primitive variables.

@@ -82,6 +82,7 @@ TEST_CASE("Weiss-Smith apply equals the matrix product", "[solver][weiss-smith]"
     for (int i = 0; i < 5; ++i) x[i] = random_vector(rng)[0];
     const Vec5 ref = weiss_smith_matrix(s.gas, s.q, s.ur) * x;
     worst = std::max(worst, rel_err(weiss_smith_apply(s.gas, s.q, s.ur, x), ref));
+    worst = std::max(worst, rel_err(WeissSmith(s.gas, s.q, s.ur).apply(x), ref));
   }
   CHECK(worst < 1e-12);
 }
