@@ -10,3 +10,6 @@ target_link_libraries(flapwing_mesh PUBLIC Eigen3::Eigen)
 target_sources(flapwing_mesh PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/motion.cpp
   ${CMAKE_CURRENT_LIST_DIR}/deform_gcl.cpp)
+target_sources(flapwing_mesh PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/rbf.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/deform.cpp)

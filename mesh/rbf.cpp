@@ -1,0 +1,200 @@
+#include "mesh/rbf.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "mesh/error.hpp"
+
+namespace flapwing::mesh {
+
+namespace {
+
+double dot(const Vec3& a, const Vec3& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+double dist(const Vec3& a, const Vec3& b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                   (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+// Solves the symmetric positive definite system A x = b (Cholesky; LU if round-off spoils it).
+Eigen::MatrixXd solve_spd(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  Eigen::LLT<Eigen::MatrixXd> llt(a);
+  if (llt.info() == Eigen::Success) return llt.solve(b);
+  return a.partialPivLu().solve(b);
+}
+
+}  // namespace
+
+RbfInterpolant::RbfInterpolant(std::vector<Vec3> points, const RbfOptions& options)
+    : points_(std::move(points)), opt_(options), phi_{options.support_radius} {
+  if (!(opt_.support_radius > 0.0))
+    throw InputError("RBF deformation: the support radius must be positive");
+  if (!(opt_.tolerance > 0.0)) throw InputError("RBF deformation: the tolerance must be positive");
+  if (points_.empty()) throw InputError("RBF deformation: the grid has no wall nodes");
+  if (opt_.symmetry) {
+    Vec3& n = opt_.symmetry->normal;
+    const double l = std::sqrt(dot(n, n));
+    FLAPWING_ASSERT(l > 0.0);
+    for (double& c : n) c /= l;
+  }
+  is_centre_.assign(points_.size(), 0);
+}
+
+Vec3 RbfInterpolant::mirror(const Vec3& x) const {
+  if (!opt_.symmetry) return x;
+  const auto& s = *opt_.symmetry;
+  const double h = dot({x[0] - s.point[0], x[1] - s.point[1], x[2] - s.point[2]}, s.normal);
+  return {x[0] - 2 * h * s.normal[0], x[1] - 2 * h * s.normal[1], x[2] - 2 * h * s.normal[2]};
+}
+
+void RbfInterpolant::solve(const std::vector<Vec3>& d) {
+  const int n = int(centres_.size());
+  const bool sym = opt_.symmetry.has_value();
+  const Vec3 nrm = sym ? opt_.symmetry->normal : Vec3{0, 0, 0};
+  Eigen::MatrixXd even(n, n), rhs(n, 3);
+  std::vector<int> off;  // centres off the symmetry plane carry the odd (normal) part
+  for (int a = 0; a < n; ++a) {
+    const Vec3& xa = points_[centres_[a]];
+    for (int b = 0; b < n; ++b) {
+      const Vec3& xb = points_[centres_[b]];
+      even(a, b) = phi_(dist(xa, xb)) + (sym ? phi_(dist(xa, mirror(xb))) : 0.0);
+    }
+    const Vec3& da = d[centres_[a]];
+    const double dn = dot(da, nrm);
+    for (int c = 0; c < 3; ++c) rhs(a, c) = da[c] - dn * nrm[c];
+    if (sym && dist(xa, mirror(xa)) > 1e-9 * opt_.support_radius) off.push_back(a);
+  }
+  const Eigen::MatrixXd alpha = solve_spd(even, rhs);
+  std::vector<double> beta(n, 0.0);
+  if (!off.empty()) {
+    const int m = int(off.size());
+    Eigen::MatrixXd odd(m, m), rn(m, 1);
+    for (int a = 0; a < m; ++a) {
+      const Vec3& xa = points_[centres_[off[a]]];
+      for (int b = 0; b < m; ++b) {
+        const Vec3& xb = points_[centres_[off[b]]];
+        odd(a, b) = phi_(dist(xa, xb)) - phi_(dist(xa, mirror(xb)));
+      }
+      rn(a, 0) = dot(d[centres_[off[a]]], nrm);
+    }
+    const Eigen::MatrixXd b = solve_spd(odd, rn);
+    for (int a = 0; a < m; ++a) beta[off[a]] = b(a, 0);
+  }
+  cx_.resize(n), cy_.resize(n), cz_.resize(n), mx_.resize(n), my_.resize(n), mz_.resize(n);
+  ax_.resize(n), ay_.resize(n), az_.resize(n), an_.resize(n);
+  for (int c = 0; c < 3; ++c) lo_[c] = 1e300, hi_[c] = -1e300;
+  for (int a = 0; a < n; ++a) {
+    const Vec3& x = points_[centres_[a]];
+    const Vec3 y = mirror(x);
+    cx_[a] = x[0], cy_[a] = x[1], cz_[a] = x[2];
+    mx_[a] = y[0], my_[a] = y[1], mz_[a] = y[2];
+    ax_[a] = alpha(a, 0), ay_[a] = alpha(a, 1), az_[a] = alpha(a, 2), an_[a] = beta[a];
+    for (int c = 0; c < 3; ++c) {
+      lo_[c] = std::min({lo_[c], x[c], y[c]});
+      hi_[c] = std::max({hi_[c], x[c], y[c]});
+    }
+  }
+  for (int c = 0; c < 3; ++c) lo_[c] -= opt_.support_radius, hi_[c] += opt_.support_radius;
+}
+
+void RbfInterpolant::evaluate(const double* xyz, long n, double* out) const {
+  const int nc = int(cx_.size());
+  const bool sym = opt_.symmetry.has_value();
+  const double r2max = opt_.support_radius * opt_.support_radius;
+  const double inv = 1.0 / opt_.support_radius;
+  const Vec3 nrm = sym ? opt_.symmetry->normal : Vec3{0, 0, 0};
+  auto wendland_sq = [&](double r2) {  // phi from the squared distance, r2 < R^2
+    const double q = std::sqrt(r2) * inv, a = 1.0 - q, a2 = a * a;
+    return a2 * a2 * (4.0 * q + 1.0);
+  };
+  for (long p = 0; p < n; ++p) {
+    const double x = xyz[3 * p], y = xyz[3 * p + 1], z = xyz[3 * p + 2];
+    double sx = 0.0, sy = 0.0, sz = 0.0, sn = 0.0;
+    if (x >= lo_[0] && x <= hi_[0] && y >= lo_[1] && y <= hi_[1] && z >= lo_[2] && z <= hi_[2]) {
+      for (int c = 0; c < nc; ++c) {
+        double e = 0.0, o = 0.0;
+        const double r2 =
+            (x - cx_[c]) * (x - cx_[c]) + (y - cy_[c]) * (y - cy_[c]) + (z - cz_[c]) * (z - cz_[c]);
+        if (r2 < r2max) e = o = wendland_sq(r2);
+        if (sym) {
+          const double m2 = (x - mx_[c]) * (x - mx_[c]) + (y - my_[c]) * (y - my_[c]) +
+                            (z - mz_[c]) * (z - mz_[c]);
+          if (m2 < r2max) {
+            const double w = wendland_sq(m2);
+            e += w;
+            o -= w;
+          }
+        }
+        sx += ax_[c] * e;
+        sy += ay_[c] * e;
+        sz += az_[c] * e;
+        sn += an_[c] * o;
+      }
+    }
+    out[3 * p] = sx + sn * nrm[0];
+    out[3 * p + 1] = sy + sn * nrm[1];
+    out[3 * p + 2] = sz + sn * nrm[2];
+  }
+}
+
+Vec3 RbfInterpolant::evaluate(const Vec3& x) const {
+  Vec3 s;
+  evaluate(x.data(), 1, s.data());
+  return s;
+}
+
+void RbfInterpolant::wall_errors(const std::vector<Vec3>& d, std::vector<double>& err) const {
+  std::vector<double> s(3 * points_.size());
+  evaluate(points_.data()->data(), long(points_.size()), s.data());
+  err.resize(points_.size());
+  for (std::size_t i = 0; i < points_.size(); ++i)
+    err[i] = dist({s[3 * i], s[3 * i + 1], s[3 * i + 2]}, d[i]);
+}
+
+RbfFitStats RbfInterpolant::fit(const std::vector<Vec3>& d) {
+  FLAPWING_ASSERT(d.size() == points_.size());
+  RbfFitStats st;
+  for (const Vec3& v : d) st.max_displacement = std::max(st.max_displacement, std::sqrt(dot(v, v)));
+  const double tol = opt_.tolerance * st.max_displacement;
+  if (centres_.empty()) {
+    const auto big = std::max_element(
+        d.begin(), d.end(), [](const Vec3& a, const Vec3& b) { return dot(a, a) < dot(b, b); });
+    const int first = int(big - d.begin());
+    centres_.push_back(first);
+    is_centre_[first] = 1;
+    st.reselected = true;
+  }
+  std::vector<double> err;
+  std::vector<int> order(points_.size());
+  for (;;) {
+    solve(d);
+    ++st.passes;
+    wall_errors(d, err);
+    st.max_error = *std::max_element(err.begin(), err.end());
+    if (st.max_error <= tol) break;
+    // Greedy step: add the worst nodes, a third of the current count at a time.
+    std::iota(order.begin(), order.end(), 0);
+    const int batch = 1 + int(centres_.size()) / 3;
+    std::partial_sort(order.begin(), order.begin() + std::min<std::size_t>(order.size(), 4 * batch),
+                      order.end(), [&](int a, int b) { return err[a] > err[b]; });
+    int added = 0;
+    for (int q = 0; q < int(order.size()) && added < batch && err[order[q]] > tol; ++q) {
+      if (is_centre_[order[q]]) continue;
+      centres_.push_back(order[q]);
+      is_centre_[order[q]] = 1;
+      ++added;
+    }
+    st.reselected = true;
+    if (added == 0 || int(centres_.size()) > opt_.max_centres)
+      throw RunError("RBF deformation: " + std::to_string(centres_.size()) +
+                     " centres do not reach the tolerance " + std::to_string(opt_.tolerance) +
+                     " (max wall error " + std::to_string(st.max_error) + " m)");
+  }
+  st.centres = int(centres_.size());
+  return st;
+}
+
+}  // namespace flapwing::mesh
