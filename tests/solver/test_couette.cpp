@@ -17,25 +17,13 @@
 #include "solver/flux_jacobian.hpp"
 #include "solver/roe.hpp"
 #include "solver/viscous_flux.hpp"
+#include "tests/solver/block_tridiagonal.hpp"
 
 using namespace flapwing::solver;
 
 namespace {
 
-std::vector<Vec5> block_tridiagonal_solve(std::vector<Mat5> lower, std::vector<Mat5> diag,
-                                          std::vector<Mat5> upper, std::vector<Vec5> rhs) {
-  const int n = static_cast<int>(diag.size());
-  for (int i = 1; i < n; ++i) {
-    const Mat5 m = lower[i] * diag[i - 1].partialPivLu().inverse();
-    diag[i] -= m * upper[i - 1];
-    rhs[i] -= m * rhs[i - 1];
-  }
-  std::vector<Vec5> x(n);
-  x[n - 1] = diag[n - 1].partialPivLu().solve(rhs[n - 1]);
-  for (int i = n - 2; i >= 0; --i)
-    x[i] = diag[i].partialPivLu().solve(rhs[i] - upper[i] * x[i + 1]);
-  return x;
-}
+using flapwing::solver::test::block_tridiagonal_solve;
 
 struct CouetteResult {
   int iterations;
