@@ -13,3 +13,13 @@ flapwing_add_test(NAME io_solution_writer SOURCES test_solution_writer.cpp
                   LIBS io_test_support LABELS unit)
 flapwing_add_test(NAME io_checkpoint SOURCES test_checkpoint.cpp
                   LIBS io_test_support flapwing_hdf5 LABELS unit)
+
+# ParaView's own reader on our output, where ParaView (pvpython) is installed.
+find_program(FLAPWING_PVPYTHON pvpython)
+set(FLAPWING_PARAVIEW_CHECK ${CMAKE_CURRENT_SOURCE_DIR}/../../tools/check_paraview.py)
+if(FLAPWING_PVPYTHON AND EXISTS ${FLAPWING_PARAVIEW_CHECK})
+  flapwing_add_test(NAME io_paraview SOURCES test_paraview.cpp LIBS io_test_support
+                    LABELS regression)
+  target_compile_definitions(io_paraview PRIVATE FLAPWING_PVPYTHON="${FLAPWING_PVPYTHON}"
+                             FLAPWING_PARAVIEW_CHECK="${FLAPWING_PARAVIEW_CHECK}")
+endif()

@@ -18,8 +18,9 @@ const std::vector<std::string> kVariables = {"Density", "VelocityX", "Pressure"}
 const std::vector<int> kSteps = {10, 20, 30};
 const std::vector<double> kTimes = {0.125, 0.25, 0.375};
 
+// Every node moves between levels: a stretch and a translation growing with the level.
 double moved(double x, int d, int level) {
-  return x + (d == 1 ? 0.01 * level * x : 0.0);
+  return x * (1.0 + 0.01 * level) + 0.05 * level * d;
 }
 double field_value(int zone, int var, long cell, int level) {
   return 1000.0 * zone + 100.0 * var + cell + 0.5 * level;
