@@ -13,3 +13,4 @@ target_sources(flapwing_mesh PRIVATE
 target_sources(flapwing_mesh PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/rbf.cpp
   ${CMAKE_CURRENT_LIST_DIR}/deform.cpp)
+target_sources(flapwing_mesh PRIVATE ${CMAKE_CURRENT_LIST_DIR}/deform_connect.cpp)
