@@ -28,6 +28,18 @@ void RootMotion::evaluate(double t, const Vec3& X, Vec3& x, Mat3& R, Eigen::Matr
   a.segment<3>(3) = omd;
 }
 
+BeamState rigid_frame_state(const Structure& st, const RootMotion& m, double t) {
+  BeamState s = st.initial_state();
+  s.t = t;
+  for (int n = 0; n < st.nodes(); ++n) {
+    Eigen::Matrix<double, 7, 1> v, a;
+    m.evaluate(t, st.initial_position(n), s.x[n], s.R[n], v, a);
+    s.v.segment<7>(kNodeDofs * n) = v;
+    s.a.segment<7>(kNodeDofs * n) = a;
+  }
+  return s;
+}
+
 HhtAlpha::HhtAlpha(const Structure& st, const HhtOptions& opt) : st_(st), opt_(opt) {
   if (!(opt.alpha >= -1.0 / 3.0 - 1e-15 && opt.alpha <= 0.0))
     throw InputError("hht: alpha = " + std::to_string(opt.alpha) + " must lie in [-1/3, 0]");
@@ -138,12 +150,13 @@ StepReport HhtAlpha::solve_step(double h) {
       for (int i = std::max(0, j - S_.upper()); i <= std::min(n - 1, j + S_.lower()); ++i)
         S_(i, j) *= (1.0 + al);
     const Eigen::VectorXd fk = st_.inertia(s, s.v, s.a, &S_, 1.0 / (b * h * h), g / (b * h));
+    const double floor = roundoff_floor(S_, s);
     // Eq. (35).
     Eigen::VectorXd r = (1.0 + al) * (f_ext_ - f_int) - fk - al * (f_ext_n_ - f_int_n_);
     const double scale = std::max({free_norm(fk), free_norm(f_int), free_norm(f_ext_), 1e-30});
     const double res = free_norm(r) / scale;
     rep.residuals.push_back(res);
-    if (converged(rep.residuals, opt_.tolerance)) {
+    if (free_norm(r) <= std::max(opt_.tolerance * scale, floor)) {
       rep.converged = true;
       break;
     }

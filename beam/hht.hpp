@@ -34,6 +34,10 @@ struct RootMotion {
                 Eigen::Matrix<double, 7, 1>& a) const;
 };
 
+// The whole structure moving rigidly with the root frame at time t (positions, rotations and
+// rates): a start consistent with the prescribed motion.
+BeamState rigid_frame_state(const Structure& st, const RootMotion& m, double t);
+
 struct StepReport {
   bool converged = false;
   int iterations = 0;

@@ -21,22 +21,25 @@ void zero_fixed(const Structure& st, Eigen::VectorXd& r) {
 
 }  // namespace
 
-bool converged(const std::vector<double>& residuals, double tolerance) {
-  const size_t k = residuals.size();
-  if (residuals[k - 1] < tolerance) return true;
-  // Round-off floor: the residual no longer decreases although it is already tiny.
-  return k >= 2 && residuals[k - 1] < 1e-5 && residuals[k - 1] > 0.5 * residuals[k - 2];
+double roundoff_floor(const BandMatrix& K, const BeamState& s) {
+  double kmax = 0.0, xmax = 1e-300;
+  for (int i = 0; i < K.size(); ++i) kmax = std::max(kmax, std::abs(K(i, i)));
+  for (const Vec3& x : s.x) xmax = std::max(xmax, x.cwiseAbs().maxCoeff());
+  return 10.0 * std::sqrt(double(K.size())) * 2.2e-16 * kmax * xmax;
 }
 
 namespace {
-// Tangent with constrained rows/columns replaced by identity, factorised.
-void factor_tangent(const Structure& st, const BeamState& s, BandMatrix& K,
-                    Eigen::VectorXd& f_int) {
+// Tangent with constrained rows/columns replaced by identity, factorised; returns the
+// round-off floor of the residual.
+double factor_tangent(const Structure& st, const BeamState& s, BandMatrix& K,
+                      Eigen::VectorXd& f_int) {
   K.set_zero();
   st.internal(s, &f_int, &K);
+  const double floor = roundoff_floor(K, s);
   for (int i = 0; i < st.dofs(); ++i)
     if (st.fixed(i)) K.constrain(i);
   if (!K.factorize()) throw RunError("beam statics: singular tangent stiffness");
+  return floor;
 }
 }  // namespace
 
@@ -52,13 +55,13 @@ StaticResult solve_static(const Structure& st, BeamState& s, const Eigen::Vector
     const Eigen::VectorXd f = step.lambda * f_ext;
     bool ok = false;
     for (int it = 0; it <= opt.max_iterations; ++it) {
-      factor_tangent(st, s, K, f_int);
+      const double floor = factor_tangent(st, s, K, f_int);
       Eigen::VectorXd r = f - f_int;
       zero_fixed(st, r);
       const double scale = std::max({free_norm(st, f), free_norm(st, f_int), 1e-30});
       const double res = free_norm(st, r) / scale;
       step.residuals.push_back(res);
-      if (converged(step.residuals, opt.tolerance)) {
+      if (free_norm(st, r) <= std::max(opt.tolerance * scale, floor)) {
         ok = true;
         break;
       }
@@ -89,13 +92,13 @@ StaticResult solve_displacement_control(const Structure& st, BeamState& s,
     double remaining = target / steps;  // displacement still to apply in this step
     bool ok = false;
     for (int it = 0; it <= opt.max_iterations; ++it) {
-      factor_tangent(st, s, K, f_int);
+      const double floor = factor_tangent(st, s, K, f_int);
       Eigen::VectorXd r = lambda * f_ext - f_int;
       zero_fixed(st, r);
       const double scale = std::max({free_norm(st, lambda * f_ext), free_norm(st, f_int), 1e-30});
       const double res = free_norm(st, r) / scale;
       step.residuals.push_back(res);
-      if (it > 0 && converged(step.residuals, opt.tolerance) &&
+      if (it > 0 && free_norm(st, r) <= std::max(opt.tolerance * scale, floor) &&
           std::abs(remaining) < 1e-14 * std::abs(target)) {
         ok = true;
         break;

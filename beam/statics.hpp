@@ -25,9 +25,9 @@ struct StaticResult {
   std::vector<StaticStep> steps;
 };
 
-// Newton stopping rule on the relative residual history: below tolerance, or stagnating at
-// the round-off floor below 1e-5 (the correction no longer changes the state).
-bool converged(const std::vector<double>& residuals, double tolerance);
+// Newton stops when |r| <= max(tolerance * scale, floor): floor is the round-off level of the
+// residual, ~ 10 sqrt(n) eps max|K_ii| max|x| (positions are stored absolutely).
+double roundoff_floor(const BandMatrix& K, const BeamState& s);
 
 // Applies lambda = k / steps, k = 1..steps, of the dead nodal load f_ext (7 per node). Fixed
 // DOFs keep the value they have in s.

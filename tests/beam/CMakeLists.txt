@@ -5,3 +5,5 @@ flapwing_add_test(NAME beam_modal_verification SOURCES test_modal.cpp LIBS flapw
                   LABELS verification)
 flapwing_add_test(NAME beam_torsion_verification SOURCES test_torsion.cpp LIBS flapwing::beam
                   LABELS verification)
+flapwing_add_test(NAME beam_dynamics_verification SOURCES test_dynamics.cpp LIBS flapwing::beam
+                  LABELS verification)

@@ -125,7 +125,7 @@ TEST_CASE("inertia force linearisation matches finite differences", "[beam][unit
       a[i] = 10.0 * rs.u(rs.gen);
     }
     Mat14 M, C;
-    const Vec14 f = el.inertia(c, v, a, &M, &C);
+    el.inertia(c, v, a, &M, &C);
     Mat14 Mfd, Cfd;
     const double h = 1e-5;
     for (int k = 0; k < 14; ++k) {
