@@ -23,10 +23,15 @@ struct CaseFile {
   ReferenceValues reference;
 };
 
-// Reads any structured multiblock CGNS file (first base). BCs come from ZoneBC (BCType, or
-// FamilyName resolved through Family_t / FamilyBC_t); interfaces from ZoneGridConnectivity
-// GridConnectivity1to1 nodes. Unsupported content gets an InputError naming the file and node.
-// Also calls mesh::complete_interfaces and mesh::validate_topology.
+// Reads any structured multiblock CGNS file (first base; HDF5 or ADF). BCs come from ZoneBC
+// (BCType, or FamilyName resolved through Family_t / FamilyBC_t); interfaces from
+// ZoneGridConnectivity GridConnectivity1to1 nodes. Unsupported content gets an InputError naming
+// the file and node. Also calls mesh::complete_interfaces and mesh::validate_topology.
+// BC types: BCWall, BCWallViscous, BCWallViscousHeatFlux, BCWallViscousIsothermal -> Wall;
+// BCWallInviscid, BCSymmetryPlane -> Symmetry; BCFarfield, BCInflow, BCOutflow -> Farfield;
+// BCInflowSubsonic, BCTunnelInflow -> Inlet; BCOutflowSubsonic, BCTunnelOutflow -> Outlet; any
+// other type is an error. BC ranges: PointRange at Vertex or FaceCenter (I/J/KFaceCenter).
+// Patch::family is the FamilyName (empty if the BC has none).
 CaseFile read_case(const std::string& path);
 
 // As read_case, but without mesh::complete_interfaces and mesh::validate_topology: the zones,
@@ -34,8 +39,12 @@ CaseFile read_case(const std::string& path);
 // incomplete case, e.g. a grid without BCs, before validating it).
 CaseFile read_case_unchecked(const std::string& path);
 
-// Writes a case file: one zone per block, every BC through a Family_t with FamilyBC_t, both
-// sides of every interface as GridConnectivity1to1, and the settings descriptor.
+// Writes a case file: one zone per block, every BC through a Family_t with FamilyBC_t (Wall ->
+// BCWallViscous, Symmetry -> BCSymmetryPlane, Farfield -> BCFarfield, Outlet ->
+// BCOutflowSubsonic, Inlet -> BCInflowSubsonic; patches without a family get one per kind,
+// "Wall", "Farfield", ...), both sides of every interface as GridConnectivity1to1 (missing
+// reverses added), and the settings descriptor (none if the text is empty). BC and connection
+// names are made unique within a zone by appending "_2", "_3", ...
 void write_case(const std::string& path, const mesh::MultiBlock& grid,
                 const std::string& settings_toml);
 

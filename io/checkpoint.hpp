@@ -1,7 +1,8 @@
 #pragma once
 // HDF5 checkpoints: everything needed to continue a run bit for bit. Zone data are stored by
 // zone (input-file block) so that a run restarted on any number of ranks can continue.
-// Layout:  /            attributes: format, step, time, settings (TOML text)
+// Layout:  /            attributes: format (int, 1), step (int64), time (double),
+//                       settings (TOML text, variable-length UTF-8 string; fixed length is read)
 //          /zones/<zone name>/<field>   datasets (double), attribute "zone" = zone index
 //          /global/<name>               datasets (double): beam state, accelerator history ...
 //          /integers/<name>             datasets (int64)
