@@ -7,3 +7,5 @@ flapwing_add_test(NAME beam_torsion_verification SOURCES test_torsion.cpp LIBS f
                   LABELS verification)
 flapwing_add_test(NAME beam_dynamics_verification SOURCES test_dynamics.cpp LIBS flapwing::beam
                   LABELS verification)
+flapwing_add_test(NAME beam_plate_verification SOURCES test_plate.cpp LIBS flapwing::beam
+                  LABELS verification)
