@@ -1,6 +1,5 @@
-# solver: layer 1 of the flow solver -- header-only point functions (gas model, inviscid and
-# viscous fluxes, Weiss-Smith preconditioning, preconditioned Roe flux, flux Jacobians, MUSCL
-# reconstruction, boundary ghost states). See solver/README.md.
-add_library(flapwing_solver INTERFACE)
-target_link_libraries(flapwing_solver INTERFACE flapwing_root Eigen3::Eigen)
+# solver: layer 1 point functions (header-only) + layers 2-4 (block sweeps, boundary plumbing,
+# AF-ADI, pseudo-time iterations).
+add_library(flapwing_solver residual.cpp boundary.cpp af_adi.cpp flow_solver.cpp)
+target_link_libraries(flapwing_solver PUBLIC flapwing_root flapwing::mesh Eigen3::Eigen)
 add_library(flapwing::solver ALIAS flapwing_solver)

@@ -124,7 +124,6 @@ void AfAdi::solve(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMet
           const double vgn = face_vgn(gm, m, d, c[0], c[1], c[2]);
           const double vol = 0.5 * (m.volume.raw()[cl] + m.volume.raw()[cr]);
           const FaceJacobians fj = face_jacobians(cfg, roe, ql, qr, S, vgn, vol);
-          if (!fj.viscous.allFinite() || !fj.plus_left.allFinite() || !fj.minus_right.allFinite()) fprintf(stderr, "face d=%d f=%d vol=%g volL=%g volR=%g S=%g %g %g qr=%g %g %g %g %g visc=%d\n", d, f, vol, m.volume.raw()[cl], m.volume.raw()[cr], S[0],S[1],S[2], qr[0],qr[1],qr[2],qr[3],qr[4], int(fj.viscous.allFinite()));
           // Flux F_f ~ A+ dQ_L + A- dQ_R - N_v (dQ_R - dQ_L): +F into cell f-1, -F into cell f.
           const Mat5 jl = fj.plus_left + fj.viscous, jr = fj.minus_right - fj.viscous;
           if (f > 0 && f < len) {
@@ -150,7 +149,6 @@ void AfAdi::solve(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMet
           if (f == 0) w.diag[0] -= jr + jl * jg;
           else w.diag[len - 1] += jl + jr * jg;
         }
-        for (int t = 0; t < len; ++t) if (!w.diag[t].allFinite() || !w.upper[t].allFinite() || !w.lower[t].allFinite()) { fprintf(stderr, "nonfinite d=%d t=%d c0=%d c1=%d len=%d\n", d, t, c0, c1, len); break; }
         solve_block_tridiagonal(len, w.lower, w.diag, w.upper, w.rhs);
         // dq <- N x for the next factor, x itself after the last.
         for (int t = 0; t < len; ++t) {

@@ -17,9 +17,11 @@ void tangential(int d, int& t0, int& t1) {
   t1 = d == 2 ? 1 : 2;
 }
 
-Beyond beyond_of(mesh::BcKind k) {
+Beyond beyond_of(mesh::BcKind k, const FlowConfig& cfg, const std::string& family) {
   switch (k) {
-    case mesh::BcKind::Wall: return Beyond::Wall;
+    case mesh::BcKind::Wall:
+      return wall_temperature_of(cfg, family) > 0.0 && cfg.viscous ? Beyond::WallIsothermal
+                                                                   : Beyond::Wall;
     case mesh::BcKind::Symmetry: return Beyond::Symmetry;
     case mesh::BcKind::Farfield: return Beyond::Farfield;
     case mesh::BcKind::Outlet: return Beyond::Outlet;
@@ -59,7 +61,7 @@ Beyond BoundaryMap::at(mesh::Face f, int c0, int c1) const {
   return beyond[static_cast<int>(f)][std::size_t(c1) * cells[t0] + c0];
 }
 
-BoundaryMap make_boundary_map(const mesh::Block& b) {
+BoundaryMap make_boundary_map(const mesh::Block& b, const FlowConfig& cfg) {
   BoundaryMap map;
   map.cells = b.cells;
   for (int f = 0; f < 6; ++f) {
@@ -73,9 +75,21 @@ BoundaryMap make_boundary_map(const mesh::Block& b) {
     for (int c1 = p.range.lo[t1]; c1 < p.range.hi[t1]; ++c1)
       for (int c0 = p.range.lo[t0]; c0 < p.range.hi[t0]; ++c0)
         map.beyond[static_cast<int>(p.face)][std::size_t(c1) * b.cells[t0] + c0] =
-            beyond_of(p.kind);
+            beyond_of(p.kind, cfg, p.family);
   }
   return map;
+}
+
+Vec3 wall_slide_of(const FlowConfig& cfg, const std::string& family) {
+  for (const auto& [f, v] : cfg.wall_velocity)
+    if (f == family) return v;
+  return Vec3::Zero();
+}
+
+double wall_temperature_of(const FlowConfig& cfg, const std::string& family) {
+  for (const auto& [f, t] : cfg.wall_temperature)
+    if (f == family) return t;
+  return 0.0;
 }
 
 BoundaryFace boundary_face(const mesh::BlockMetrics& m, const GridMotion& gm, mesh::Face f,
@@ -95,8 +109,10 @@ Vec5 ghost_state(const FlowConfig& cfg, Beyond k, const Vec5& qi, const Boundary
                  double ur_floor) {
   switch (k) {
     case Beyond::Wall:
-      if (cfg.viscous) return ghost_no_slip_adiabatic_wall(qi, bf.v_face);
-      return ghost_symmetry(qi, bf.S_out, bf.vgn_out);
+      if (!cfg.viscous) return ghost_symmetry(qi, bf.S_out, bf.vgn_out);
+      return ghost_no_slip_adiabatic_wall(qi, bf.v_face);
+    case Beyond::WallIsothermal:
+      return ghost_no_slip_isothermal_wall(qi, bf.v_face, bf.T_wall);
     case Beyond::Symmetry: return ghost_symmetry(qi, bf.S_out, bf.vgn_out);
     case Beyond::Farfield:
       return ghost_far_field(cfg.gas, qi, cfg.q_inf, bf.S_out, bf.vgn_out, ur_floor,
@@ -115,8 +131,9 @@ Mat5 ghost_state_jacobian(const FlowConfig& cfg, Beyond k, const Vec5& qi, const
                           double ur_floor) {
   switch (k) {
     case Beyond::Wall:
-      if (cfg.viscous) return ghost_no_slip_adiabatic_wall_jacobian();
-      return ghost_symmetry_jacobian(bf.S_out);
+      if (!cfg.viscous) return ghost_symmetry_jacobian(bf.S_out);
+      return ghost_no_slip_adiabatic_wall_jacobian();
+    case Beyond::WallIsothermal: return ghost_no_slip_isothermal_wall_jacobian();
     case Beyond::Symmetry: return ghost_symmetry_jacobian(bf.S_out);
     case Beyond::Farfield:
       return ghost_far_field_jacobian(cfg.gas, qi, bf.S_out, bf.vgn_out, ur_floor,
@@ -133,10 +150,15 @@ Mat5 ghost_state_jacobian(const FlowConfig& cfg, Beyond k, const Vec5& qi, const
 void fill_boundary_ghosts(const FlowConfig& cfg, const mesh::Block& b, const mesh::BlockMetrics& m,
                           const GridMotion& gm, const mesh::CellView& q) {
   for (const mesh::Patch& p : b.patches) {
-    const Beyond kind = beyond_of(p.kind);
-    const bool mirror = kind == Beyond::Wall || kind == Beyond::Symmetry;
+    const Beyond kind = beyond_of(p.kind, cfg, p.family);
+    const Vec3 slide = wall_slide_of(cfg, p.family);
+    const double T_wall = wall_temperature_of(cfg, p.family);
+    const bool mirror =
+        kind == Beyond::Wall || kind == Beyond::WallIsothermal || kind == Beyond::Symmetry;
     for_each_patch_cell(b, p, [&](int, int, auto&& cell, const mesh::Ijk& fi) {
-      const BoundaryFace bf = boundary_face(m, gm, p.face, fi);
+      BoundaryFace bf = boundary_face(m, gm, p.face, fi);
+      bf.v_face += slide;
+      bf.T_wall = T_wall;
       const mesh::Ijk i1 = cell(1, false), g1 = cell(1, true), i2 = cell(2, false),
                       g2 = cell(2, true);
       const Eigen::Map<const Vec5> q1(q(i1[0], i1[1], i1[2]));

@@ -15,7 +15,15 @@
 namespace flapwing::solver {
 
 // What lies beyond a face cell: another block (interface) or a boundary condition.
-enum class Beyond : std::int8_t { Interface = -1, Wall, Symmetry, Farfield, Outlet, Inlet };
+enum class Beyond : std::int8_t {
+  Interface = -1,
+  Wall,            // adiabatic no-slip wall (slip wall in inviscid runs)
+  WallIsothermal,  // no-slip wall at a fixed temperature
+  Symmetry,
+  Farfield,
+  Outlet,
+  Inlet
+};
 
 struct BoundaryMap {
   // beyond[f][c0 + n0 * c1]: face f (CGNS order), c0/c1 the tangential cells, ascending dirs.
@@ -24,13 +32,19 @@ struct BoundaryMap {
   Beyond at(mesh::Face f, int c0, int c1) const;
 };
 
-BoundaryMap make_boundary_map(const mesh::Block& b);
+// Walls whose family has a temperature in cfg.wall_temperature become WallIsothermal.
+BoundaryMap make_boundary_map(const mesh::Block& b, const FlowConfig& cfg);
+
+// Sliding velocity and wall temperature the settings give the family (zero: none / adiabatic).
+Vec3 wall_slide_of(const FlowConfig& cfg, const std::string& family);
+double wall_temperature_of(const FlowConfig& cfg, const std::string& family);
 
 // Outward area vector, outward grid volume flux and face grid velocity of a boundary face cell.
 struct BoundaryFace {
   Vec3 S_out;
   double vgn_out;
   Vec3 v_face;
+  double T_wall = 0.0;  // > 0: isothermal wall at this temperature
 };
 BoundaryFace boundary_face(const mesh::BlockMetrics& m, const GridMotion& gm, mesh::Face f,
                            const mesh::Ijk& face_index);

@@ -1,5 +1,9 @@
 #pragma once
 // Settings of the flow solver (layers 2-4), filled by the program from the case settings.
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "solver/gas_model.hpp"
 #include "solver/muscl.hpp"
 #include "solver/roe.hpp"
@@ -20,6 +24,11 @@ struct FlowConfig {
   // Boundary data.
   Vec5 q_inf = Vec5::Zero();   // free-stream primitive state (far field, inlet velocity)
   double outlet_pressure = 0;  // static pressure of pressure outlets
+  // Walls of these families slide with the given velocity (added to the grid velocity), e.g.
+  // the lid of a driven cavity.
+  std::vector<std::pair<std::string, Vec3>> wall_velocity;
+  // Walls of these families are isothermal at the given temperature (others are adiabatic).
+  std::vector<std::pair<std::string, double>> wall_temperature;
   // Implicit operator: thin-layer viscous Jacobians in the AF-ADI factors.
   bool implicit_viscous = true;
 };

@@ -25,7 +25,7 @@ FlowSolver::FlowSolver(const mesh::Partition& part, const mesh::HaloExchange& ha
   for (int p : part.local) {
     const mesh::Block& b = part.pieces.blocks[p];
     blocks_.emplace_back(b.cells);
-    bmaps_.push_back(make_boundary_map(b));
+    bmaps_.push_back(make_boundary_map(b, cfg));
     adi_.emplace_back();
     at_rest_.emplace_back();
   }

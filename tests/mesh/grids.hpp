@@ -27,6 +27,20 @@ inline std::vector<mesh::Transform> all_orientations() {
   return out;
 }
 
+// The 24 orientations with determinant +1 (right-handed blocks stay right-handed): the ones a
+// flow solver accepts.
+inline std::vector<mesh::Transform> proper_orientations() {
+  std::vector<mesh::Transform> out;
+  for (const auto& t : all_orientations()) {
+    int det = 0;  // determinant of the signed permutation matrix
+    const int a = std::abs(t.t[0]) - 1, b = std::abs(t.t[1]) - 1;
+    const bool even = (a == 0 && b == 1) || (a == 1 && b == 2) || (a == 2 && b == 0);
+    det = (even ? 1 : -1) * (t.t[0] > 0 ? 1 : -1) * (t.t[1] > 0 ? 1 : -1) * (t.t[2] > 0 ? 1 : -1);
+    if (det > 0) out.push_back(t);
+  }
+  return out;
+}
+
 // A C-grid block: the rectangle (u, v) in [-a, a] x [0, b] mapped by z = (u + i v)^2. Its jmin
 // face folds onto itself (u and -u meet on the positive real axis): a wake-cut
 // self-connection with Transform [-1, -2, 3], written as two interfaces.
@@ -119,8 +133,8 @@ struct OGrid {
 };
 
 // A 2 x 2 x 2 box of blocks with distinct spacings per direction, stretching in y, and every
-// block in another of the 48 orientations.
-inline mesh::BoxGridSpec rotated_box_spec(int seed = 0) {
+// block in another of the 48 orientations (right_handed: of the 24 proper rotations only).
+inline mesh::BoxGridSpec rotated_box_spec(int seed = 0, bool right_handed = false) {
   mesh::BoxGridSpec s;
   s.lo = {0.0, 0.0, 0.0};
   s.hi = {1.0, 1.7, 0.6};
@@ -129,9 +143,9 @@ inline mesh::BoxGridSpec rotated_box_spec(int seed = 0) {
   s.stretch = {1.0, 1.04, 1.0};
   for (int f = 0; f < 6; ++f) s.bc[f] = {mesh::BcKind::Farfield, "farfield"};
   s.bc[2] = {mesh::BcKind::Wall, "wall"};
-  const auto all = all_orientations();
+  const auto all = right_handed ? proper_orientations() : all_orientations();
   s.orientation = [all, seed](int bi, int bj, int bk) {
-    return all[(8 * seed + bi + 2 * bj + 4 * bk) % 48];
+    return all[(8 * seed + bi + 2 * bj + 4 * bk) % all.size()];
   };
   return s;
 }

@@ -1,0 +1,34 @@
+// Free-stream preservation on a curvilinear, rotated multiblock grid at rest: with far-field
+// boundaries the residual of the uniform free stream is zero to round-off, and pseudo-time
+// iterations keep it there (reference: exact conservation of sum_f S_f = 0 per cell).
+#include <catch2/catch.hpp>
+
+#include "mesh/box_grid.hpp"
+#include "tests/mesh/grids.hpp"
+#include "tests/solver_flow/fixture.hpp"
+
+using namespace flapwing;
+
+TEST_CASE("flow: free stream is preserved on a curvilinear rotated multiblock grid", "[flow]") {
+  auto spec = test::rotated_box_spec(2, true);
+  for (auto& bc : spec.bc) bc = {mesh::BcKind::Farfield, "farfield"};
+  mesh::MultiBlock zones = mesh::make_box_grid(spec);
+  test::wiggle(zones, spec.lo, spec.hi, 0.04);
+  for (bool viscous : {false, true})
+    for (bool precondition : {false, true}) {
+      auto cfg = test::basic_config(0.05, 1000.0, viscous);
+      cfg.roe.precondition = precondition;
+      cfg.q_inf = solver::free_stream(cfg.gas, solver::Vec3(0.8, 0.36, 0.48));
+      test::FlowFixture fx(zones, cfg, 11);
+      const auto r0 = fx.flow->residual();
+      INFO("viscous " << viscous << " precondition " << precondition << " residual "
+                      << r0.total());
+      // Scale of the residual terms: p_inf |S| / V = p_inf / h_min (h_min = 0.6 / 16); the
+      // pressure terms alone are O(1) in it, round-off is ~1e-16 of it. A missing metric term or
+      // an inconsistent flux leaves O(1e-3..1) of the scale.
+      const double scale = cfg.gas.free_stream_pressure() / (0.6 / 16);
+      CHECK(r0.total() < 1e-13 * scale);
+      const auto rep = fx.flow->solve(10, 99.0);
+      CHECK(rep.last.total() < 1e-12 * scale);
+    }
+}
