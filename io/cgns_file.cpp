@@ -3,6 +3,7 @@
 #include <cgnslib.h>
 #include <hdf5.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 
@@ -11,11 +12,17 @@
 namespace flapwing::io::detail {
 
 void silence_hdf5_errors() {
-  // HDF5 1.10 crashes in its exit handler when a file ever failed to write (disk full, quota):
-  // keep it from installing that handler. This only works before the library initialises, so
-  // it comes first; all our files are closed explicitly anyway.
-  static const bool no_atexit = [] { return H5dont_atexit() >= 0; }();
-  (void)no_atexit;
+  static const bool once = [] {
+    // A reader of a solution file (ParaView showing a running case) must not make our next
+    // write fail: without locking, HDF5 lets us open the file although it is open elsewhere.
+    // HDF5_USE_FILE_LOCKING=TRUE in the environment keeps locking on.
+    setenv("HDF5_USE_FILE_LOCKING", "FALSE", 0);
+    // HDF5 1.10 crashes in its exit handler when a file ever failed to write (disk full,
+    // quota): keep it from installing that handler. This only works before the library
+    // initialises, so it comes first; all our files are closed explicitly anyway.
+    return H5dont_atexit() >= 0;
+  }();
+  (void)once;
   H5Eset_auto(H5E_DEFAULT, nullptr, nullptr);
 }
 

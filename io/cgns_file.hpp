@@ -7,7 +7,9 @@ namespace flapwing::io::detail {
 
 // Keeps the HDF5 library from printing error stacks for files it cannot read (we report the
 // failure ourselves) and, on the first call, from installing its exit handler (which crashes
-// after a failed write). Call it before any other HDF5 or CGNS call.
+// after a failed write) and from locking files (unless HDF5_USE_FILE_LOCKING is set), so that
+// a viewer reading a solution file does not stop the run. Call it before any other HDF5 or
+// CGNS call.
 void silence_hdf5_errors();
 
 class CgnsFile {

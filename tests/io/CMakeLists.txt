@@ -23,3 +23,10 @@ if(FLAPWING_PVPYTHON AND EXISTS ${FLAPWING_PARAVIEW_CHECK})
   target_compile_definitions(io_paraview PRIVATE FLAPWING_PVPYTHON="${FLAPWING_PVPYTHON}"
                              FLAPWING_PARAVIEW_CHECK="${FLAPWING_PARAVIEW_CHECK}")
 endif()
+
+# A second process holding a solution file open (as ParaView does) must not stop the writer.
+add_executable(io_hdf5_holder hdf5_holder.cpp)
+target_link_libraries(io_hdf5_holder PRIVATE flapwing_hdf5)
+target_compile_definitions(io_solution_writer PRIVATE
+                           FLAPWING_HDF5_HOLDER="$<TARGET_FILE:io_hdf5_holder>")
+add_dependencies(io_solution_writer io_hdf5_holder)

@@ -3,8 +3,12 @@
 #include <cgnslib.h>
 
 #include <catch2/catch.hpp>
+#include <chrono>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <functional>
+#include <thread>
 
 #include "io/solution_writer.hpp"
 #include "io_support.hpp"
@@ -313,4 +317,36 @@ TEST_CASE("writers continue the series of an existing file after a restart", "[i
     io::SurfaceWriter surface(fresh, grid, kVariables, "", io::SeriesStart::Continue);
     CHECK(test::cgnscheck(fresh).exit_code == 0);
   }
+}
+
+TEST_CASE("a reader holding the file open does not stop the writer", "[io][cgns]") {
+  const mesh::MultiBlock grid = test::sample_grid();
+  const std::string path = test::scratch_dir("volume_held") + "/flow.cgns";
+  io::VolumeWriter writer(path, grid, kVariables, "");
+  auto data_at = [&](int level) {
+    std::vector<io::ZoneSolution> data;
+    for (int z = 0; z < int(grid.blocks.size()); ++z) {
+      data.push_back(make_data(grid.blocks[z].xyz, grid.blocks[z].num_cells(), z, level));
+    }
+    return data;
+  };
+  writer.write(kSteps[0], kTimes[0], data_at(0));
+  // The holder runs in the background; wait (bounded) until it has the file open.
+  REQUIRE(std::system(("'" FLAPWING_HDF5_HOLDER "' '" + path + "' 2 &").c_str()) == 0);
+  const std::string marker = path + ".held";
+  for (int i = 0; i < 100 && !std::filesystem::exists(marker); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  REQUIRE(std::filesystem::exists(marker));
+  CHECK_NOTHROW(writer.write(kSteps[1], kTimes[1], data_at(1)));
+  CHECK_NOTHROW(io::VolumeWriter(path, grid, kVariables, "", io::SeriesStart::Continue));
+  for (int i = 0; i < 200 && std::filesystem::exists(marker); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  CHECK_FALSE(std::filesystem::exists(marker));
+  writer.write(kSteps[2], kTimes[2], data_at(2));
+  check_clean(path);
+  check_series(path, int(grid.blocks.size()), [&](int z, int level) {
+    return make_data(grid.blocks[z].xyz, grid.blocks[z].num_cells(), z, level);
+  });
 }
