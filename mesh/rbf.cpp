@@ -100,43 +100,73 @@ void RbfInterpolant::solve(const std::vector<Vec3>& d) {
   for (int c = 0; c < 3; ++c) lo_[c] -= opt_.support_radius, hi_[c] += opt_.support_radius;
 }
 
+namespace {
+
+// The sources (centres and mirror images) within R of a box, structure of arrays: each adds
+// phi (ax, ay, az) to the in-plane part and phi an to the normal part of the displacement.
+struct Sources {
+  std::vector<double> x, y, z, ax, ay, az, an;
+  void clear() {
+    for (auto* v : {&x, &y, &z, &ax, &ay, &az, &an}) v->clear();
+  }
+  void add(double px, double py, double pz, double a0, double a1, double a2, double a3) {
+    x.push_back(px), y.push_back(py), z.push_back(pz);
+    ax.push_back(a0), ay.push_back(a1), az.push_back(a2), an.push_back(a3);
+  }
+};
+
+double box_dist2(const double* lo, const double* hi, double x, double y, double z) {
+  const double dx = std::max({lo[0] - x, 0.0, x - hi[0]});
+  const double dy = std::max({lo[1] - y, 0.0, y - hi[1]});
+  const double dz = std::max({lo[2] - z, 0.0, z - hi[2]});
+  return dx * dx + dy * dy + dz * dz;
+}
+
+}  // namespace
+
 void RbfInterpolant::evaluate(const double* xyz, long n, double* out) const {
   const int nc = int(cx_.size());
   const bool sym = opt_.symmetry.has_value();
-  const double r2max = opt_.support_radius * opt_.support_radius;
-  const double inv = 1.0 / opt_.support_radius;
+  const double R = opt_.support_radius, r2max = R * R, inv = 1.0 / R;
   const Vec3 nrm = sym ? opt_.symmetry->normal : Vec3{0, 0, 0};
-  auto wendland_sq = [&](double r2) {  // phi from the squared distance, r2 < R^2
-    const double q = std::sqrt(r2) * inv, a = 1.0 - q, a2 = a * a;
-    return a2 * a2 * (4.0 * q + 1.0);
-  };
-  for (long p = 0; p < n; ++p) {
-    const double x = xyz[3 * p], y = xyz[3 * p + 1], z = xyz[3 * p + 2];
-    double sx = 0.0, sy = 0.0, sz = 0.0, sn = 0.0;
-    if (x >= lo_[0] && x <= hi_[0] && y >= lo_[1] && y <= hi_[1] && z >= lo_[2] && z <= hi_[2]) {
-      for (int c = 0; c < nc; ++c) {
-        double e = 0.0, o = 0.0;
-        const double r2 =
-            (x - cx_[c]) * (x - cx_[c]) + (y - cy_[c]) * (y - cy_[c]) + (z - cz_[c]) * (z - cz_[c]);
-        if (r2 < r2max) e = o = wendland_sq(r2);
-        if (sym) {
-          const double m2 = (x - mx_[c]) * (x - mx_[c]) + (y - my_[c]) * (y - my_[c]) +
-                            (z - mz_[c]) * (z - mz_[c]);
-          if (m2 < r2max) {
-            const double w = wendland_sq(m2);
-            e += w;
-            o -= w;
-          }
-        }
-        sx += ax_[c] * e;
-        sy += ay_[c] * e;
-        sz += az_[c] * e;
-        sn += an_[c] * o;
+  constexpr long kChunk = 64;  // consecutive nodes (neighbours along i) share one source list
+  Sources src;
+  for (long p0 = 0; p0 < n; p0 += kChunk) {
+    const long p1 = std::min(n, p0 + kChunk);
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    for (long p = p0; p < p1; ++p)
+      for (int c = 0; c < 3; ++c) {
+        lo[c] = std::min(lo[c], xyz[3 * p + c]);
+        hi[c] = std::max(hi[c], xyz[3 * p + c]);
       }
+    src.clear();
+    for (int c = 0; c < nc; ++c) {
+      if (box_dist2(lo, hi, cx_[c], cy_[c], cz_[c]) < r2max)
+        src.add(cx_[c], cy_[c], cz_[c], ax_[c], ay_[c], az_[c], an_[c]);
+      if (sym && box_dist2(lo, hi, mx_[c], my_[c], mz_[c]) < r2max)
+        src.add(mx_[c], my_[c], mz_[c], ax_[c], ay_[c], az_[c], -an_[c]);
     }
-    out[3 * p] = sx + sn * nrm[0];
-    out[3 * p + 1] = sy + sn * nrm[1];
-    out[3 * p + 2] = sz + sn * nrm[2];
+    const int ns = int(src.x.size());
+    const double *sx = src.x.data(), *sy = src.y.data(), *sz = src.z.data();
+    const double *a0 = src.ax.data(), *a1 = src.ay.data(), *a2 = src.az.data(), *a3 = src.an.data();
+    for (long p = p0; p < p1; ++p) {
+      const double x = xyz[3 * p], y = xyz[3 * p + 1], z = xyz[3 * p + 2];
+      double ex = 0.0, ey = 0.0, ez = 0.0, en = 0.0;
+      // Branch-free Wendland C2: q = min(r / R, 1) gives phi = 0 outside the support.
+      for (int s = 0; s < ns; ++s) {
+        const double r2 =
+            (x - sx[s]) * (x - sx[s]) + (y - sy[s]) * (y - sy[s]) + (z - sz[s]) * (z - sz[s]);
+        const double q = std::sqrt(std::min(r2, r2max)) * inv, a = 1.0 - q, aa = a * a;
+        const double phi = aa * aa * (4.0 * q + 1.0);
+        ex += a0[s] * phi;
+        ey += a1[s] * phi;
+        ez += a2[s] * phi;
+        en += a3[s] * phi;
+      }
+      out[3 * p] = ex + en * nrm[0];
+      out[3 * p + 1] = ey + en * nrm[1];
+      out[3 * p + 2] = ez + en * nrm[2];
+    }
   }
 }
 

@@ -6,3 +6,6 @@ flapwing_add_test(NAME mesh_wing_rbf SOURCES test_rbf.cpp LIBS flapwing::mesh
                   LABELS unit verification)
 flapwing_add_test(NAME mesh_wing_connect SOURCES test_connect.cpp LIBS flapwing::mesh
                   LABELS unit)
+flapwing_add_test(NAME mesh_wing_case SOURCES test_wing_case.cpp
+                  LIBS flapwing::mesh flapwing::io LABELS unit)
+add_dependencies(mesh_wing_case flapwing-wing-grid)

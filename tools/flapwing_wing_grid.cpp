@@ -1,0 +1,93 @@
+// flapwing-wing-grid: writes a case file with a C-H grid around the Heathcote et al. (2008)
+// NACA 0012 rectangular wing and the case settings for their water-tunnel conditions.
+//   flapwing-wing-grid --level coarse -o wing.cgns [--set section.key=value]...
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <iostream>
+#include <sstream>
+
+#include "flapwing_version.hpp"
+#include "io/cgns_case.hpp"
+#include "io/settings.hpp"
+#include "mesh/error.hpp"
+#include "mesh/quality.hpp"
+#include "mesh/wing_grid.hpp"
+#include "mesh/wing_plot3d.hpp"
+
+namespace {
+
+bool schema_has(const std::string& key) {
+  for (const auto& k : flapwing::io::settings_schema())
+    if (k.key == key) return true;
+  return false;
+}
+
+// Heathcote, Wang & Gursul (2008): water, U = 0.3 m/s, c = 0.1 m, Re = 30,000. The flow is
+// incompressible; the preconditioned (Weiss-Smith) compressible solver runs it at M = 0.05,
+// where compressibility changes the loads by O(M^2) = 0.25 % while the preconditioned system
+// stays well conditioned (plunge speeds reach 0.64 U at k = 1.82: local M < 0.09).
+std::string heathcote_settings(const flapwing::mesh::WingGridSpec& s, const std::string& level) {
+  std::ostringstream t;
+  t << "[case]\ntitle = \"Heathcote et al. (2008) NACA 00" << int(100 * s.thickness + 0.5)
+    << " rectangular wing, " << level << " grid\"\n";
+  t << "[flow]\nmach = 0.05\nreynolds = 30000.0\nlength = " << s.chord
+    << "\nvelocity = 0.3\ndensity = 1000.0\n";
+  if (schema_has("time.mode")) t << "[time]\nmode = \"unsteady\"\n";
+  return t.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"flapwing-wing-grid " FLAPWING_VERSION
+               ": C-H grid around a rectangular NACA 00xx wing (Heathcote et al. 2008) as a "
+               "flapwing case file"};
+  std::string level = "coarse", output = "wing.cgns", plot3d;
+  std::vector<std::string> overrides;
+  bool no_case = false;
+  flapwing::mesh::WingGridSpec cli;
+  app.add_option("--level", level,
+                 "coarse (~27k cells), medium (~100k), paper (~390k), fine (~1.2M)")
+      ->capture_default_str();
+  app.add_option("-o,--output", output, "case file to write")->capture_default_str();
+  app.add_option("--set", overrides, "override a setting: section.key=value (repeatable)");
+  app.add_option("--thickness", cli.thickness, "section thickness t/c")->capture_default_str();
+  app.add_option("--chord", cli.chord, "chord c, m")->capture_default_str();
+  app.add_option("--semi-span", cli.semi_span, "semi-span b, m")->capture_default_str();
+  app.add_option("--far-field", cli.far_field, "far-field distance / c (>= 15)")
+      ->capture_default_str();
+  app.add_option("--first-cell", cli.first_cell, "wall-normal first cell / c")
+      ->capture_default_str();
+  app.add_option("--plot3d", plot3d, "also write the grid as formatted multi-block Plot3D");
+  app.add_flag("--no-case", no_case, "only build the grid and print its quality");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    auto spec = flapwing::mesh::wing_grid_spec(flapwing::mesh::wing_level_from_name(level));
+    spec.thickness = cli.thickness;
+    spec.chord = cli.chord;
+    spec.semi_span = cli.semi_span;
+    spec.far_field = cli.far_field;
+    spec.first_cell = cli.first_cell;
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto grid = flapwing::mesh::make_wing_grid(spec);
+    const double secs =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const auto q = flapwing::mesh::grid_quality(grid);
+    std::cout << "flapwing-wing-grid: " << level << " grid built in " << secs << " s\n"
+              << q.report(grid);
+    if (q.min_volume <= 0.0) throw flapwing::InputError("the grid has a non-positive cell");
+    if (!plot3d.empty()) flapwing::mesh::write_plot3d(plot3d, grid);
+    if (!no_case) {
+      const auto settings = flapwing::io::Settings::parse(heathcote_settings(spec, level),
+                                                          "flapwing-wing-grid", overrides)
+                                .to_toml();
+      flapwing::io::write_case(output, grid, settings);
+      std::cout << "flapwing-wing-grid: wrote " << output << " (" << grid.blocks.size()
+                << " zones, " << grid.num_cells() << " cells)\n";
+    }
+  } catch (const flapwing::InputError& e) {
+    std::cerr << "flapwing-wing-grid: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
