@@ -12,3 +12,10 @@ add_library(flapwing_beam
 )
 add_library(flapwing::beam ALIAS flapwing_beam)
 target_link_libraries(flapwing_beam PUBLIC flapwing_root Eigen3::Eigen)
+
+# Case files and drivers of the standalone app (TOML through toml++).
+add_library(flapwing_beam_case case.cpp case_run.cpp)
+target_link_libraries(flapwing_beam_case PUBLIC flapwing_beam tomlplusplus::tomlplusplus)
+
+add_executable(flapwing-beam main.cpp)
+target_link_libraries(flapwing-beam PRIVATE flapwing_beam_case CLI11::CLI11)

@@ -9,3 +9,4 @@ flapwing_add_test(NAME beam_dynamics_verification SOURCES test_dynamics.cpp LIBS
                   LABELS verification)
 flapwing_add_test(NAME beam_plate_verification SOURCES test_plate.cpp LIBS flapwing::beam
                   LABELS verification)
+flapwing_add_test(NAME beam_case_unit SOURCES test_case.cpp LIBS flapwing_beam_case LABELS unit)
