@@ -9,3 +9,5 @@ flapwing_add_test(NAME mesh_wing_connect SOURCES test_connect.cpp LIBS flapwing:
 flapwing_add_test(NAME mesh_wing_case SOURCES test_wing_case.cpp
                   LIBS flapwing::mesh flapwing::io LABELS unit)
 add_dependencies(mesh_wing_case flapwing-wing-grid)
+flapwing_add_test(NAME mesh_wing_motion SOURCES test_motion_grid.cpp LIBS flapwing::mesh
+                  LABELS unit verification)

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "mesh/naca.hpp"
+#include "mesh/partition.hpp"
 #include "mesh/quality.hpp"
 #include "mesh/wing_grid.hpp"
 #include "mesh/wing_section.hpp"
@@ -107,4 +108,16 @@ TEST_CASE("wing grid: medium level has about 100k cells and positive volumes", "
   CHECK(q.cells == 88 * 52 * 22);
   CHECK(q.min_volume > 0.0);
   CHECK(q.min_wall_orthogonality > 0.3);
+}
+
+TEST_CASE("wing grid: partitions on 2 to 16 ranks within 10 % imbalance", "[unit]") {
+  const auto mb = mesh::make_wing_grid(mesh::wing_grid_spec(mesh::WingLevel::Medium));
+  for (int ranks : {2, 3, 4, 6, 8, 12, 16}) {
+    mesh::PartitionOptions opt;
+    opt.ranks = ranks;
+    const auto part = mesh::partition(mb, opt, 0);
+    INFO(part.summary());
+    CHECK(part.imbalance <= 0.10 + 1e-12);
+    REQUIRE_NOTHROW(mesh::validate_topology(part.pieces, "pieces"));
+  }
 }
