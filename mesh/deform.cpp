@@ -141,7 +141,10 @@ DeformStats GridDeformer::deform(const std::vector<Vec3>& wall_displacement, Mul
     rbf_.evaluate(ref.xyz.data(), ref.num_nodes(), b.xyz.data());
     for (long q = 0; q < ref.num_nodes(); ++q) {
       double* d = &b.xyz[3 * q];
-      if (role_[n][q] == 2) d[0] = d[1] = d[2] = 0.0;
+      if (role_[n][q] == 2) {
+        if (d[0] != 0.0 || d[1] != 0.0 || d[2] != 0.0) ++st.farfield_clipped;
+        d[0] = d[1] = d[2] = 0.0;
+      }
       if (role_[n][q] == 1) {  // remove the (round-off) normal part: stay in the plane
         const double dn = d[0] * sym_normal_[0] + d[1] * sym_normal_[1] + d[2] * sym_normal_[2];
         for (int c = 0; c < 3; ++c) d[c] -= dn * sym_normal_[c];

@@ -21,7 +21,8 @@ struct DeformOptions {
 
 struct DeformStats {
   RbfFitStats fit;
-  long nodes_moved = 0;  // volume nodes within the support of some centre
+  long nodes_moved = 0;       // volume nodes within the support of some centre
+  long farfield_clipped = 0;  // far-field nodes the RBF would move (support radius too large)
   double seconds_fit = 0.0, seconds_evaluate = 0.0;
 };
 

@@ -2,6 +2,7 @@
 // core including the greedy centre selection, then a second deformation that reuses the
 // centres (the per-stage cost in a coupled run).
 //   bench_mesh_deform [level=paper] [tip deflection / c = 0.5] [tip twist deg = 5]
+//                     [tolerance = 1e-3] [support radius m = 0.5]
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -34,6 +35,8 @@ int main(int argc, char** argv) {
               ref.blocks.size(), t_grid);
 
   mesh::DeformOptions opt;  // R = 0.5 m = 5 c, tolerance 1e-3 of max |d|
+  if (argc > 4) opt.tolerance = std::atof(argv[4]);
+  if (argc > 5) opt.support_radius = std::atof(argv[5]);
   t = now();
   mesh::GridDeformer def(ref, opt);
   const double t_setup = now() - t;

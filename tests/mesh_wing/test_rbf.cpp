@@ -118,7 +118,14 @@ TEST_CASE("deform: 1 c tip deflection and 10 deg twist on the medium wing grid",
                        << " of max |d|, min volume ratio " << ratio << ", fit " << st.seconds_fit
                        << " s, evaluate " << st.seconds_evaluate << " s");
   CHECK(ratio > 0.0);
+  CHECK(st.farfield_clipped == 0);
   CHECK(st.fit.max_error <= 1e-3 * st.fit.max_displacement);
+  double at_centres = 0.0;
+  for (int c : def.interpolant().centres()) {
+    const Vec3 s = def.interpolant().evaluate(def.wall_points()[c]);
+    for (int q = 0; q < 3; ++q) at_centres = std::max(at_centres, std::abs(s[q] - d[c][q]));
+  }
+  CHECK(at_centres < 1e-12 * st.fit.max_displacement);
   // Wall nodes of the deformed grid against the prescribed displacement; far field fixed;
   // symmetry nodes in y = 0.
   double wall_err = 0.0, far_moved = 0.0, sym_y = 0.0;
