@@ -108,10 +108,12 @@ GridDeformer::GridDeformer(const MultiBlock& reference, std::vector<Vec3> wall_p
     : reference_(&reference), rbf_(std::move(wall_points), rbf_options(reference, options)) {
   if (rbf_.options().symmetry) sym_normal_ = rbf_.options().symmetry->normal;
   role_.resize(reference.blocks.size());
+  if (options.interior == DeformOptions::Interior::Tfi) tfi_.resize(reference.blocks.size());
   for (std::size_t n = 0; n < reference.blocks.size(); ++n) {
     const Block& b = reference.blocks[n];
     if (!b.has_coordinates()) continue;
     role_[n].assign(b.num_nodes(), 0);
+    if (!tfi_.empty()) tfi_[n] = tfi_parameters(b);
     for (const Patch& p : b.patches) {
       if (p.kind == BcKind::Symmetry && rbf_.options().symmetry)
         for_patch_nodes(b, p, [&](long q) { role_[n][q] = std::max<char>(role_[n][q], 1); });
@@ -138,7 +140,19 @@ DeformStats GridDeformer::deform(const std::vector<Vec3>& wall_displacement, Mul
     Block& b = out.blocks[n];
     if (!b.has_coordinates()) continue;
     FLAPWING_ASSERT(ref.has_coordinates() && ref.xyz.size() == b.xyz.size());
-    rbf_.evaluate(ref.xyz.data(), ref.num_nodes(), b.xyz.data());
+    if (tfi_.empty()) {
+      rbf_.evaluate(ref.xyz.data(), ref.num_nodes(), b.xyz.data());
+    } else {  // RBF on the six faces, TFI inside
+      std::vector<long> face;
+      for_face_nodes(ref.cells, [&](long q) { face.push_back(q); });
+      std::vector<double> x(3 * face.size()), s(3 * face.size());
+      for (std::size_t f = 0; f < face.size(); ++f)
+        for (int c = 0; c < 3; ++c) x[3 * f + c] = ref.xyz[3 * face[f] + c];
+      rbf_.evaluate(x.data(), long(face.size()), s.data());
+      for (std::size_t f = 0; f < face.size(); ++f)
+        for (int c = 0; c < 3; ++c) b.xyz[3 * face[f] + c] = s[3 * f + c];
+      tfi_fill(tfi_[n], b.xyz);
+    }
     for (long q = 0; q < ref.num_nodes(); ++q) {
       double* d = &b.xyz[3 * q];
       if (role_[n][q] == 2) {

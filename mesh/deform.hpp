@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "mesh/block.hpp"
+#include "mesh/deform_tfi.hpp"
 #include "mesh/rbf.hpp"
 
 namespace flapwing::mesh {
@@ -17,6 +18,11 @@ struct DeformOptions {
   double tolerance = 1e-3;      // max wall error / max wall displacement
   int max_centres = 3000;
   bool symmetry = true;  // use the symmetry patches as a mirror plane (must be planar)
+  // Where the RBF is evaluated: at every node, or on the block faces only with transfinite
+  // interpolation inside the blocks (mesh/deform_tfi.hpp). TFI is 3-4 times faster but not of
+  // equal quality on the wing grids (paper level, 0.5 c tip deflection and 5 deg twist: min
+  // volume ratio 0.40 against 0.77; 1 c and 10 deg folds outboard cells), hence not the default.
+  enum class Interior { Rbf, Tfi } interior = Interior::Rbf;
 };
 
 struct DeformStats {
@@ -49,6 +55,7 @@ class GridDeformer {
   const MultiBlock* reference_;
   RbfInterpolant rbf_;
   std::vector<std::vector<char>> role_;  // per block and node: 0 free, 1 symmetry, 2 fixed
+  std::vector<TfiParameters> tfi_;       // per block, with DeformOptions::Interior::Tfi
   Vec3 sym_normal_{0, 1, 0};
 };
 

@@ -2,7 +2,7 @@
 // core including the greedy centre selection, then a second deformation that reuses the
 // centres (the per-stage cost in a coupled run).
 //   bench_mesh_deform [level=paper] [tip deflection / c = 0.5] [tip twist deg = 5]
-//                     [tolerance = 1e-3] [support radius m = 0.5]
+//                     [tolerance = 1e-3] [support radius m = 0.5] [interior: rbf | tfi]
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   mesh::DeformOptions opt;  // R = 0.5 m = 5 c, tolerance 1e-3 of max |d|
   if (argc > 4) opt.tolerance = std::atof(argv[4]);
   if (argc > 5) opt.support_radius = std::atof(argv[5]);
+  if (argc > 6 && std::string(argv[6]) == "tfi") opt.interior = mesh::DeformOptions::Interior::Tfi;
   t = now();
   mesh::GridDeformer def(ref, opt);
   const double t_setup = now() - t;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "mesh/box_grid.hpp"
 #include "mesh/deform.hpp"
 #include "mesh/error.hpp"
 #include "mesh/quality.hpp"
@@ -166,4 +167,40 @@ TEST_CASE("deform: a folded cell stops the run naming block and cell", "[unit]")
                                 m.find("block '") != std::string::npos &&
                                 m.find("cell (") != std::string::npos;
                        }));
+}
+
+TEST_CASE("deform: transfinite interpolation inside blocks", "[unit]") {
+  // Reference: the Boolean-sum TFI reproduces every function trilinear in the arc-length
+  // parameters, e.g. a trilinear function of x, y, z on a stretched box (Gordon & Hall 1973).
+  mesh::BoxGridSpec s;
+  s.hi = {2.0, 1.0, 0.5};
+  s.cells = {9, 7, 5};
+  s.stretch = {1.1, 0.9, 1.2};
+  const auto box = mesh::make_box_grid(s);
+  const auto& b = box.blocks[0];
+  const auto p = mesh::tfi_parameters(b);
+  auto f = [](const double* x, int c) {
+    return 0.3 + (c + 1) * x[0] - x[1] + 2 * x[2] + x[0] * x[1] * x[2] - c * x[1] * x[2];
+  };
+  std::vector<double> field(b.xyz.size(), 1e9);  // interior garbage, faces exact
+  mesh::for_face_nodes(b.cells, [&](long q) {
+    for (int c = 0; c < 3; ++c) field[3 * q + c] = f(&b.xyz[3 * q], c);
+  });
+  mesh::tfi_fill(p, field);
+  double err = 0.0;
+  for (long q = 0; q < b.num_nodes(); ++q)
+    for (int c = 0; c < 3; ++c)
+      err = std::max(err, std::abs(field[3 * q + c] - f(&b.xyz[3 * q], c)));
+  CHECK(err < 1e-13);
+  // RBF on the faces + TFI inside deforms the medium wing grid validly for a moderate bending.
+  const auto ref = mesh::make_wing_grid(mesh::wing_grid_spec(mesh::WingLevel::Medium));
+  mesh::DeformOptions o;
+  o.interior = mesh::DeformOptions::Interior::Tfi;
+  mesh::GridDeformer def(ref, o);
+  test::WingBending shape;
+  shape.tip_deflection = 0.03;
+  shape.tip_twist = 0.05;
+  auto out = ref;
+  REQUIRE_NOTHROW(def.deform(shape.on(def.wall_points()), out));
+  CHECK(mesh::min_volume_ratio(out, ref) > 0.5);
 }
