@@ -39,9 +39,9 @@ WingGridSpec wing_grid_spec(WingLevel level) {
       s.n_section = 28, s.n_wake = 16, s.n_normal = 52, s.n_span = 12, s.n_outboard = 10;
       s.tip_spacing = 0.02;
       break;
-    case WingLevel::Paper:  // 144 x 56 x 48 = 387,072 cells, 16 blocks
-      s.n_section = 44, s.n_wake = 28, s.n_normal = 56, s.n_span = 26, s.n_outboard = 22;
-      s.tip_spacing = 0.01;
+    case WingLevel::Paper:  // 152 x 52 x 49 = 387,296 cells, 16 blocks
+      s.n_section = 44, s.n_wake = 32, s.n_normal = 52, s.n_span = 24, s.n_outboard = 25;
+      s.tip_spacing = 0.015;
       s.normal_blocks = 2;
       break;
     case WingLevel::Fine:  // 208 x 72 x 80 = 1,198,080 cells, 24 blocks
