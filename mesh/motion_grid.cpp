@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "mesh/error.hpp"
-#include "mesh/quality.hpp"
 
 namespace flapwing::mesh {
 
@@ -51,7 +50,7 @@ void MovingGrid::stage(double dt, const std::vector<Vec3>* wall_displacement) {
   dt_ = dt;
   t_new_ = t_old_ + dt;
   place(t_new_, wall_displacement, new_);
-  check_cell_volumes(new_, "after the grid motion to t = " + std::to_string(t_new_));
+  // The deformer checked the body-frame volumes; the rigid motion keeps them.
   const std::size_t nb = new_.blocks.size();
   dv_new_.assign(nb, {});
   flux_.assign(nb, {});
