@@ -56,14 +56,13 @@ int main(int argc, char** argv) {
         "deformation %d (tip %.2f c, twist %.1f deg): %.3f s wall, %.3f s cpu (fit %.3f s, %d "
         "passes%s; "
         "evaluate %.3f s; volume check %.3f s), %d centres of %zu wall nodes, max wall error "
-        "%.3e m = %.2e of max |d|, %ld nodes moved\n",
+        "%.3e m = %.2e of max |d|, %ld nodes moved, min volume ratio %.3f\n",
         pass + 1, shape.tip_deflection / spec.chord, twist, t_def, cpu, st.seconds_fit,
         st.fit.passes, st.fit.reselected ? ", centres added" : ", centres kept",
         st.seconds_evaluate, t_def - st.seconds_fit - st.seconds_evaluate, st.fit.centres,
         def.wall_points().size(), st.fit.max_error, st.fit.max_error / st.fit.max_displacement,
-        st.nodes_moved);
+        st.nodes_moved, mesh::min_volume_ratio(out, ref));
   }
-  std::printf("set-up (wall nodes, roles) %.3f s; min volume ratio %.3f\n", t_setup,
-              mesh::min_volume_ratio(out, ref));
+  std::printf("set-up (wall nodes, roles) %.3f s\n", t_setup);
   return 0;
 }
