@@ -91,8 +91,9 @@ void add_zone_interface(const Interface& itf, const NodeRange& mine, const Latti
 
 }  // namespace
 
-MultiBlock split_zone(const Block& zone, const ZoneCuts& cuts,
-                      const std::function<std::string(int, int, int)>& name) {
+namespace {
+
+Lattice make_lattice(const Block& zone, const ZoneCuts& cuts) {
   Lattice lat;
   for (int d = 0; d < 3; ++d) {
     lat.planes[d] = {0};
@@ -103,59 +104,77 @@ MultiBlock split_zone(const Block& zone, const ZoneCuts& cuts,
     }
     lat.planes[d].push_back(zone.cells[d]);
   }
+  return lat;
+}
+
+// The nodes of the piece at lattice position a.
+Block make_piece(const Block& zone, const Lattice& lat, const Ijk& a, std::string name) {
+  const Ijk lo = lat.lo(a), hi = lat.hi(a);
+  Block b;
+  b.id = b.zone = lat.id(a);
+  b.name = std::move(name);
+  b.cells = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
+  b.xyz.resize(std::size_t(3) * b.num_nodes());
+  for (int k = 0; k <= b.cells[2]; ++k)
+    for (int j = 0; j <= b.cells[1]; ++j)
+      for (int i = 0; i <= b.cells[0]; ++i)
+        std::copy_n(zone.node(lo[0] + i, lo[1] + j, lo[2] + k), 3, b.node(i, j, k));
+  return b;
+}
+
+// Face `face` of the piece at a: an identity interface at a cut, else the zone's patches and
+// interfaces restricted to it.
+void piece_face(const Block& zone, const Lattice& lat, const Ijk& a, Face face,
+                std::vector<Block>& pieces) {
+  const Ijk lo = lat.lo(a);
+  Block& b = pieces[lat.id(a)];
+  const int d = face_dir(face);
+  const NodeRange mine = face_box(lo, lat.hi(a), face);
+  Ijk na = a;
+  na[d] += face_is_max(face) ? 1 : -1;
+  if (na[d] >= 0 && na[d] < lat.count(d)) {
+    Interface s;
+    s.donor = lat.id(na);
+    s.name = std::string(face_name(face)) + "_to_" + pieces[s.donor].name;
+    s.face = face;
+    s.range = shift(mine, lo);
+    s.donor_face = make_face(d, !face_is_max(face));
+    s.donor_range = shift(mine, lat.lo(na));
+    b.interfaces.push_back(s);
+    return;
+  }
+  for (const Patch& p : zone.patches) {
+    NodeRange part;
+    if (p.face != face || !intersect(p.range, mine, d, part)) continue;
+    Patch q = p;
+    q.range = shift(part, lo);
+    q.name = p.family + "_" + face_name(face);
+    b.patches.push_back(q);
+  }
+  for (const Interface& itf : zone.interfaces)
+    if (itf.face == face) add_zone_interface(itf, mine, lat, pieces, b, lo);
+}
+
+}  // namespace
+
+MultiBlock split_zone(const Block& zone, const ZoneCuts& cuts,
+                      const std::function<std::string(int, int, int)>& name) {
+  const Lattice lat = make_lattice(zone, cuts);
   for (const Interface& itf : zone.interfaces) FLAPWING_ASSERT(itf.donor == zone.id);
   MultiBlock mb;
   mb.blocks.resize(std::size_t(lat.count(0)) * lat.count(1) * lat.count(2));
-  for (int ak = 0; ak < lat.count(2); ++ak)
-    for (int aj = 0; aj < lat.count(1); ++aj)
-      for (int ai = 0; ai < lat.count(0); ++ai) {
-        const Ijk a{ai, aj, ak}, lo = lat.lo(a), hi = lat.hi(a);
-        Block& b = mb.blocks[lat.id(a)];
-        b.id = lat.id(a);
-        b.zone = b.id;
-        b.name = name(ai, aj, ak);
-        b.cells = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
-        b.xyz.resize(std::size_t(3) * b.num_nodes());
-        for (int k = 0; k <= b.cells[2]; ++k)
-          for (int j = 0; j <= b.cells[1]; ++j)
-            for (int i = 0; i <= b.cells[0]; ++i)
-              std::copy_n(zone.node(lo[0] + i, lo[1] + j, lo[2] + k), 3, b.node(i, j, k));
-      }
-  for (int ak = 0; ak < lat.count(2); ++ak)
-    for (int aj = 0; aj < lat.count(1); ++aj)
-      for (int ai = 0; ai < lat.count(0); ++ai) {
-        const Ijk a{ai, aj, ak}, lo = lat.lo(a), hi = lat.hi(a);
-        Block& b = mb.blocks[lat.id(a)];
-        for (int f = 0; f < 6; ++f) {
-          const Face face = static_cast<Face>(f);
-          const int d = face_dir(face);
-          const NodeRange mine = face_box(lo, hi, face);
-          Ijk na = a;
-          na[d] += face_is_max(face) ? 1 : -1;
-          if (na[d] >= 0 && na[d] < lat.count(d)) {  // a cut: identity interface
-            Interface s;
-            s.donor = lat.id(na);
-            s.name = std::string(face_name(face)) + "_to_" + mb.blocks[s.donor].name;
-            s.face = face;
-            s.range = shift(mine, lo);
-            s.donor_face = make_face(d, !face_is_max(face));
-            s.donor_range = shift(mine, lat.lo(na));
-            b.interfaces.push_back(s);
-            continue;
-          }
-          for (const Patch& p : zone.patches) {
-            NodeRange part;
-            if (p.face != face || !intersect(p.range, mine, d, part)) continue;
-            Patch q = p;
-            q.range = shift(part, lo);
-            q.name = p.family + "_" + face_name(face);
-            b.patches.push_back(q);
-          }
-          for (const Interface& itf : zone.interfaces)
-            if (itf.face == face) add_zone_interface(itf, mine, lat, mb.blocks, b, lo);
-        }
-        make_names_unique(b);
-      }
+  auto each = [&](auto&& f) {
+    for (int ak = 0; ak < lat.count(2); ++ak)
+      for (int aj = 0; aj < lat.count(1); ++aj)
+        for (int ai = 0; ai < lat.count(0); ++ai) f(Ijk{ai, aj, ak});
+  };
+  each([&](const Ijk& a) {
+    mb.blocks[lat.id(a)] = make_piece(zone, lat, a, name(a[0], a[1], a[2]));
+  });
+  each([&](const Ijk& a) {
+    for (int f = 0; f < 6; ++f) piece_face(zone, lat, a, static_cast<Face>(f), mb.blocks);
+    make_names_unique(mb.blocks[lat.id(a)]);
+  });
   return mb;
 }
 
