@@ -63,6 +63,18 @@ Vec3 RigidMotion::velocity(const Vec3& body, const Vec3& body_velocity, double t
           w * (a[0] * r[1] - a[1] * r[0]) + e[2] + plunge_rate(t)};
 }
 
+RigidMotion quarter_chord_motion(double chord, double plunge_amplitude, double frequency,
+                                 double pitch_amplitude, double pitch_phase) {
+  RigidMotion m;
+  m.plunge_amplitude = plunge_amplitude;
+  m.frequency = frequency;
+  m.pitch_amplitude = pitch_amplitude;
+  m.pitch_phase = pitch_phase;
+  m.pivot = {0.25 * chord, 0.0, 0.0};
+  m.axis = {0.0, 1.0, 0.0};
+  return m;
+}
+
 void move_grid(const MultiBlock& body, const RigidMotion& motion, double t, MultiBlock& out) {
   if (out.blocks.size() != body.blocks.size()) out = body;
   const auto rot = motion.rotation(t);

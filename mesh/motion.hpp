@@ -37,6 +37,11 @@ struct RigidMotion {
   Vec3 velocity(const Vec3& body, const Vec3& body_velocity, double t) const;
 };
 
+// Plunge and pitch about the quarter chord of a wing whose leading edge lies on the y axis
+// (the grids of mesh/wing_grid.hpp): pivot (c/4, 0, 0), axis +y.
+RigidMotion quarter_chord_motion(double chord, double plunge_amplitude, double frequency,
+                                 double pitch_amplitude = 0.0, double pitch_phase = 0.0);
+
 // Places the body-frame grid `body` at time t into `out` (same blocks; coordinates where
 // `body` has them).
 void move_grid(const MultiBlock& body, const RigidMotion& motion, double t, MultiBlock& out);

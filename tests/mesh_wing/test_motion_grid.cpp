@@ -13,11 +13,8 @@ using namespace flapwing;
 namespace {
 
 mesh::RigidMotion heathcote_pitch_plunge() {
-  mesh::RigidMotion m;  // Heathcote k = 1.82 plunge, the paper's 4 degree pitch
-  m.plunge_amplitude = 0.0175;
-  m.frequency = 1.738;
-  m.pitch_amplitude = 4.0 * M_PI / 180.0;
-  return m;
+  // Heathcote k = 1.82 plunge, the paper's 4 degree pitch.
+  return mesh::quarter_chord_motion(0.1, 0.0175, 1.738, 4.0 * M_PI / 180.0);
 }
 
 // max over cells of |sum of face fluxes - (c2 V^{n+1} + c1 V^n + c0 V^{n-1}) / dt| / (V / dt)
