@@ -31,10 +31,19 @@ void on_root(const mesh::Comm& comm, Fn&& fn) {
   if (!first.empty()) throw RunError(first);
 }
 
-std::vector<const mesh::CellField*> pointers(const std::vector<mesh::CellField>& f) {
+// One field of every local block of the flow solver.
+std::vector<const mesh::CellField*> pointers(const State& st, mesh::CellField solver::BlockFlow::*f) {
   std::vector<const mesh::CellField*> p;
-  for (const auto& x : f) p.push_back(&x);
+  for (const auto& b : st.flow->blocks()) p.push_back(&(b.*f));
   return p;
+}
+
+std::vector<std::vector<double>> zone_nodes_si(const CaseSetup& setup, const mesh::Comm& comm) {
+  auto xyz = mesh::gather_zone_nodes(setup.part, setup.file.grid, comm);
+  const double length = setup.settings.real("flow.length");
+  for (auto& z : xyz)
+    for (double& x : z) x *= length;
+  return xyz;
 }
 
 // Tangential directions of a face, ascending: the patch's 2D index order (t0 fastest).
@@ -63,8 +72,8 @@ Outputs::~Outputs() = default;
 
 void Outputs::write_volume(const CaseSetup& setup, const State& st) {
   const auto& zones = setup.file.grid;
-  const auto q = mesh::gather_zone_cells(setup.part, zones, pointers(st.q), comm_);
-  const auto xyz = mesh::gather_zone_nodes(setup.part, zones, comm_);
+  const auto q = mesh::gather_zone_cells(setup.part, zones, pointers(st, &solver::BlockFlow::q), comm_);
+  const auto xyz = zone_nodes_si(setup, comm_);
   const double gm2 = setup.settings.real("flow.gamma") * std::pow(setup.settings.real("flow.mach"), 2);
   on_root(comm_, [&] {
     std::vector<io::ZoneSolution> data(zones.blocks.size());
@@ -73,7 +82,7 @@ void Outputs::write_volume(const CaseSetup& setup, const State& st) {
       const long n = zones.blocks[z].num_cells();
       data[z].fields.assign(kVolumeVariables.size(), std::vector<double>(n));
       for (long c = 0; c < n; ++c) {
-        const double* p = &q[z][kNumPrimitive * c];
+        const double* p = &q[z][5 * c];
         data[z].fields[0][c] = gm2 * p[0] / p[4];  // p = rho T / (gamma M^2)
         for (int v = 1; v < 4; ++v) data[z].fields[v][c] = p[v];
         data[z].fields[4][c] = p[0];
@@ -86,7 +95,7 @@ void Outputs::write_volume(const CaseSetup& setup, const State& st) {
 
 void Outputs::write_surface(const CaseSetup& setup, const State& st) {
   const auto& zones = setup.file.grid;
-  const double p_inf = free_stream(setup.settings)[0];
+  const double p_inf = st.flow->config().gas.free_stream_pressure();
   // Each rank packs (wall index, face index, p) for the wall faces of its pieces.
   std::vector<std::pair<int, int>> walls;  // (zone, zone patch) -> wall index
   for (const auto& z : zones.blocks)
@@ -117,12 +126,17 @@ void Outputs::write_surface(const CaseSetup& setup, const State& st) {
           c[t1] = c1;
           const long face = long(c1 + b.zone_offset[t1] - zr.lo[t1]) * n0 +
                             (c0 + b.zone_offset[t0] - zr.lo[t0]);
-          mine.insert(mine.end(), {double(w), double(face), st.q[l](c[0], c[1], c[2], 0)});
+          // Wall pressure: mean of the interior cell and its ghost (the face value).
+          mesh::Ijk g = c;
+          g[d] += mesh::face_is_max(pt.face) ? 1 : -1;
+          const auto& qf = st.flow->blocks()[l].q;
+          const double pw = 0.5 * (qf(c[0], c[1], c[2], 0) + qf(g[0], g[1], g[2], 0));
+          mine.insert(mine.end(), {double(w), double(face), pw});
         }
     }
   }
   const auto all = comm_.gather(mine, nullptr);
-  const auto xyz = mesh::gather_zone_nodes(setup.part, zones, comm_);
+  const auto xyz = zone_nodes_si(setup, comm_);
   on_root(comm_, [&] {
     std::vector<io::ZoneSolution> data(walls.size());
     for (std::size_t w = 0; w < walls.size(); ++w) {
@@ -156,8 +170,14 @@ std::string Outputs::write_checkpoint(const CaseSetup& setup, const State& st) {
   c.time = st.time;
   c.settings_toml = settings_toml_;
   for (const auto& z : zones.blocks) c.zone_names.push_back(z.name);
-  c.zone_fields["q"] = mesh::gather_zone_cells(setup.part, zones, pointers(st.q), comm_);
-  c.zone_fields["xyz"] = mesh::gather_zone_nodes(setup.part, zones, comm_);
+  c.zone_fields["q"] =
+      mesh::gather_zone_cells(setup.part, zones, pointers(st, &solver::BlockFlow::q), comm_);
+  c.zone_fields["vw_n"] =
+      mesh::gather_zone_cells(setup.part, zones, pointers(st, &solver::BlockFlow::vw_n), comm_);
+  c.zone_fields["vw_nm1"] =
+      mesh::gather_zone_cells(setup.part, zones, pointers(st, &solver::BlockFlow::vw_nm1), comm_);
+  c.zone_fields["xyz"] = zone_nodes_si(setup, comm_);
+  c.integers["time_levels"] = {static_cast<std::int64_t>(st.flow->time_levels())};
   std::string path;
   on_root(comm_, [&] {
     path = io::write_rotating_checkpoint(checkpoint_prefix(), c,
@@ -177,19 +197,30 @@ std::string restore_checkpoint(const std::string& path, const CaseSetup& setup, 
     if (c.zone_names[z.id] != z.name)
       throw InputError(path + ": checkpoint zone " + std::to_string(z.id + 1) + " is '" +
                        c.zone_names[z.id] + "', the case has '" + z.name + "'");
-  const auto it = c.zone_fields.find("q");
-  if (it == c.zone_fields.end()) throw InputError(path + ": checkpoint has no flow state 'q'");
-  for (const auto& z : zones.blocks)
-    if (long(it->second[z.id].size()) != z.num_cells() * kNumPrimitive)
-      throw InputError(path + ": zone '" + z.name + "' holds " +
-                       std::to_string(it->second[z.id].size() / kNumPrimitive) +
-                       " cells in the checkpoint, " + std::to_string(z.num_cells()) +
-                       " in the case");
+  for (const char* name : {"q", "vw_n", "vw_nm1"}) {
+    const auto it = c.zone_fields.find(name);
+    if (it == c.zone_fields.end())
+      throw InputError(path + ": checkpoint has no flow field '" + name + "'");
+    for (const auto& z : zones.blocks)
+      if (long(it->second[z.id].size()) != z.num_cells() * 5)
+        throw InputError(path + ": zone '" + z.name + "' holds " +
+                         std::to_string(it->second[z.id].size() / 5) + " cells of '" + name +
+                         "' in the checkpoint, " + std::to_string(z.num_cells()) + " in the case");
+  }
+  const auto lv = c.integers.find("time_levels");
+  if (lv == c.integers.end() || lv->second.size() != 1 || lv->second[0] < 0 || lv->second[0] > 2)
+    throw InputError(path + ": checkpoint has no valid 'time_levels'");
   st.step = c.step;
   st.time = c.time;
+  st.flow->set_time_levels(static_cast<solver::TimeLevels>(lv->second[0]));
+  auto& blocks = st.flow->blocks();
   for (std::size_t l = 0; l < setup.part.local.size(); ++l) {
     const auto& piece = setup.part.pieces.blocks[setup.part.local[l]];
-    mesh::extract_piece_cells(it->second[piece.zone], zones.blocks[piece.zone], piece, st.q[l]);
+    const auto& zone = zones.blocks[piece.zone];
+    mesh::extract_piece_cells(c.zone_fields.at("q")[piece.zone], zone, piece, blocks[l].q);
+    mesh::extract_piece_cells(c.zone_fields.at("vw_n")[piece.zone], zone, piece, blocks[l].vw_n);
+    mesh::extract_piece_cells(c.zone_fields.at("vw_nm1")[piece.zone], zone, piece,
+                              blocks[l].vw_nm1);
   }
   return c.settings_toml;
 }

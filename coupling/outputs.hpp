@@ -20,6 +20,7 @@ class Outputs {
   std::string volume_path() const { return base_ + ".volume.cgns"; }
   std::string surface_path() const { return base_ + ".surface.cgns"; }
   std::string checkpoint_prefix() const { return base_ + ".checkpoint"; }
+  std::string history_path() const { return base_ + ".history.csv"; }
 
  private:
   mesh::Comm comm_;

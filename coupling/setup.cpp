@@ -19,6 +19,10 @@ CaseSetup setup_case(const RunOptions& opt, const mesh::Comm& comm) {
   po.max_imbalance = s.settings.real("partition.max_imbalance");
   po.min_cells = int(s.settings.integer("partition.min_cells"));
   s.part = mesh::partition(s.file.grid, po, comm.rank());
+  // The solver works in lengths non-dimensional by the reference length.
+  const double inv_length = 1.0 / s.settings.real("flow.length");
+  for (int p : s.part.local)
+    for (double& x : s.part.pieces.blocks[p].xyz) x *= inv_length;
   s.halo = std::make_unique<mesh::HaloExchange>(s.part, comm);
   for (int p : s.part.local) s.metrics.push_back(mesh::compute_metrics(s.part.pieces.blocks[p]));
   check_cell_volumes(s, comm, opt.input);

@@ -168,11 +168,17 @@ std::vector<PieceBox> cut_zones(const MultiBlock& zones, const PartitionOptions&
   FLAPWING_ASSERT(opt.ranks >= 1);
   std::vector<PieceBox> boxes;
   for (const Block& z : zones.blocks) boxes.push_back({z.id, {0, 0, 0}, z.cells});
-  const int want = std::max(opt.ranks, opt.min_pieces);
-  for (int iter = 0; iter < 64 * want + 64; ++iter) {
+  if (opt.min_pieces > 0) {
+    // Fixed pieces: cut only by size, never by the rank count, so that every rank count sees the
+    // same pieces (and the same implicit lines).
+    while (int(boxes.size()) < opt.min_pieces && split_largest(boxes, opt.min_cells)) {
+    }
+    return boxes;
+  }
+  for (int iter = 0; iter < 64 * opt.ranks + 64; ++iter) {
     std::vector<long> load;
     assign(boxes, opt.ranks, load);
-    if (int(boxes.size()) >= want && imbalance_of(load) <= opt.max_imbalance) break;
+    if (int(boxes.size()) >= opt.ranks && imbalance_of(load) <= opt.max_imbalance) break;
     if (!split_largest(boxes, opt.min_cells)) break;
   }
   return boxes;

@@ -7,7 +7,8 @@
 // The pieces depend only on the grid, the rank count and the settings, never on timing, so
 // every rank computes the same partition without communication. Implicit line solves end at
 // piece boundaries: runs that must agree to round-off across rank counts fix the pieces with
-// `min_pieces` (see the partition settings).
+// `min_pieces`: then zones are cut (largest first) until there are that many pieces, whatever
+// the rank count, and only the assignment to ranks changes.
 #include <string>
 #include <vector>
 
@@ -17,7 +18,7 @@ namespace flapwing::mesh {
 
 struct PartitionOptions {
   int ranks = 1;
-  int min_pieces = 0;          // cut until at least this many pieces (0: only as ranks need)
+  int min_pieces = 0;          // > 0: exactly these pieces for any rank count (see above)
   double max_imbalance = 0.10; // max load / mean load - 1
   int min_cells = 4;           // a cut never leaves a piece thinner than this many cells
 };

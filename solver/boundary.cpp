@@ -89,7 +89,7 @@ Vec3 wall_slide_of(const FlowConfig& cfg, const std::string& family) {
 double wall_temperature_of(const FlowConfig& cfg, const std::string& family) {
   for (const auto& [f, t] : cfg.wall_temperature)
     if (f == family) return t;
-  return 0.0;
+  return cfg.default_wall_temperature;
 }
 
 BoundaryFace boundary_face(const mesh::BlockMetrics& m, const GridMotion& gm, mesh::Face f,

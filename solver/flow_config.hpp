@@ -29,6 +29,7 @@ struct FlowConfig {
   std::vector<std::pair<std::string, Vec3>> wall_velocity;
   // Walls of these families are isothermal at the given temperature (others are adiabatic).
   std::vector<std::pair<std::string, double>> wall_temperature;
+  double default_wall_temperature = 0.0;  // other walls: > 0 isothermal, 0 adiabatic
   // Implicit operator: thin-layer viscous Jacobians in the AF-ADI factors.
   bool implicit_viscous = true;
 };

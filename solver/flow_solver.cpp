@@ -122,16 +122,28 @@ ResidualNorms FlowSolver::residual() {
 }
 
 void FlowSolver::update() {
-  std::string bad;
-  for (std::size_t l = 0; l < blocks_.size() && bad.empty(); ++l) {
-    BlockFlow& b = blocks_[l];
-    const mesh::Ijk& n = (*metrics_)[l].cells;
-    for (int k = 0; k < n[2] && bad.empty(); ++k)
-      for (int j = 0; j < n[1] && bad.empty(); ++j)
-        for (int i = 0; i < n[0] && bad.empty(); ++i) {
+  for (BlockFlow& b : blocks_) {
+    const mesh::Ijk& n = b.q.cells();
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i) {
           double* q = b.q(i, j, k);
           const double* d = b.dq(i, j, k);
           for (int v = 0; v < 5; ++v) q[v] += d[v];
+        }
+  }
+  check_state();
+}
+
+void FlowSolver::check_state() const {
+  std::string bad;
+  for (std::size_t l = 0; l < blocks_.size() && bad.empty(); ++l) {
+    const BlockFlow& b = blocks_[l];
+    const mesh::Ijk& n = b.q.cells();
+    for (int k = 0; k < n[2] && bad.empty(); ++k)
+      for (int j = 0; j < n[1] && bad.empty(); ++j)
+        for (int i = 0; i < n[0] && bad.empty(); ++i) {
+          const double* q = b.q(i, j, k);
           if (q[kP] > 0.0 && q[kT] > 0.0 && std::isfinite(q[kP] + q[kU] + q[kV] + q[kW] + q[kT]))
             continue;
           const mesh::Block& piece = part_.pieces.blocks[part_.local[l]];
@@ -151,6 +163,7 @@ void FlowSolver::update() {
 }
 
 ResidualNorms FlowSolver::iterate() {
+  check_state();
   assemble_residual();
   const ResidualNorms r = norms();
   for (std::size_t l = 0; l < blocks_.size(); ++l) {

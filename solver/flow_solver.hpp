@@ -71,6 +71,7 @@ class FlowSolver {
   void assemble_residual();
   ResidualNorms norms() const;
   void update();
+  void check_state() const;  // RunError naming the first non-physical cell
 
   const mesh::Partition& part_;
   const mesh::HaloExchange& halo_;

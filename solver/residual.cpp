@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "solver/face_gradient.hpp"
 #include "solver/viscous_flux.hpp"
 
 namespace flapwing::solver {
@@ -115,30 +116,32 @@ void cell_gradients(const mesh::BlockMetrics& m, const mesh::CellView& q,
       }
 }
 
+PrimitiveGradient face_gradient(const mesh::BlockMetrics& m, const mesh::CellView& q,
+                                const mesh::CellView& grad, long cl, long cr) {
+  const double* xc = m.centre.raw().data();
+  PrimitiveGradient gl, gr;
+  for (int v = 0; v < 4; ++v) {
+    gl[v] = Eigen::Map<const Vec3>(grad.data + cl * kNumGradients + 3 * v);
+    gr[v] = Eigen::Map<const Vec3>(grad.data + cr * kNumGradients + 3 * v);
+  }
+  const Vec3 dr(xc[3 * cr] - xc[3 * cl], xc[3 * cr + 1] - xc[3 * cl + 1],
+                xc[3 * cr + 2] - xc[3 * cl + 2]);
+  return corrected_face_gradient(gl, gr, CMap5(q.data + cl * 5), CMap5(q.data + cr * 5), dr);
+}
+
 void viscous_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m,
                       const mesh::CellView& q, const mesh::CellView& grad,
                       const mesh::CellView& res) {
   const mesh::Ijk& n = m.cells;
-  const double* xc = m.centre.raw().data();
   for (int d = 0; d < 3; ++d) {
     const mesh::Ijk e = step(d);
     const long s = q.stride(d);
     for_each_face(n, d, [&](int i, int j, int k) {
       const long cr = q.cell(i, j, k), cl = cr - s;
-      const CMap5 qL(q.data + cl * 5), qR(q.data + cr * 5);
-      const Vec3 dx(xc[3 * cr] - xc[3 * cl], xc[3 * cr + 1] - xc[3 * cl + 1],
-                    xc[3 * cr + 2] - xc[3 * cl + 2]);
-      const double len = dx.norm();
-      const Vec3 t = dx / len;
-      PrimitiveGradient g;
-      for (int v = 0; v < 4; ++v) {
-        const double* gl = grad.data + cl * kNumGradients + 3 * v;
-        const double* gr = grad.data + cr * kNumGradients + 3 * v;
-        const Vec3 avg(0.5 * (gl[0] + gr[0]), 0.5 * (gl[1] + gr[1]), 0.5 * (gl[2] + gr[2]));
-        g[v] = avg + ((qR[1 + v] - qL[1 + v]) / len - avg.dot(t)) * t;
-      }
+      const PrimitiveGradient g = face_gradient(m, q, grad, cl, cr);
       const Eigen::Map<const Vec3> S(m.face(d, i, j, k));
-      const Vec5 fv = viscous_flux(cfg.gas, 0.5 * (qL + qR), g, S);
+      const Vec5 fv =
+          viscous_flux(cfg.gas, 0.5 * (CMap5(q.data + cl * 5) + CMap5(q.data + cr * 5)), g, S);
       const int tt = (d == 0 ? i : (d == 1 ? j : k));
       if (tt > 0) Map5(res(i - e[0], j - e[1], k - e[2])) -= fv;
       if (tt < n[d]) Map5(res(i, j, k)) += fv;

@@ -7,6 +7,7 @@
 #include "mesh/metrics.hpp"
 #include "solver/block_data.hpp"
 #include "solver/flow_config.hpp"
+#include "solver/viscous_flux.hpp"
 
 namespace flapwing::solver {
 
@@ -26,6 +27,11 @@ void inviscid_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m, const
 // Green-Gauss gradients of (u, v, w, T) on the interior cells (face values: two-cell averages).
 void cell_gradients(const mesh::BlockMetrics& m, const mesh::CellView& q,
                     const mesh::CellView& grad);
+
+// Gradient of (u, v, w, T) at the face between cells cl and cr (cell offsets): the mean of the
+// two cell gradients with its component along the line of centres replaced by the difference.
+PrimitiveGradient face_gradient(const mesh::BlockMetrics& m, const mesh::CellView& q,
+                                const mesh::CellView& grad, long cl, long cr);
 
 // Subtracts the viscous fluxes: face gradient = mean of the two cell gradients with the
 // difference across the face replacing its component along the line of centres.

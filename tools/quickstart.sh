@@ -8,6 +8,6 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 mkdir -p "$root/run-default"
 cd "$root/run-default"
-case_dir="$root/examples/channel"
-"$root/build/tools/flapwing-case" "$case_dir/case.toml" -o channel.cgns
-mpirun -np 2 --oversubscribe "$root/build/coupling/flapwing" channel.cgns
+case_dir="$root/examples/cavity"
+"$root/build/tools/flapwing-case" "$case_dir/case.toml" -o cavity.cgns
+mpirun -np 2 --oversubscribe "$root/build/coupling/flapwing" cavity.cgns

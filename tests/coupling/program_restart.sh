@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Regression: the flapwing program end to end on the channel example. A run on 2 ranks writes
-# volume, surface and checkpoint files that pass cgnscheck; a restart from its checkpoint on 3
-# ranks (other pieces, other owners) writes a checkpoint identical to the bit; bad input fails
-# with a message naming what is wrong.
+# Regression: the flapwing program end to end on the channel example (unsteady, 4 steps). A run
+# on 2 ranks writes volume, surface, history and checkpoint files that pass cgnscheck; a run
+# restarted at step 2 on 3 ranks ends in a checkpoint identical to the bit to the uninterrupted
+# run's (fixed pieces, so the implicit lines are the same); bad input fails with a message
+# naming what is wrong.
 # Arguments: <build dir> <source dir>
 set -euo pipefail
 build=$1
@@ -19,20 +20,25 @@ fail() { echo "FAILED: $*"; exit 1; }
 "$build/coupling/flapwing" --help | grep -q -- "--restart" || fail "--help"
 run 2 case.cgns --check | grep -q "case checked: OK" || fail "--check"
 
-run 2 case.cgns --set output.prefix=a > a.log
+steps=(--set time.mode=unsteady --set time.steps=4 --set time.dt=0.05
+       --set pseudo.max_iterations=8 --set output.checkpoint_interval=2
+       --set partition.min_pieces=6)
+run 2 case.cgns "${steps[@]}" --set output.prefix=a > a.log
 cat a.log
-grep -q "imbalance 0 %" a.log || fail "partition summary"
+grep -q "6 pieces on 2 ranks" a.log || fail "partition summary"
+grep -q "step 4/4" a.log || fail "progress lines"
+[ "$(wc -l < a.history.csv)" -eq 5 ] || fail "history has a header and 4 rows"
 for f in a.volume.cgns a.surface.cgns; do
   cgnscheck "$f" > "$f.check" 2>&1 || { cat "$f.check"; fail "cgnscheck $f"; }
   if grep -q "^ERROR" "$f.check"; then cat "$f.check"; fail "cgnscheck errors in $f"; fi
 done
-[ -f a.checkpoint_00000000.h5 ] || fail "no checkpoint"
+[ -f a.checkpoint_00000002.h5 ] && [ -f a.checkpoint_00000004.h5 ] || fail "no checkpoints"
 ls ./*.tmp 2>/dev/null && fail "temporary checkpoint left behind"
 
-run 3 case.cgns --restart a.checkpoint_00000000.h5 --set output.prefix=b --set partition.min_pieces=5 > b.log
+run 3 case.cgns "${steps[@]}" --restart a.checkpoint_00000002.h5 --set output.prefix=b > b.log
 grep -q "restarted from" b.log || fail "restart not reported"
-"$build/tools/flapwing-checkpoint" diff a.checkpoint_00000000.h5 b.checkpoint_00000000.h5 ||
-  fail "restart on another rank count changed the state"
+"$build/tools/flapwing-checkpoint" diff a.checkpoint_00000004.h5 b.checkpoint_00000004.h5 ||
+  fail "restart on another rank count did not continue the run identically"
 
 # Bad input: every rank stops with one clear message and exit code 1, nothing hangs.
 expect_error() {

@@ -32,3 +32,24 @@ TEST_CASE("flow: free stream is preserved on a curvilinear rotated multiblock gr
       CHECK(rep.last.total() < 1e-12 * scale);
     }
 }
+
+TEST_CASE("flow: a non-physical state stops the run naming zone, cell and position", "[flow]") {
+  mesh::BoxGridSpec spec;
+  spec.cells = {8, 6, 4};
+  for (auto& bc : spec.bc) bc = {mesh::BcKind::Farfield, "farfield"};
+  const mesh::MultiBlock zones = mesh::make_box_grid(spec);
+  auto cfg = test::basic_config(0.1, 1000.0, false);
+  test::FlowFixture fx(zones, cfg);
+  fx.flow->zone_names = {"blk1"};
+  // Cell (3, 2, 1) of the zone (0-based) gets a negative pressure: the update keeps it negative
+  // only if the residual does not fix it in one step, so make it very negative.
+  for (std::size_t l = 0; l < fx.flow->blocks().size(); ++l) {
+    const auto& p = fx.piece(int(l));
+    const mesh::Ijk c{3 - p.zone_offset[0], 2 - p.zone_offset[1], 1 - p.zone_offset[2]};
+    if (c[0] >= 0 && c[1] >= 0 && c[2] >= 0 && c[0] < p.cells[0] && c[1] < p.cells[1] &&
+        c[2] < p.cells[2])
+      fx.flow->blocks()[l].q(c[0], c[1], c[2], solver::kP) = -1e6;
+  }
+  CHECK_THROWS_WITH(fx.flow->iterate(),
+                    Catch::Contains("non-physical flow state in zone 'blk1' cell (4, 3, 2)"));
+}

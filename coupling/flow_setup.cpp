@@ -1,0 +1,49 @@
+#include "coupling/flow_setup.hpp"
+
+#include <cmath>
+
+namespace flapwing::coupling {
+
+Scales scales(const io::Settings& s) {
+  return {s.real("flow.length"), s.real("flow.velocity"), s.real("flow.density")};
+}
+
+solver::FlowConfig flow_config(const io::Settings& s) {
+  solver::FlowConfig c;
+  c.gas.gamma = s.real("flow.gamma");
+  c.gas.mach = s.real("flow.mach");
+  c.gas.reynolds = s.real("flow.reynolds");
+  c.gas.prandtl = s.real("flow.prandtl");
+  const std::string law = s.text("flow.viscosity");
+  c.viscous = law != "inviscid";
+  c.gas.viscosity_law =
+      law == "sutherland" ? solver::ViscosityLaw::Sutherland : solver::ViscosityLaw::Constant;
+  c.gas.sutherland_ratio = s.real("flow.sutherland_ratio");
+  c.roe.precondition = s.flag("numerics.precondition");
+  c.roe.entropy_fix = s.real("numerics.entropy_fix");
+  c.cfl = s.real("numerics.cfl");
+  c.second_order = s.flag("numerics.second_order");
+  const std::string lim = s.text("numerics.limiter");
+  c.muscl.limiter = lim == "minmod" ? solver::Limiter::Minmod
+                    : lim == "none" ? solver::Limiter::None
+                                    : solver::Limiter::VanAlbada;
+  c.muscl.kappa = s.real("numerics.kappa");
+  c.ur_epsilon = s.real("numerics.ur_epsilon");
+  c.implicit_viscous = s.flag("numerics.implicit_viscous");
+  c.unsteady = s.text("time.mode") == "unsteady";
+  c.dt = s.real("time.dt") / scales(s).time();
+  const double a = s.real("flow.angle_of_attack") * M_PI / 180.0;
+  const double b = s.real("flow.sideslip") * M_PI / 180.0;
+  c.q_inf = solver::free_stream(
+      c.gas, solver::Vec3(std::cos(a) * std::cos(b), std::sin(b), std::sin(a) * std::cos(b)));
+  c.outlet_pressure = c.gas.free_stream_pressure() + s.real("bc.outlet_pressure");
+  // Families: the wall temperature applies to every wall; sliding to one family.
+  c.default_wall_temperature = s.real("bc.wall_temperature");
+  if (!s.text("bc.sliding_family").empty()) {
+    const auto v = s.vec3("bc.sliding_velocity");
+    c.wall_velocity.emplace_back(s.text("bc.sliding_family"), solver::Vec3(v[0], v[1], v[2]));
+  }
+  return c;
+}
+
+}  // namespace flapwing::coupling

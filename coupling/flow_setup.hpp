@@ -1,0 +1,21 @@
+#pragma once
+// Settings -> flow-solver configuration, and the unit conversions between the case (SI units,
+// grid in metres) and the solver (non-dimensional by rho_inf, U_inf, L; see solver/README.md).
+#include "io/settings.hpp"
+#include "solver/flow_config.hpp"
+
+namespace flapwing::coupling {
+
+solver::FlowConfig flow_config(const io::Settings& s);
+
+// Reference scales from the [flow] settings.
+struct Scales {
+  double length;    // L, m (grid units)
+  double velocity;  // U, m/s
+  double density;   // rho, kg/m^3
+  double time() const { return length / velocity; }                    // s
+  double force() const { return density * velocity * velocity * length * length; }  // N
+};
+Scales scales(const io::Settings& s);
+
+}  // namespace flapwing::coupling

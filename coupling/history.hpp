@@ -1,0 +1,33 @@
+#pragma once
+// The per-step history file (CSV with a header naming the units), written by rank 0 and flushed
+// after every row so that a stopped run keeps its history.
+#include <fstream>
+#include <string>
+
+#include "mesh/comm.hpp"
+#include "solver/types.hpp"
+
+namespace flapwing::coupling {
+
+struct HistoryRow {
+  long step;
+  double time;  // s
+  int pseudo_iterations;
+  double residual_first, residual_last, drop;  // RMS residual norms, decades
+  solver::Vec3 force;   // force coefficients F / (1/2 rho U^2 A_ref)
+  solver::Vec3 moment;  // moment coefficients M / (1/2 rho U^2 A_ref L)
+  double wall_time;     // s since the start of the run
+};
+
+class History {
+ public:
+  // append: continue an existing file (restart) instead of starting a new one.
+  History(const std::string& path, bool append, const mesh::Comm& comm);
+  void append(const HistoryRow& row);
+
+ private:
+  bool root_;
+  std::ofstream out_;
+};
+
+}  // namespace flapwing::coupling
