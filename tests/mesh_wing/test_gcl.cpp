@@ -128,7 +128,7 @@ TEST_CASE("gcl: BDF2 face fluxes sum to the BDF2 volume rate, random motion", "[
     double rate = 0.0;
     const double err = bdf2_gcl_error(b, motion.at(b.xyz, (n - 1) * dt), motion.at(b.xyz, n * dt),
                                       motion.at(b.xyz, (n + 1) * dt), dt, rate);
-    INFO("step " << n << ": max |rate| dt / V = " << rate);
+    INFO("step " << n << ": max |rate| dt / V = " << rate << ", GCL error / (V/dt) = " << err);
     CHECK(rate > 1e-4);  // the motion does change the volumes
     CHECK(err < 1e-13);
   }
