@@ -19,3 +19,7 @@ target_link_libraries(flapwing_beam_case PUBLIC flapwing_beam tomlplusplus::toml
 
 add_executable(flapwing-beam main.cpp)
 target_link_libraries(flapwing-beam PRIVATE flapwing_beam_case CLI11::CLI11)
+
+# Benchmark of one HHT step of the 39-element wing beam (not a test).
+add_executable(flapwing-bench-beam ${PROJECT_SOURCE_DIR}/tools/bench_beam.cpp)
+target_link_libraries(flapwing-bench-beam PRIVATE flapwing_beam)

@@ -20,6 +20,8 @@ class BandMatrix {
   // Entry (i, j) inside the band (asserted).
   double& operator()(int i, int j);
   double operator()(int i, int j) const;
+  // Adds v to entry (i, j), which must lie in the band (unchecked: assembly hot path).
+  void add(int i, int j, double v) { at(i, j) += v; }
   // Replaces row and column k by the identity row/column (a constrained DOF).
   void constrain(int k);
   // y = A x.

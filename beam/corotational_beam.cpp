@@ -95,7 +95,8 @@ Eigen::Matrix<double, Rows, 12> times_Et(const Eigen::Matrix<double, Rows, 12>& 
 // variation is needed for an exact tangent when the nodal b-vectors leave the e1-e2 plane).
 Mat12 eta_variation_term(const RigidFrame& fr, const Vec3& n, const Mat3x12& GtEt) {
   const Mat3& Rr = fr.Rr;
-  Mat3x12 Dq = skew(fr.ql) * GtEt, Dq1 = skew(fr.q1l) * GtEt, Dq2 = skew(fr.q2l) * GtEt;
+  Mat3x12 Dq = skew(fr.ql).lazyProduct(GtEt), Dq1 = skew(fr.q1l).lazyProduct(GtEt),
+          Dq2 = skew(fr.q2l).lazyProduct(GtEt);
   Dq.middleCols<3>(3) -= 0.5 * skew(fr.q1l) * Rr.transpose();
   Dq.middleCols<3>(9) -= 0.5 * skew(fr.q2l) * Rr.transpose();
   Dq1.middleCols<3>(3) -= skew(fr.q1l) * Rr.transpose();
@@ -119,9 +120,15 @@ Mat12 eta_variation_term(const RigidFrame& fr, const Vec3& n, const Mat3x12& GtE
 }
 
 Mat14 rotate_blocks(const Mat14& M, const Mat3& Rr) {  // E M E^T with E = diag(Rr x4, 1, 1)
-  Mat14 E = Mat14::Identity();
-  for (int b = 0; b < 4; ++b) E.block<3, 3>(3 * b, 3 * b) = Rr;
-  return E * M * E.transpose();
+  Mat14 out;
+  for (int a = 0; a < 4; ++a) {
+    for (int b = 0; b < 4; ++b)
+      out.block<3, 3>(3 * a, 3 * b).noalias() = Rr * M.block<3, 3>(3 * a, 3 * b) * Rr.transpose();
+    out.block<3, 2>(3 * a, 12).noalias() = Rr * M.block<3, 2>(3 * a, 12);
+    out.block<2, 3>(12, 3 * a).noalias() = M.block<2, 3>(12, 3 * a) * Rr.transpose();
+  }
+  out.block<2, 2>(12, 12) = M.block<2, 2>(12, 12);
+  return out;
 }
 
 // Standard consistent mass of a straight two-node beam in its local frame (internal order):
@@ -225,15 +232,17 @@ void to_global(const RigidFrame& fr, const Vec3& th1, const Vec3& th2, const Vec
   Mat9 H = Mat9::Identity();
   H.block<3, 3>(1, 1) = T1;
   H.block<3, 3>(4, 4) = T2;
-  Mat9 Ka = H.transpose() * KL * H;
+  Mat9 Ka = H.transpose().lazyProduct(KL).lazyProduct(H);
   Ka.block<3, 3>(1, 1) += d_ts_inv_transpose(th1, fL.segment<3>(1)) * T1;
   Ka.block<3, 3>(4, 4) += d_ts_inv_transpose(th2, fL.segment<3>(4)) * T2;
 
-  Eigen::Matrix<double, 9, 14> B = Eigen::Matrix<double, 9, 14>::Zero();
-  B.topLeftCorner<7, 12>() = Ba;
-  B(7, 12) = 1.0;
-  B(8, 13) = 1.0;
-  Mat14 Ki = B.transpose() * Ka * B;
+  // B^T K_a B with B = diag(B_a, I_2), block by block (coefficient-based small products).
+  Mat14 Ki;
+  const Eigen::Matrix<double, 7, 12> KB = Ka.topLeftCorner<7, 7>().lazyProduct(Ba);
+  Ki.topLeftCorner<12, 12>().noalias() = Ba.transpose().lazyProduct(KB);
+  Ki.topRightCorner<12, 2>().noalias() = Ba.transpose().lazyProduct(Ka.topRightCorner<7, 2>());
+  Ki.bottomLeftCorner<2, 12>().noalias() = Ka.bottomLeftCorner<2, 7>().lazyProduct(Ba);
+  Ki.bottomRightCorner<2, 2>() = Ka.bottomRightCorner<2, 2>();
 
   // Geometric part of eq. (20): D f_u - E Q G^T E^T + E G a r^T (Battini & Pacoste 2002).
   const double l = fr.ln;
@@ -247,11 +256,11 @@ void to_global(const RigidFrame& fr, const Vec3& th1, const Vec3& th2, const Vec
   Eigen::Matrix<double, 12, 3> EQ;
   for (int b = 0; b < 4; ++b) EQ.block<3, 3>(3 * b, 0) = Rr * skew(F.segment<3>(3 * b));
   const Eigen::Matrix<double, 3, 12> GtEt = times_Et<3>(fr.Gt, Rr);
-  Kg -= EQ * GtEt;
+  Kg.noalias() -= EQ.lazyProduct(GtEt);
   const Vec3 nab(0.0, (fr.eta * (fa[1] + fa[4]) + fa[2] + fa[5]) / l, (fa[3] + fa[6]) / l);
   Vec12 Eg = GtEt.transpose() * nab;  // E G nab
   Vec12 rv = Ba.row(0).transpose();
-  Kg += Eg * rv.transpose();
+  Kg.noalias() += Eg * rv.transpose();
   Kg -= eta_variation_term(fr, fa.segment<3>(1) + fa.segment<3>(4), GtEt);
   Ki.topLeftCorner<12, 12>() += Kg;
   *K = to_element(Ki);
@@ -324,22 +333,28 @@ Vec14 CorotationalBeam::inertia(const ElementConfig& c, const Vec14& ve, const V
   g -= W.transpose() * sum;  // - dT/dq through the frame rotation
   if (Mout) *Mout = to_element(M);
   if (Cout) {
+    // C = dg/dv term by term; dc_j = d(omega_r x v_j)/dv = -skew(v_j) W + skew(omega_r) S_j.
     Mat14 C = Mat14::Zero();
-    Eigen::Matrix<double, 14, 14> dc = Eigen::Matrix<double, 14, 14>::Zero();
     Mat3x14 dsum = Mat3x14::Zero();
+    Eigen::Matrix<double, 14, 3> Y = Eigen::Matrix<double, 14, 3>::Zero();
+    const Mat3 Sw = skew(wr);
     for (int j = 0; j < 4; ++j) {
       const Vec3 vj = v.segment<3>(3 * j), pj = p.segment<3>(3 * j);
-      Mat3x14 Sj = Mat3x14::Zero();
-      Sj.block<3, 3>(0, 3 * j).setIdentity();
       const Mat3x14 Mj = M.middleRows<3>(3 * j);
-      C.middleRows<3>(3 * j) += -skew(pj) * W + skew(wr) * Mj;
-      dc.middleRows<3>(3 * j) = -skew(vj) * W + skew(wr) * Sj;
-      const Mat3x14 dpv = -skew(vj) * Mj + skew(pj) * Sj;  // d(p_j x v_j)/dv
+      const Mat3 Sv = skew(vj), Sp = skew(pj);
+      C.middleRows<3>(3 * j).noalias() +=
+          Sw.lazyProduct(Mj) - Sp.lazyProduct(W);             // d(omega_r x p_j)/dv
+      Y.noalias() += M.middleCols<3>(3 * j).lazyProduct(Sv);  // - M dc, the -skew(v_j) W part
+      Mat3x14 dpv = -Sv.lazyProduct(Mj);  // d(p_j x v_j)/dv = -skew(v_j) M_j + skew(p_j) S_j
+      dpv.middleCols<3>(3 * j) += Sp;
       if (j == 1 || j == 3) C.middleRows<3>(3 * j) += dpv;
       dsum += dpv;
     }
-    C -= M * dc;
-    C -= W.transpose() * dsum;
+    for (int j = 0; j < 4; ++j)
+      C.middleCols<3>(3 * j).noalias() -=
+          M.middleCols<3>(3 * j).lazyProduct(Sw);  // - M skew(wr) S_j
+    C.noalias() += Y.lazyProduct(W);
+    C.noalias() -= W.transpose().lazyProduct(dsum);
     *Cout = to_element(C);
   }
   const Vec14 fk = M * a + g;

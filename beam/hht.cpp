@@ -113,6 +113,7 @@ void HhtAlpha::initialize(const BeamState& s) {
   }
   f_ext_n_ = f_ext_;
   trial_ = state_;
+  f_int_trial_ = f_int_n_;
 }
 
 StepReport HhtAlpha::solve_step(double h) {
@@ -140,27 +141,48 @@ StepReport HhtAlpha::solve_step(double h) {
     }
   };
   StepReport rep;
-  Eigen::VectorXd f_int(n);
-  for (int it = 0; it <= opt_.max_iterations; ++it) {
+  Eigen::VectorXd f_int(n), fk(n), r(n);
+  double floor = 0.0, scale = 1.0;
+  // Residual of eq. (35) at the current trial state; matrices into S_ if requested.
+  auto residual = [&](bool matrices) {
     update_rates();
-    S_.set_zero();
-    st_.internal(s, &f_int, &S_);
-    // Scale K by (1 + alpha), then add K_Dyn of eq. (32).
-    for (int j = 0; j < n; ++j)
-      for (int i = std::max(0, j - S_.upper()); i <= std::min(n - 1, j + S_.lower()); ++i)
-        S_(i, j) *= (1.0 + al);
-    const Eigen::VectorXd fk = st_.inertia(s, s.v, s.a, &S_, 1.0 / (b * h * h), g / (b * h));
-    const double floor = roundoff_floor(S_, s);
-    // Eq. (35).
-    Eigen::VectorXd r = (1.0 + al) * (f_ext_ - f_int) - fk - al * (f_ext_n_ - f_int_n_);
-    const double scale = std::max({free_norm(fk), free_norm(f_int), free_norm(f_ext_), 1e-30});
-    const double res = free_norm(r) / scale;
-    rep.residuals.push_back(res);
-    if (free_norm(r) <= std::max(opt_.tolerance * scale, floor)) {
+    if (matrices) {
+      S_.set_zero();
+      st_.internal(s, &f_int, &S_);
+      // Scale K by (1 + alpha), then add K_Dyn of eq. (32).
+      for (int j = 0; j < n; ++j)
+        for (int i = std::max(0, j - S_.upper()); i <= std::min(n - 1, j + S_.lower()); ++i)
+          S_(i, j) *= (1.0 + al);
+      fk = st_.inertia(s, s.v, s.a, &S_, 1.0 / (b * h * h), g / (b * h));
+      floor = roundoff_floor(S_, s);
+    } else {
+      st_.internal(s, &f_int, nullptr);
+      fk = st_.inertia(s, s.v, s.a, nullptr, 0.0, 0.0);
+    }
+    r = (1.0 + al) * (f_ext_ - f_int) - fk - al * (f_ext_n_ - f_int_n_);
+    scale = std::max({free_norm(fk), free_norm(f_int), free_norm(f_ext_), 1e-30});
+    rep.residuals.push_back(free_norm(r) / scale);
+    return free_norm(r) <= std::max(opt_.tolerance * scale, floor);
+  };
+  bool expect_convergence = false;
+  for (int it = 0; it <= opt_.max_iterations; ++it) {
+    // When the last contraction predicts convergence, check it before assembling matrices.
+    if (expect_convergence) {
+      if (residual(false)) {
+        rep.converged = true;
+        break;
+      }
+      rep.residuals.pop_back();
+    }
+    if (residual(true)) {
       rep.converged = true;
       break;
     }
     if (it == opt_.max_iterations) break;
+    const size_t k = rep.residuals.size();
+    expect_convergence =
+        k >= 2 &&
+        rep.residuals[k - 1] * rep.residuals[k - 1] / rep.residuals[k - 2] < 0.1 * opt_.tolerance;
     for (int i = 0; i < n; ++i)
       if (constrained(i)) {
         S_.constrain(i);
@@ -171,12 +193,13 @@ StepReport HhtAlpha::solve_step(double h) {
     s.increment(r);
     rep.iterations = it + 1;
   }
+  f_int_trial_ = f_int;
   return rep;
 }
 
 void HhtAlpha::accept() {
   state_ = trial_;
-  st_.internal(state_, &f_int_n_, nullptr);
+  f_int_n_ = f_int_trial_;  // internal force of the final residual evaluation
   f_ext_n_ = f_ext_;
 }
 
@@ -223,6 +246,7 @@ void HhtAlpha::restore(const std::vector<double>& d) {
   }
   state_ = s;
   trial_ = s;
+  f_int_trial_ = f_int_n_;
 }
 
 }  // namespace flapwing::beam

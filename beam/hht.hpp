@@ -81,7 +81,7 @@ class HhtAlpha {
   std::vector<int> driven_;
   std::vector<char> constrained_, driven_dof_;
   BeamState state_, trial_;
-  Eigen::VectorXd f_ext_n_, f_int_n_, f_ext_;
+  Eigen::VectorXd f_ext_n_, f_int_n_, f_ext_, f_int_trial_;
   BandMatrix S_;
 };
 

@@ -94,7 +94,7 @@ double Structure::internal(const BeamState& s, Eigen::VectorXd* f, BandMatrix* K
       for (int k = 0; k < 14; ++k) (*f)[idx[k]] += fe[k];
     if (K)
       for (int j = 0; j < 14; ++j)
-        for (int i = 0; i < 14; ++i) (*K)(idx[i], idx[j]) += Ke(i, j);
+        for (int i = 0; i < 14; ++i) K->add(idx[i], idx[j], Ke(i, j));
   }
   return energy;
 }
@@ -117,7 +117,7 @@ Eigen::VectorXd Structure::inertia(const BeamState& s, const Eigen::VectorXd& v,
     for (int k = 0; k < 14; ++k) f[idx[k]] += fe[k];
     if (K)
       for (int j = 0; j < 14; ++j)
-        for (int i = 0; i < 14; ++i) (*K)(idx[i], idx[j]) += cm * Me(i, j) + cc * Ce(i, j);
+        for (int i = 0; i < 14; ++i) K->add(idx[i], idx[j], cm * Me(i, j) + cc * Ce(i, j));
   }
   return f;
 }
