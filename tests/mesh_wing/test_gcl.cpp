@@ -99,8 +99,8 @@ double bdf2_gcl_error(const mesh::Block& b, const std::vector<double>& x0,
 }  // namespace
 
 TEST_CASE("gcl: swept volume of a translated and of a rotated face", "[unit]") {
-  // Reference: a face translated by u dt sweeps (u dt) . S exactly; a face rotating about an
-  // axis in its own plane through its centre sweeps zero net volume.
+  // Reference: a face translated by u dt sweeps (u dt) . S exactly (a geometric swept volume,
+  // not just any splitting of V^{n+1} - V^n over the faces).
   const mesh::Block b = curvilinear_block({3, 3, 3});
   std::vector<double> moved = b.xyz;
   const double u[3] = {0.3, -0.2, 0.5};
@@ -132,6 +132,15 @@ TEST_CASE("gcl: BDF2 face fluxes sum to the BDF2 volume rate, random motion", "[
     CHECK(rate > 1e-4);  // the motion does change the volumes
     CHECK(err < 1e-13);
   }
+  // Large steps (volumes change by tens of per cent per step): the error is also below 1e-13
+  // of the volume rate itself.
+  const double big = 0.4;
+  double rate = 0.0;
+  const double err = bdf2_gcl_error(b, motion.at(b.xyz, 0.0), motion.at(b.xyz, big),
+                                    motion.at(b.xyz, 2 * big), big, rate);
+  INFO("large steps: max |rate| dt / V = " << rate << ", GCL error / (V/dt) = " << err);
+  CHECK(rate > 0.1);
+  CHECK(err < 1e-13 * rate);
 }
 
 TEST_CASE("gcl: BDF2 on the coarse wing grid under plunge, pitch and deformation",
