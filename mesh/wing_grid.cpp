@@ -46,7 +46,7 @@ WingGridSpec wing_grid_spec(WingLevel level) {
       break;
     case WingLevel::Fine:  // 208 x 72 x 80 = 1,198,080 cells, 24 blocks
       s.n_section = 64, s.n_wake = 40, s.n_normal = 72, s.n_span = 42, s.n_outboard = 38;
-      s.tip_spacing = 0.005;
+      s.tip_spacing = 0.01;
       s.normal_blocks = 2;
       s.span_blocks = 2;
       break;
@@ -68,7 +68,7 @@ void check_spec(const WingGridSpec& s) {
   need(s.n_span >= 2 && s.n_outboard >= 2, "n_span and n_outboard must be at least 2");
   need(s.span_blocks >= 1 && s.n_span / s.span_blocks >= 2, "too many span blocks");
   need(s.normal_blocks >= 1 && s.n_normal / s.normal_blocks >= 2, "too many normal blocks");
-  const double tip = s.tip_length > 0.0 ? s.tip_length : 0.5 * s.thickness;
+  const double tip = s.tip_length > 0.0 ? s.tip_length : s.thickness;
   need(tip < s.semi_span / s.chord, "tip_length must be shorter than the span");
   need(s.tip_spacing > 0.0 && s.tip_spacing * s.n_span < s.semi_span / s.chord,
        "tip_spacing too large for n_span");
@@ -95,7 +95,7 @@ double thickness_factor(double y, double b, double tip) {
 
 Block wing_zone(const WingGridSpec& s) {
   const double b = s.semi_span / s.chord;
-  const double tip = s.tip_length > 0.0 ? s.tip_length : 0.5 * s.thickness;
+  const double tip = s.tip_length > 0.0 ? s.tip_length : s.thickness;
   const auto y = span_stations(s);
   SectionSpec sec;
   sec.thickness = s.thickness;

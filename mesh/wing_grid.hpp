@@ -39,7 +39,10 @@ struct WingGridSpec {
   double semi_span = 0.3;      // b, m
   double far_field = 15.0;     // R / c: distance of the far field from the wing, >= 15
   double first_cell = 5e-4;    // wall-normal first cell height / c
-  double tip_length = 0.0;     // spanwise length of the rounded tip / c (0: t/2, a round tip)
+  // Spanwise length of the rounded tip / c; 0: t, so that the tip section at the thickest
+  // station is a 2:1 half ellipse (t/2 high, t long), which keeps the wall-normal grid lines of
+  // the last stations nearer the wall normal than a round (t/2) tip.
+  double tip_length = 0.0;
   double te_clustering = 0.8;  // 0: uniform in zeta along the section, 1: sine clustering
   double wake_growth = 0.05;   // wake-cut first cell = first_cell (1 + (x - c) / (growth c))
   // Cells: per side of the section (LE to TE), along each wake cut, wall to far field, along
