@@ -107,7 +107,7 @@ TEST_CASE("wing grid: medium level has about 100k cells and positive volumes", "
   INFO(q.report(mb));
   CHECK(q.cells == 88 * 52 * 22);
   CHECK(q.min_volume > 0.0);
-  CHECK(q.min_wall_orthogonality > 0.3);
+  CHECK(q.min_wall_orthogonality > 0.45);  // 0.52: at the last station of the rounded tip
 }
 
 TEST_CASE("wing grid: partitions on 2 to 16 ranks within 10 % imbalance", "[unit]") {
