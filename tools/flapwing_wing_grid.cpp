@@ -68,6 +68,10 @@ int main(int argc, char** argv) {
     spec.semi_span = cli.semi_span;
     spec.far_field = cli.far_field;
     spec.first_cell = cli.first_cell;
+    // Settings first: a bad --set fails before any work.
+    const auto settings = flapwing::io::Settings::parse(heathcote_settings(spec, level),
+                                                        "flapwing-wing-grid", overrides)
+                              .to_toml();
     const auto t0 = std::chrono::steady_clock::now();
     const auto grid = flapwing::mesh::make_wing_grid(spec);
     const double secs =
@@ -78,9 +82,6 @@ int main(int argc, char** argv) {
     if (q.min_volume <= 0.0) throw flapwing::InputError("the grid has a non-positive cell");
     if (!plot3d.empty()) flapwing::mesh::write_plot3d(plot3d, grid);
     if (!no_case) {
-      const auto settings = flapwing::io::Settings::parse(heathcote_settings(spec, level),
-                                                          "flapwing-wing-grid", overrides)
-                                .to_toml();
       flapwing::io::write_case(output, grid, settings);
       std::cout << "flapwing-wing-grid: wrote " << output << " (" << grid.blocks.size()
                 << " zones, " << grid.num_cells() << " cells)\n";
