@@ -25,7 +25,7 @@
 //    15 c behind the trailing edge and beyond the tip for R = 15 c).
 //  - Clustering: first cell 5e-4 c at the wall (laminar Re = 30,000: y+ about 0.8 at
 //    mid-chord, about 2 near the leading edge; 9 cells inside the Blasius layer at x = 0.1 c and
-//    15 at the trailing edge), geometric growth along each wall-normal line (ratio 1.11-1.19 by
+//    15 at the trailing edge), geometric growth along each wall-normal line (ratio 1.12-1.19 by
 //    level); wake cut: first cell growing linearly from 5e-4 c at the trailing edge, streamwise
 //    spacing geometric from the trailing-edge spacing (wake refinement); spanwise geometric
 //    from `tip_spacing` at the tip towards the root and the spanwise far field.
