@@ -2,3 +2,11 @@ flapwing_add_test(NAME flow_free_stream SOURCES test_free_stream.cpp LIBS flapwi
                   LABELS verification RANKS 1 3)
 flapwing_add_test(NAME flow_cavity SOURCES test_cavity.cpp LIBS flapwing::solver
                   LABELS verification)
+# np = 1 writes the reference history that np = 2, 3, 4 compare with (CTest fixture).
+flapwing_add_test(NAME flow_parallel SOURCES test_parallel.cpp LIBS flapwing::solver
+                  LABELS verification RANKS 1 2 3 4)
+target_compile_definitions(flow_parallel PRIVATE
+  FLOW_PARALLEL_REFERENCE="${CMAKE_CURRENT_BINARY_DIR}/flow_parallel_np1_history.txt")
+set_tests_properties(flow_parallel_np1 PROPERTIES FIXTURES_SETUP flow_parallel_reference)
+set_tests_properties(flow_parallel_np2 flow_parallel_np3 flow_parallel_np4 PROPERTIES
+                     FIXTURES_REQUIRED flow_parallel_reference)
