@@ -28,6 +28,46 @@ struct AfAdiWork {
 
 namespace {
 
+// In-place LU of a 5x5 block without pivoting (the diagonal blocks of the AF-ADI factors are
+// dominated by N = Gamma V / dtau + ...); falls back to partial pivoting on a small pivot.
+struct Lu5 {
+  Mat5 lu;
+  bool pivoted = false;
+  Eigen::PartialPivLU<Mat5> plu;
+  explicit Lu5(const Mat5& a) : lu(a) {
+    const double scale = a.cwiseAbs().maxCoeff();
+    for (int k = 0; k < 5; ++k) {
+      if (!(std::abs(lu(k, k)) > 1e-12 * scale)) {
+        pivoted = true;
+        plu.compute(a);
+        return;
+      }
+      const double inv = 1.0 / lu(k, k);
+      for (int i = k + 1; i < 5; ++i) {
+        lu(i, k) *= inv;
+        for (int j = k + 1; j < 5; ++j) lu(i, j) -= lu(i, k) * lu(k, j);
+      }
+    }
+  }
+  template <class V>
+  void solve_in_place(V& b) const {  // b: 5 rows, any number of columns
+    for (int i = 1; i < 5; ++i)
+      for (int k = 0; k < i; ++k) b.row(i) -= lu(i, k) * b.row(k);
+    for (int i = 4; i >= 0; --i) {
+      for (int k = i + 1; k < 5; ++k) b.row(i) -= lu(i, k) * b.row(k);
+      b.row(i) /= lu(i, i);
+    }
+  }
+  void solve(Vec5& b) const {
+    if (pivoted) b = plu.solve(b);
+    else solve_in_place(b);
+  }
+  void solve(Mat5& b) const {
+    if (pivoted) b = plu.solve(b);
+    else solve_in_place(b);
+  }
+};
+
 // Block Thomas algorithm; the solution overwrites rhs.
 void solve_block_tridiagonal(int n, std::vector<Mat5>& lo, std::vector<Mat5>& di,
                              std::vector<Mat5>& up, std::vector<Vec5>& r) {
@@ -36,9 +76,9 @@ void solve_block_tridiagonal(int n, std::vector<Mat5>& lo, std::vector<Mat5>& di
       di[t].noalias() -= lo[t] * up[t - 1];
       r[t].noalias() -= lo[t] * r[t - 1];
     }
-    const Eigen::PartialPivLU<Mat5> lu(di[t]);
-    if (t + 1 < n) up[t] = lu.solve(up[t]);
-    r[t] = lu.solve(r[t]);
+    const Lu5 lu(di[t]);
+    if (t + 1 < n) lu.solve(up[t]);
+    lu.solve(r[t]);
   }
   for (int t = n - 2; t >= 0; --t) r[t].noalias() -= up[t] * r[t + 1];
 }
@@ -49,14 +89,23 @@ struct FaceJacobians {
   Mat5 viscous;      // thin-layer N_v at the face
 };
 
-FaceJacobians face_jacobians(const FlowConfig& cfg, const PreconditionedRoe& roe, const Vec5& ql,
-                             const Vec5& qr, const Vec3& S, double vgn, double vol) {
+// A+ = (A(Q_L) + D)/2 and A- = (A(Q_R) - D)/2 with one dissipation matrix D = |S| Gamma
+// |Gamma^-1 A| per face, at the mean state of the two cells (the Roe flux's dissipation
+// linearised at the face); thin-layer N_v for the viscous flux.
+FaceJacobians face_jacobians(const FlowConfig& cfg, const Vec5& ql, const Vec5& qr,
+                             const Vec3& S, double vgn, double vol) {
   FaceJacobians fj;
   const double area = S.norm();
-  fj.plus_left = split_flux_jacobians(roe, ql, S, vgn, face_ur_floor(cfg, ql, area, vol)).plus;
-  fj.minus_right = split_flux_jacobians(roe, qr, S, vgn, face_ur_floor(cfg, qr, area, vol)).minus;
+  const Vec5 qf = 0.5 * (ql + qr);
+  const double u_rel = velocity(qf).dot(S) / area - vgn / area;
+  const double ur = face_reference_velocity(cfg.gas, qf, u_rel, face_ur_floor(cfg, qf, area, vol),
+                                            cfg.roe.precondition);
+  const Mat5 d = preconditioned_dissipation_matrix(cfg.gas, qf, S, vgn, ur, cfg.roe.entropy_fix,
+                                                   cfg.roe.entropy_fix_convective);
+  fj.plus_left = 0.5 * (inviscid_flux_jacobian(cfg.gas, ql, S, vgn) + d);
+  fj.minus_right = 0.5 * (inviscid_flux_jacobian(cfg.gas, qr, S, vgn) - d);
   if (cfg.viscous && cfg.implicit_viscous)
-    fj.viscous = viscous_jacobian_thin_layer(cfg.gas, 0.5 * (ql + qr), S, vol);
+    fj.viscous = viscous_jacobian_thin_layer(cfg.gas, qf, S, vol);
   else
     fj.viscous.setZero();
   return fj;
@@ -78,7 +127,6 @@ void AfAdi::solve(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMet
                   const mesh::CellView& dq) {
   const mesh::Ijk& n = m.cells;
   AfAdiWork& w = *work_;
-  const PreconditionedRoe roe(cfg.gas, cfg.roe);
   const double a0 = levels == TimeLevels::Bdf2 ? 1.5 : (levels == TimeLevels::Bdf1 ? 1.0 : 0.0);
   const long ncell = long(n[0]) * n[1] * n[2];
   w.n.resize(ncell);
@@ -123,7 +171,7 @@ void AfAdi::solve(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMet
           const Eigen::Map<const Vec3> S(m.face(d, c[0], c[1], c[2]));
           const double vgn = face_vgn(gm, m, d, c[0], c[1], c[2]);
           const double vol = 0.5 * (m.volume.raw()[cl] + m.volume.raw()[cr]);
-          const FaceJacobians fj = face_jacobians(cfg, roe, ql, qr, S, vgn, vol);
+          const FaceJacobians fj = face_jacobians(cfg, ql, qr, S, vgn, vol);
           // Flux F_f ~ A+ dQ_L + A- dQ_R - N_v (dQ_R - dQ_L): +F into cell f-1, -F into cell f.
           const Mat5 jl = fj.plus_left + fj.viscous, jr = fj.minus_right - fj.viscous;
           if (f > 0 && f < len) {

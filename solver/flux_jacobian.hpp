@@ -22,12 +22,8 @@ inline Mat5 preconditioned_dissipation_matrix(const GasModel& gas, const Vec5& q
   const double area = S.norm();
   const Vec3 n = S / area;
   const WeissSmithEigensystem es(gas, q, n, velocity(q).dot(n) - vgn / area, ur);
-  const WeissSmith gamma(gas, q, ur);
-  const auto f = es.abs_eigenvalues(entropy_fix, entropy_fix_convective);
-  Mat5 d;
-  for (int j = 0; j < 5; ++j)
-    d.col(j) = area * gamma.apply(es.apply(Vec5::Unit(j), f[0], f[1], f[2]));
-  return d;
+  return area * (weiss_smith_matrix(gas, q, ur) *
+                 es.abs_matrix(entropy_fix, entropy_fix_convective));
 }
 
 struct SplitJacobians {

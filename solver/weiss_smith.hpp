@@ -187,6 +187,36 @@ class WeissSmithEigensystem {
     return {f0, fp, fm};
   }
 
+  // The matrix of apply(., f0, fp, fm) in closed form (same algebra, no column loop).
+  Mat5 matrix(double f0, double fp, double fm) const {
+    const double lp = plus(), lm = minus();
+    const double inv = 1.0 / (2.0 * rho_ * cprime_);
+    const double ap_p = inv, ap_n = rho_ * (lp - b_ * U_) * inv;
+    const double am_p = -inv, am_n = -rho_ * (lm - b_ * U_) * inv;
+    const double P_p = rho_ * (fp * ap_p * (lp - U_) + fm * am_p * (lm - U_));
+    const double P_n = rho_ * (fp * ap_n * (lp - U_) + fm * am_n * (lm - U_));
+    const double U_p = fp * ap_p + fm * am_p;
+    const double U_n = fp * ap_n + fm * am_n;
+    Mat5 m = Mat5::Zero();
+    m(kP, kP) = P_p;
+    m(kT, kP) = phi_ * (P_p - f0);
+    m(kT, kT) = f0;
+    for (int a = 0; a < 3; ++a) {
+      m(kP, kU + a) = P_n * n_[a];
+      m(kT, kU + a) = phi_ * P_n * n_[a];
+      m(kU + a, kP) = U_p * n_[a];
+      for (int c = 0; c < 3; ++c)
+        m(kU + a, kU + c) = (U_n - f0) * n_[a] * n_[c] + (a == c ? f0 : 0.0);
+    }
+    return m;
+  }
+
+  // |Gamma^{-1} A| as a matrix, with the entropy fix of abs_eigenvalues.
+  Mat5 abs_matrix(double eps_acoustic, double eps_convective) const {
+    const auto f = abs_eigenvalues(eps_acoustic, eps_convective);
+    return matrix(f[0], f[1], f[2]);
+  }
+
   // |Gamma^{-1} A| dq with the entropy fix of abs_eigenvalues.
   Vec5 apply_abs(const Vec5& dq, double eps_acoustic, double eps_convective) const {
     const auto f = abs_eigenvalues(eps_acoustic, eps_convective);
