@@ -110,3 +110,47 @@ TEST_CASE("Bathe-Bolourchi 45-degree bend under an out-of-plane tip load", "[bea
   for (int d = 0; d < 3; ++d)
     CHECK(std::abs(state.x[n][d] - ref600[d]) / std::abs(ref600[d]) < 5e-3);
 }
+
+TEST_CASE("displacement control passes the limit point of a deep arch", "[beam][verification]") {
+  // DaDeppo & Schmidt (1975) clamped-hinged deep circular arch, R = 100, opening 215 degrees,
+  // apex point load, EI = 1e6, EA = 1e8 (planar): limit load P_cr R^2 / EI = 8.97
+  // (Simo & Vu-Quoc 1986 obtain 9.058). 40 elements, apex deflection controlled in steps of
+  // 0.5; tolerance 1 % on the peak, and the load must drop after it (limit point passed).
+  Section s;
+  s.E = 1e8;
+  s.set_poisson(0.3);
+  s.A = 1.0;
+  s.Iy = s.Iz = 0.01;
+  s.J = 0.02;
+  const double R = 100.0, half = 107.5 * M_PI / 180.0;
+  const int n = 40, apex = n / 2;
+  Structure st;
+  for (int i = 0; i <= n; ++i) {
+    const double p = -half + 2.0 * half * i / n;
+    st.add_node(Vec3(R * std::sin(p), R * std::cos(p), 0.0));
+  }
+  for (int i = 0; i < n; ++i) st.add_element(i, i + 1, s, Vec3(0.0, 0.0, 1.0));
+  for (int i = 0; i <= n; ++i)
+    for (int d : {2, 3, 4, 6}) st.fix(i, d);  // in-plane problem
+  st.fix_all(0);                              // clamped
+  st.fix(n, 0);                               // hinged
+  st.fix(n, 1);
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(st.dofs());
+  f[kNodeDofs * apex + 1] = -1.0;
+  BeamState state = st.initial_state();
+  const StaticResult r =
+      solve_displacement_control(st, state, f, kNodeDofs * apex + 1, -119.0, 238);
+  REQUIRE(r.converged);
+  double peak = 0.0;
+  size_t at = 0;
+  for (size_t k = 0; k < r.steps.size(); ++k)
+    if (r.steps[k].lambda > peak) {
+      peak = r.steps[k].lambda;
+      at = k;
+    }
+  const double pcr = peak * R * R / (s.E * s.Iz);
+  INFO("P_cr R^2/EI = " << pcr << " at step " << at << ", final "
+                        << r.steps.back().lambda * R * R / 1e6);
+  CHECK(std::abs(pcr - 8.97) / 8.97 < 0.01);
+  CHECK(r.steps.back().lambda < 0.95 * peak);
+}
