@@ -10,3 +10,5 @@ target_compile_definitions(flow_parallel PRIVATE
 set_tests_properties(flow_parallel_np1 PROPERTIES FIXTURES_SETUP flow_parallel_reference)
 set_tests_properties(flow_parallel_np2 flow_parallel_np3 flow_parallel_np4 PROPERTIES
                      FIXTURES_REQUIRED flow_parallel_reference)
+flapwing_add_test(NAME flow_moving_free_stream SOURCES test_moving_free_stream.cpp
+                  LIBS flapwing::solver LABELS verification RANKS 1 3)
