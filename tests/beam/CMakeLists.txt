@@ -10,3 +10,4 @@ flapwing_add_test(NAME beam_dynamics_verification SOURCES test_dynamics.cpp LIBS
 flapwing_add_test(NAME beam_plate_verification SOURCES test_plate.cpp LIBS flapwing::beam
                   LABELS verification)
 flapwing_add_test(NAME beam_case_unit SOURCES test_case.cpp LIBS flapwing_beam_case LABELS unit)
+flapwing_add_test(NAME beam_section_unit SOURCES test_section.cpp LIBS flapwing::beam LABELS unit)
