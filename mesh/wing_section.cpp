@@ -114,7 +114,11 @@ SectionGrid make_section_grid(const SectionSpec& sp) {
   for (int m = 0; m <= half; ++m) {
     const double xi = w.zeta[m].real(), eta_w = w.zeta[m].imag();
     const double f0 = arc(xi, eta_w);
-    const auto s = geometric_points(arc(xi, H) - f0, w.first[m], sp.n_normal);
+    // First cell as asked, but never above half the uniform spacing (large first cells far
+    // down the wake would otherwise make the spacing shrink outwards).
+    const double length = arc(xi, H) - f0;
+    const auto s =
+        geometric_points(length, std::min(w.first[m], 0.5 * length / sp.n_normal), sp.n_normal);
     for (int j = 0; j <= sp.n_normal; ++j) {
       double d = (j == sp.n_normal) ? H - eta_w : arc_inverse(xi, f0 + s[j], eta_w, H) - eta_w;
       const double tf = w.tilt[m] * std::exp(-d / decay);
