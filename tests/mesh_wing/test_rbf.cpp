@@ -108,6 +108,11 @@ TEST_CASE("deform: 1 c tip deflection and 10 deg twist on the medium wing grid",
   o.support_radius = 0.5;  // 5 c
   o.tolerance = 1e-3;
   mesh::GridDeformer def(ref, o);
+  // Unique wall nodes: 2 n_section per station (closed trailing edge), n_section + 1 at the
+  // tip, where the upper and lower surfaces meet.
+  const auto spec = mesh::wing_grid_spec(mesh::WingLevel::Medium);
+  CHECK(def.wall_points().size() ==
+        std::size_t(spec.n_span * 2 * spec.n_section + spec.n_section + 1));
   const test::WingBending shape;
   const auto d = shape.on(def.wall_points());
   auto out = ref;
