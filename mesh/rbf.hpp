@@ -6,8 +6,9 @@
 // (Wendland 1995: phi(r) = (1 - r/R)^4 (4 r/R + 1) for r < R, else 0; positive definite in 3D),
 // no polynomial term, so nodes farther than R from every centre do not move. The centres are
 // a subset of the wall nodes chosen greedily: start from the node of largest displacement, then
-// repeatedly add the nodes where the interpolation error is largest until the error at every
-// wall node is below tolerance * max |d| (the interpolation is exact at the centres).
+// repeatedly add the nodes where the interpolation error is largest (1 + n/3 of them per pass
+// for n centres, so the passes grow geometrically) until the error at every wall node is below
+// tolerance * max |d|; the interpolation is exact at the centres (dense Cholesky solve).
 //
 // Symmetry plane (the root, y = 0): every centre has a mirror image; the in-plane components
 // of the displacement use phi(|x - x_c|) + phi(|x - x~_c|) (even), the normal component
