@@ -13,7 +13,6 @@ using CMap5 = Eigen::Map<const Vec5>;
 using Map5 = Eigen::Map<Vec5>;
 
 struct AfAdiWork {
-  std::vector<Mat5> n;  // N per interior cell (i fastest)
   // One line: lower, diagonal, upper blocks and right-hand side / solution.
   std::vector<Mat5> lower, diag, upper;
   std::vector<Vec5> rhs;
@@ -128,24 +127,22 @@ void AfAdi::solve(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMet
   const mesh::Ijk& n = m.cells;
   AfAdiWork& w = *work_;
   const double a0 = levels == TimeLevels::Bdf2 ? 1.5 : (levels == TimeLevels::Bdf1 ? 1.0 : 0.0);
-  const long ncell = long(n[0]) * n[1] * n[2];
-  w.n.resize(ncell);
-  auto lin = [&](int i, int j, int k) { return (long(k) * n[1] + j) * n[0] + i; };
-  // N = Gamma V/dtau + a0 V/dt dW/dQ, and the first right-hand side -R.
+  // N = Gamma V/dtau + a0 V/dt dW/dQ of a cell, recomputed where needed (cheaper than storing
+  // 25 numbers per cell).
+  auto n_matrix = [&](int i, int j, int k) {
+    const CMap5 qc(q(i, j, k));
+    const double vol = m.volume(i, j, k, 0);
+    const double c = sound_speed(cfg.gas, qc[kT]);
+    const double floor = face_ur_floor(cfg, qc, std::cbrt(vol) * std::cbrt(vol), vol);
+    const double ur =
+        cfg.roe.precondition ? reference_velocity(velocity(qc).norm(), c, floor) : c;
+    Mat5 N = (vol / dtau(i, j, k, 0)) * weiss_smith_matrix(cfg.gas, qc, ur);
+    if (a0 > 0.0) N += (a0 * vol / cfg.dt) * dw_dq(cfg.gas, qc);
+    return N;
+  };
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)
-      for (int i = 0; i < n[0]; ++i) {
-        const CMap5 qc(q(i, j, k));
-        const double vol = m.volume(i, j, k, 0);
-        const double c = sound_speed(cfg.gas, qc[kT]);
-        const double floor = face_ur_floor(cfg, qc, std::cbrt(vol) * std::cbrt(vol), vol);
-        const double ur =
-            cfg.roe.precondition ? reference_velocity(velocity(qc).norm(), c, floor) : c;
-        Mat5& N = w.n[lin(i, j, k)];
-        N = (vol / dtau(i, j, k, 0)) * weiss_smith_matrix(cfg.gas, qc, ur);
-        if (a0 > 0.0) N += (a0 * vol / cfg.dt) * dw_dq(cfg.gas, qc);
-        Map5(dq(i, j, k)) = -CMap5(res(i, j, k));
-      }
+      for (int i = 0; i < n[0]; ++i) Map5(dq(i, j, k)) = -CMap5(res(i, j, k));
   for (int d = 0; d < 3; ++d) {
     const int t0 = d == 0 ? 1 : 0, t1 = d == 2 ? 1 : 2;
     const int len = n[d];
@@ -158,7 +155,7 @@ void AfAdi::solve(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMet
         c[t1] = c1;
         for (int t = 0; t < len; ++t) {
           c[d] = t;
-          w.diag[t] = w.n[lin(c[0], c[1], c[2])];
+          w.diag[t] = n_matrix(c[0], c[1], c[2]);
           w.lower[t].setZero();
           w.upper[t].setZero();
           w.rhs[t] = CMap5(dq(c[0], c[1], c[2]));
@@ -202,7 +199,7 @@ void AfAdi::solve(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMet
         for (int t = 0; t < len; ++t) {
           c[d] = t;
           Map5 out(dq(c[0], c[1], c[2]));
-          if (d < 2) out = w.n[lin(c[0], c[1], c[2])] * w.rhs[t];
+          if (d < 2) out = n_matrix(c[0], c[1], c[2]) * w.rhs[t];
           else out = w.rhs[t];
         }
       }

@@ -9,3 +9,6 @@ target_link_libraries(flapwing-checkpoint PRIVATE flapwing::io CLI11::CLI11)
 install(TARGETS flapwing-case flapwing-checkpoint)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/wing.cmake OPTIONAL)
+
+add_executable(flapwing-bench-flow bench_flow.cpp)
+target_link_libraries(flapwing-bench-flow PRIVATE flapwing::solver CLI11::CLI11)

@@ -1,0 +1,144 @@
+// Benchmark of the flow solver (issue 4): a 3D laminar flat plate of 33 x 97 x 65 points
+// (196,608 cells), Re = 1e5 per unit length, first wall spacing 2e-4, M = 0.02, preconditioned,
+// dual time stepping on a deforming grid (the interior nodes wiggle sinusoidally).
+// Prints microseconds per cell and pseudo-iteration, peak memory per cell, and the pseudo-
+// iterations a physical step needs for a two-decade residual drop.
+//   mpirun -np 1 build/tools/flapwing-bench-flow [--steps 3] [--max-iterations 30] [--scale 1]
+//   mpirun -np 2 build/tools/flapwing-bench-flow            (parallel efficiency: compare)
+#include <sys/resource.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+
+#include "mesh/box_grid.hpp"
+#include "mesh/comm.hpp"
+#include "mesh/halo.hpp"
+#include "mesh/partition.hpp"
+#include "solver/flow_solver.hpp"
+#include "solver/moving_grid.hpp"
+
+using namespace flapwing;
+
+namespace {
+
+// Geometric ratio r with first spacing h0 over n cells of total length L.
+double stretch_ratio(double h0, double L, int n) {
+  double lo = 1.0 + 1e-12, hi = 2.0;
+  for (int it = 0; it < 200; ++it) {
+    const double r = 0.5 * (lo + hi);
+    const double first = L * (r - 1.0) / (std::pow(r, n) - 1.0);
+    (first > h0 ? lo : hi) = r;
+  }
+  return 0.5 * (lo + hi);
+}
+
+void wiggle(std::vector<double>& x, const std::vector<double>& x0, double amp) {
+  for (std::size_t n = 0; n < x.size(); n += 3) {
+    const double sx = x0[n], sy = x0[n + 1], sz = x0[n + 2] / 0.5;
+    const double bump = std::sin(M_PI * sx) * std::sin(M_PI * sy) * std::sin(M_PI * sz);
+    x[n] = x0[n] + amp * bump;
+    x[n + 1] = x0[n + 1] + amp * bump * sy;
+    x[n + 2] = x0[n + 2] + amp * bump;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  mesh::MpiSession mpi(argc, argv);
+  const mesh::Comm comm = mesh::Comm::world();
+  CLI::App app{"flapwing flow-solver benchmark (3D laminar flat plate, deforming grid)"};
+  int steps = 3, max_it = 30, scale = 1;
+  double cfl = 20.0;
+  app.add_option("--steps", steps, "physical time steps")->capture_default_str();
+  app.add_option("--max-iterations", max_it, "pseudo iterations per step")->capture_default_str();
+  app.add_option("--cfl", cfl, "pseudo-time CFL")->capture_default_str();
+  app.add_option("--scale", scale, "divide the cell counts by this (quick runs)")
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  mesh::BoxGridSpec spec;
+  spec.lo = {0.0, 0.0, 0.0};
+  spec.hi = {1.0, 1.0, 0.5};
+  spec.cells = {32 / scale, 96 / scale, 64 / scale};
+  spec.stretch = {1.0, stretch_ratio(2e-4 * scale, 1.0, spec.cells[1]), 1.0};
+  for (auto& bc : spec.bc) bc = {mesh::BcKind::Farfield, "farfield"};
+  spec.bc[2] = {mesh::BcKind::Wall, "plate"};
+  spec.bc[4] = spec.bc[5] = {mesh::BcKind::Symmetry, "side"};
+  const mesh::MultiBlock zones = mesh::make_box_grid(spec);
+  mesh::PartitionOptions po;
+  po.ranks = comm.size();
+  mesh::Partition part = mesh::partition(zones, po, comm.rank());
+  mesh::HaloExchange halo(part, comm);
+  std::vector<mesh::BlockMetrics> metrics;
+  for (int p : part.local) metrics.push_back(mesh::compute_metrics(part.pieces.blocks[p]));
+  mesh::exchange_ghost_geometry(metrics, halo);
+
+  solver::FlowConfig cfg;
+  cfg.gas.mach = 0.02;
+  cfg.gas.reynolds = 1e5;
+  cfg.cfl = cfl;
+  cfg.unsteady = true;
+  cfg.dt = 0.01;
+  cfg.q_inf = solver::free_stream(cfg.gas, solver::Vec3(1, 0, 0));
+  solver::FlowSolver flow(part, halo, comm, cfg);
+  solver::MovingGrid grid(part, metrics, halo);
+  flow.set_geometry(&metrics, &grid.motion());
+  flow.set_uniform_state(cfg.q_inf);
+  std::vector<std::vector<double>> x0, x;
+  for (int p : part.local) x0.push_back(part.pieces.blocks[p].xyz);
+  x = x0;
+
+  const long cells = zones.num_cells();
+  if (comm.is_root())
+    std::cout << "flat plate " << spec.cells[0] + 1 << " x " << spec.cells[1] + 1 << " x "
+              << spec.cells[2] + 1 << " points, " << cells << " cells, " << comm.size()
+              << " ranks (" << part.summary() << "), first spacing "
+              << spec.hi[1] * (spec.stretch[1] - 1) / (std::pow(spec.stretch[1], spec.cells[1]) - 1)
+              << "\n";
+  double t_iter = 0.0;
+  long iterations = 0;
+  for (int s = 1; s <= steps; ++s) {
+    flow.start_time_step();
+    for (std::size_t l = 0; l < x.size(); ++l) wiggle(x[l], x0[l], 1e-3 * std::sin(0.5 * s));
+    grid.advance(x, cfg.dt);
+    comm.barrier();
+    const auto t0 = std::chrono::steady_clock::now();
+    int to_two = -1;
+    double first = 0.0, last = 0.0;
+    for (int it = 0; it < max_it; ++it) {
+      const double r = flow.iterate().total();
+      if (it == 0) first = r;
+      last = r;
+      if (to_two < 0 && r <= 1e-2 * first) to_two = it;
+    }
+    comm.barrier();
+    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    t_iter += dt;
+    iterations += max_it;
+    if (comm.is_root())
+      std::cout << "step " << s << ": " << max_it << " pseudo-iterations, drop "
+                << std::setprecision(3) << std::log10(first / last) << " decades ("
+                << std::log10(first / last) / (max_it - 1) << " per iteration), 2 decades after "
+                << (to_two < 0 ? std::string("more than ") + std::to_string(max_it)
+                               : std::to_string(to_two))
+                << " iterations, " << 1e6 * dt / (double(cells) * max_it)
+                << " us per cell-iteration (wall)\n";
+  }
+  struct rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  const double rss = comm.max(double(ru.ru_maxrss) * 1024.0);
+  long local = 0;
+  for (int p : part.local) local += part.pieces.blocks[p].num_cells();
+  const long max_local = comm.max(local);
+  if (comm.is_root())
+    std::cout << "RESULT ranks " << comm.size() << ": " << std::setprecision(4)
+              << 1e6 * t_iter / (double(cells) * iterations) << " us per cell-iteration (wall), "
+              << 1e6 * t_iter * comm.size() / (double(cells) * iterations)
+              << " us per cell-iteration x ranks, peak memory " << rss / double(max_local)
+              << " bytes per cell (max over ranks)\n";
+  return 0;
+}
