@@ -7,6 +7,7 @@
 #include "io/cgns_case.hpp"
 #include "io/settings.hpp"
 #include "mesh/box_grid.hpp"
+#include "mesh/deform_connect.hpp"
 #include "mesh/error.hpp"
 
 namespace flapwing::tools {
@@ -131,6 +132,13 @@ mesh::MultiBlock file_grid(const toml::table& g, const Ctx& c, const std::string
       blk->patches.push_back(patch);
     }
   }
+  // Grid generators' Plot3D exports carry no connectivity: find coincident faces (full-face
+  // matches) that the file does not connect already.
+  bool has_interfaces = false;
+  for (const auto& b : f.grid.blocks) has_interfaces |= !b.interfaces.empty();
+  const double tol = g["connect_tolerance"].value_or(1e-9);
+  if (!(tol >= 0.0)) throw InputError(c.at("connect_tolerance") + " must be >= 0");
+  if (!has_interfaces) mesh::connect_matching_faces(f.grid, tol);
   mesh::complete_interfaces(f.grid);
   mesh::validate_topology(f.grid, p.string());
   return f.grid;
@@ -153,6 +161,13 @@ BuiltCase build_case(const std::string& toml_text, const std::string& source,
   if (!g) throw InputError(source + ": the [grid] table is missing");
   const auto gen = (*g)["generator"].value<std::string>();
   if (!gen) throw InputError(c.at("generator") + " is missing (box or file)");
+  for (auto&& [k, n] : *g) {
+    const std::string key(k.str());
+    static const char* known[] = {"generator", "lo", "hi", "cells", "blocks", "stretch",
+                                  "bc", "path", "patch", "connect_tolerance"};
+    if (std::find(std::begin(known), std::end(known), key) == std::end(known))
+      throw InputError(c.at(key) + ": unknown grid key");
+  }
   BuiltCase out;
   if (*gen == "box") {
     out.grid = box_grid(*g, c);
@@ -160,13 +175,6 @@ BuiltCase build_case(const std::string& toml_text, const std::string& source,
     out.grid = file_grid(*g, c, base_dir);
   } else {
     throw InputError(c.at("generator") + " = \"" + *gen + "\" is not known (box or file)");
-  }
-  for (auto&& [k, n] : *g) {
-    const std::string key(k.str());
-    static const char* known[] = {"generator", "lo", "hi", "cells", "blocks", "stretch",
-                                  "bc", "path", "patch"};
-    if (std::find(std::begin(known), std::end(known), key) == std::end(known))
-      throw InputError(c.at(key) + ": unknown grid key");
   }
   doc.erase("grid");
   std::ostringstream rest;
