@@ -75,7 +75,8 @@ const toml::table& get_table(const toml::table& root, const std::string& key,
 
 Section parse_section(const toml::table& t, const std::string& src) {
   const std::string shape = t["shape"].value_or(std::string("general"));
-  std::set<std::string> keys = {"shape", "E", "G", "nu", "rho", "rho_Ix", "rho_Iy", "rho_Iz"};
+  std::set<std::string> keys = {"shape",  "E",      "G",  "nu", "rho", "rho_Ix",
+                                "rho_Iy", "rho_Iz", "yc", "zc", "ys",  "zs"};
   Section s;
   const std::string n = "section";
   if (shape == "general") {
@@ -136,6 +137,10 @@ Section parse_section(const toml::table& t, const std::string& src) {
   s.rho_Ix = get_double(t, "rho_Ix", n, src, &neg);
   s.rho_Iy = get_double(t, "rho_Iy", n, src, &neg);
   s.rho_Iz = get_double(t, "rho_Iz", n, src, &neg);
+  s.yc = get_double(t, "yc", n, src, &zero);
+  s.zc = get_double(t, "zc", n, src, &zero);
+  s.ys = get_double(t, "ys", n, src, &zero);
+  s.zs = get_double(t, "zs", n, src, &zero);
   try {
     s.validate("section.");
   } catch (const InputError& e) {

@@ -131,36 +131,40 @@ Mat14 rotate_blocks(const Mat14& M, const Mat3& Rr) {  // E M E^T with E = diag(
   return out;
 }
 
-// Standard consistent mass of a straight two-node beam in its local frame (internal order):
-// linear axial, cubic Hermite transverse and twist (with the warping DOF as the twist rate),
-// linear rotary inertia of the bending rotations.
+// Consistent mass of a straight two-node beam in its local frame (internal order), from
+// T = 1/2 int [rho A |d/dt u_c|^2 + rho Ix phi'^2 + rho Iy th_y^2 + rho Iz th_z^2] dx with
+// the centroid displacement u_c = (u - yc v' - zc w', v - zc phi, w + yc phi): linear axial,
+// cubic Hermite transverse and twist (the warping DOF as twist rate), linear bending rotations
+// for the rotary inertia. 5-point Gauss is exact (degree 6 integrands).
 Mat14 local_mass(const Section& s, double l) {
   Mat14 M = Mat14::Zero();
   const double m = s.mass_per_length();
-  auto add_linear = [&](int i, int j, double mu) {
-    M(i, i) += mu * l / 3.0;
-    M(j, j) += mu * l / 3.0;
-    M(i, j) += mu * l / 6.0;
-    M(j, i) += mu * l / 6.0;
-  };
-  auto add_hermite = [&](const int idx[4], double mu, double sgn) {
-    Eigen::Matrix4d H;
-    H << 156, 22 * l, 54, -13 * l, 22 * l, 4 * l * l, 13 * l, -3 * l * l, 54, 13 * l, 156, -22 * l,
-        -13 * l, -3 * l * l, -22 * l, 4 * l * l;
-    H *= mu * l / 420.0;
-    const double sg[4] = {1.0, sgn, 1.0, sgn};
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) M(idx[i], idx[j]) += sg[i] * sg[j] * H(i, j);
-  };
-  add_linear(0, 6, m);
-  const int v[4] = {1, 5, 7, 11};    // v1, theta1z, v2, theta2z (theta_z = v')
-  const int w[4] = {2, 4, 8, 10};    // w1, theta1y, w2, theta2y (theta_y = -w')
-  const int tw[4] = {3, 12, 9, 13};  // theta1x, alpha1, theta2x, alpha2
-  add_hermite(v, m, 1.0);
-  add_hermite(w, m, -1.0);
-  add_hermite(tw, s.rotary_x(), 1.0);
-  add_linear(4, 10, s.rotary_y());
-  add_linear(5, 11, s.rotary_z());
+  const double gx[5] = {0.04691007703066800, 0.23076534494715845, 0.5, 0.76923465505284155,
+                        0.95308992296933200};
+  const double gw[5] = {0.11846344252809454, 0.23931433524968324, 0.28444444444444444,
+                        0.23931433524968324, 0.11846344252809454};
+  for (int g = 0; g < 5; ++g) {
+    const double x = gx[g];
+    const double h1 = 1 - 3 * x * x + 2 * x * x * x, h3 = 3 * x * x - 2 * x * x * x;
+    const double n1 = x * (1 - x) * (1 - x), n2 = x * x * (x - 1);
+    const double dh1 = (-6 * x + 6 * x * x) / l, dn1 = (1 - x) * (1 - 3 * x),
+                 dn2 = 3 * x * x - 2 * x;
+    Vec14 v = Vec14::Zero(), w = Vec14::Zero(), dv = Vec14::Zero(), dw = Vec14::Zero(),
+          ph = Vec14::Zero(), ax = Vec14::Zero(), ty = Vec14::Zero(), tz = Vec14::Zero();
+    v[1] = h1, v[5] = l * n1, v[7] = h3, v[11] = l * n2;  // v and theta_z = v'
+    dv[1] = dh1, dv[5] = dn1, dv[7] = -dh1, dv[11] = dn2;
+    w[2] = h1, w[4] = -l * n1, w[8] = h3, w[10] = -l * n2;  // w and theta_y = -w'
+    dw[2] = dh1, dw[4] = -dn1, dw[8] = -dh1, dw[10] = -dn2;
+    ph[3] = h1, ph[12] = l * n1, ph[9] = h3, ph[13] = l * n2;  // twist
+    ax[0] = 1 - x, ax[6] = x;
+    ty[4] = 1 - x, ty[10] = x;
+    tz[5] = 1 - x, tz[11] = x;
+    const Vec14 cx = ax - s.yc * dv - s.zc * dw, cy = v - s.zc * ph, cz = w + s.yc * ph;
+    M += gw[g] * l *
+         (m * (cx * cx.transpose() + cy * cy.transpose() + cz * cz.transpose()) +
+          s.rotary_x() * ph * ph.transpose() + s.rotary_y() * ty * ty.transpose() +
+          s.rotary_z() * tz * tz.transpose());
+  }
   return M;
 }
 }  // namespace

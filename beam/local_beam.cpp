@@ -1,6 +1,7 @@
 #include "beam/local_beam.hpp"
 
 #include <array>
+#include <cmath>
 
 namespace flapwing::beam {
 
@@ -63,6 +64,37 @@ LocalBeam::LocalBeam(const Section& s, double l0)
       EIp_(s.E * s.polar()),
       EIrr_(s.E * s.Irr) {
   Ip_over_A_ = s.polar() / s.A;
+  // Constant quadratic part by 3-point Gauss (exact: the curvature rows are linear in xi).
+  const double l = l0, r = std::sqrt(15.0) / 10.0;
+  const double gx[3] = {0.5 - r, 0.5, 0.5 + r}, gw[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
+  for (int g = 0; g < 3; ++g) {
+    const double xi = gx[g], n1 = 6.0 * xi - 4.0, n2 = 6.0 * xi - 2.0;  // N1'', N2''
+    const double h1 = (12.0 * xi - 6.0) / (l * l);                      // H1'' / l^2
+    Vec9 kz = Vec9::Zero(), ky = Vec9::Zero(), p2 = Vec9::Zero();
+    kz[3] = n1 / l;  // v''
+    kz[6] = n2 / l;
+    ky[2] = -n1 / l;  // w''
+    ky[5] = -n2 / l;
+    p2[1] = h1;  // phi''
+    p2[4] = -h1;
+    p2[7] = n1 / l;
+    p2[8] = n2 / l;
+    const Vec9 bz = kz - s.zs * p2, by = ky + s.ys * p2, ax = s.yc * kz + s.zc * ky;
+    Kq_ += gw[g] * l *
+           (EIz_ * bz * bz.transpose() + EIy_ * by * by.transpose() + EA_ * ax * ax.transpose());
+  }
+  // St Venant torsion and the shear-centre part of the warping term (p2 p2^T) done exactly.
+  const Mat4 Kt = GJ_ * twist_rate_matrix(l);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) Kq_(kTwist[i], kTwist[j]) += Kt(i, j);
+  const Mat4 Kw = EIw_ * warping_matrix(l);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) Kq_(kTwist[i], kTwist[j]) += Kw(i, j);
+  // int (yc v'' + zc w'') dx = yc (th2z - th1z) + zc (th1y - th2y).
+  gc_[3] = -s.yc;
+  gc_[6] = s.yc;
+  gc_[2] = s.zc;
+  gc_[5] = -s.zc;
 }
 
 Mat9 LocalBeam::stress_stiffness(double N) const {
@@ -101,11 +133,6 @@ double LocalBeam::evaluate(const Vec9& q, Vec9* f, Mat9* K) const {
   const double s = tw.dot(Gtw);
   Vec9 ds = Vec9::Zero();
   for (int i = 0; i < 4; ++i) ds[kTwist[i]] = 2.0 * Gtw[i];
-  // Quadratic bending, torsion and warping parts.
-  const double kb = 1.0 / l;
-  Mat2 Kb;
-  Kb << 4 * kb, 2 * kb, 2 * kb, 4 * kb;
-  const Mat4 Kt = GJ_ * Gt + EIw_ * warping_matrix(l);
   // Wagner phi'^4 term by Gauss quadrature.
   double p4 = 0.0;
   Vec4 g4 = Vec4::Zero();
@@ -119,29 +146,25 @@ double LocalBeam::evaluate(const Vec9& q, Vec9* f, Mat9* K) const {
       h4 += 12.0 * w * r * r * d * d.transpose();
     }
   }
-  const double energy = 0.5 * EA_ * l * eps * eps + 0.5 * EIy_ * ty.dot(Kb * ty) +
-                        0.5 * EIz_ * tz.dot(Kb * tz) + 0.5 * tw.dot(Kt * tw) +
-                        0.5 * EIp_ * eps * s + p4;
+  const double gq = gc_.dot(q);
+  const Vec9 Kqq = Kq_ * q;
+  const double energy =
+      0.5 * EA_ * l * eps * eps - EA_ * eps * gq + 0.5 * q.dot(Kqq) + 0.5 * EIp_ * eps * s + p4;
+  // Multiplier of d(eps): the axial force times l.
+  const double m = EA_ * l * eps - EA_ * gq + 0.5 * EIp_ * s;
   if (f) {
-    *f = (EA_ * l * eps + 0.5 * EIp_ * s) * de + 0.5 * EIp_ * eps * ds;
-    const Vec2 fy = EIy_ * Kb * ty, fz = EIz_ * Kb * tz;
-    const Vec4 ft = Kt * tw + g4;
-    for (int i = 0; i < 2; ++i) {
-      (*f)[kBendY[i]] += fy[i];
-      (*f)[kBendZ[i]] += fz[i];
-    }
-    for (int i = 0; i < 4; ++i) (*f)[kTwist[i]] += ft[i];
+    *f = m * de - EA_ * eps * gc_ + Kqq + 0.5 * EIp_ * eps * ds;
+    for (int i = 0; i < 4; ++i) (*f)[kTwist[i]] += g4[i];
   }
   if (K) {
-    *K = EA_ * l * de * de.transpose() + 0.5 * EIp_ * (de * ds.transpose() + ds * de.transpose());
-    // Hessian of eps (the C blocks) times its multiplier EA l eps + EIp s / 2.
-    const double m = EA_ * l * eps + 0.5 * EIp_ * s;
+    *K = EA_ * l * de * de.transpose() - EA_ * (de * gc_.transpose() + gc_ * de.transpose()) +
+         0.5 * EIp_ * (de * ds.transpose() + ds * de.transpose()) + Kq_;
     for (int i = 0; i < 2; ++i)
       for (int j = 0; j < 2; ++j) {
-        (*K)(kBendY[i], kBendY[j]) += m * C(i, j) + EIy_ * Kb(i, j);
-        (*K)(kBendZ[i], kBendZ[j]) += m * C(i, j) + EIz_ * Kb(i, j);
+        (*K)(kBendY[i], kBendY[j]) += m * C(i, j);  // Hessian of eps times m
+        (*K)(kBendZ[i], kBendZ[j]) += m * C(i, j);
       }
-    const Mat4 Ktt = Kt + EIp_ * eps * Gt + h4;
+    const Mat4 Ktt = EIp_ * eps * Gt + h4;
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j) (*K)(kTwist[i], kTwist[j]) += Ktt(i, j);
   }

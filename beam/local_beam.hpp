@@ -13,8 +13,12 @@
 // (theta1x, alpha1, theta2x, alpha2). Fibre strain eps = eps_bar - y k_z + z k_y + r^2 phi'^2/2
 // + omega phi'' with the element-averaged membrane strain
 // eps_bar = u/l0 + (1/2 l0) int (v'^2 + w'^2) dx (removes membrane locking), so that
-// Phi = int [EA eps_bar^2/2 + EIy w''^2/2 + EIz v''^2/2 + GJ phi'^2/2 + EIw phi''^2/2
-//            + E Ip eps_bar phi'^2/2 + E Irr phi'^4/8] dx.
+// Phi = int [EA (eps_bar - yc v'' - zc w'')^2/2 + EIz (v'' - zs phi'')^2/2
+//            + EIy (w'' + ys phi'')^2/2 + GJ phi'^2/2 + EIw phi''^2/2
+//            + E Ip eps_bar phi'^2/2 + E Irr phi'^4/8] dx,
+// with (v, w) the displacements of the reference line (the nodes): the centroid moves by
+// (v - zc phi, w + yc phi), the shear centre by (v - zs phi, w + ys phi) (Vlasov's uncoupled
+// energy in centroid axial strain and shear-centre bending, Ip about the shear centre).
 #include <Eigen/Dense>
 
 #include "beam/section.hpp"
@@ -41,6 +45,8 @@ class LocalBeam {
  private:
   double l0_ = 0.0;
   double Ip_over_A_ = 0.0;
+  Mat9 Kq_ = Mat9::Zero();  // constant quadratic part (bending, torsion, warping, offsets)
+  Vec9 gc_ = Vec9::Zero();  // int (yc v'' + zc w'') dx = gc . q (centroid-offset coupling)
   double EA_ = 0, EIy_ = 0, EIz_ = 0, GJ_ = 0, EIw_ = 0, EIp_ = 0, EIrr_ = 0;
 };
 

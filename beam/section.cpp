@@ -41,6 +41,12 @@ void Section::validate(const std::string& prefix) const {
   non_negative("Iw", Iw);
   non_negative("Ip", Ip);
   non_negative("Irr", Irr);
+  for (auto [key, v] : {std::pair{"yc", yc}, {"zc", zc}, {"ys", ys}, {"zs", zs}})
+    if (!std::isfinite(v)) {
+      std::ostringstream m;
+      m << prefix << key << " = " << v << " must be finite";
+      throw InputError(m.str());
+    }
 }
 
 Section thin_rectangle(double b, double t) {

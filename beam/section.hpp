@@ -1,6 +1,8 @@
 #pragma once
-// Cross-section and material of a beam (issue 3, "Sections"). All properties refer to the
-// centroid, which coincides with the shear centre (offsets are not modelled, see README).
+// Cross-section and material of a beam (issue 3, "Sections"). A, Iy, Iz (principal, about the
+// centroid), J and Iw (about the shear centre) are section constants; the nodes lie on a
+// reference line from which the centroid (yc, zc) and the shear centre (ys, zs) are offset, in
+// the local section axes y, z.
 #include <string>
 
 namespace flapwing::beam {
@@ -11,19 +13,23 @@ struct Section {
   double G = 0.0;    // shear modulus
   double rho = 0.0;  // density (0 is allowed for static runs)
   // Geometry.
-  double A = 0.0;    // area
-  double Iy = 0.0;   // second moment about local y (bending in the local x-z plane)
-  double Iz = 0.0;   // second moment about local z (bending in the local x-y plane)
-  double J = 0.0;    // St Venant torsion constant
-  double Iw = 0.0;   // warping constant (sectorial moment, m^6)
-  double Ip = 0.0;   // polar moment about the shear centre; 0 means Iy + Iz
+  double A = 0.0;             // area
+  double Iy = 0.0;            // second moment about local y (bending in the local x-z plane)
+  double Iz = 0.0;            // second moment about local z (bending in the local x-y plane)
+  double J = 0.0;             // St Venant torsion constant
+  double Iw = 0.0;            // warping constant (sectorial moment, m^6)
+  double Ip = 0.0;            // polar moment about the shear centre; 0 means Iy + Iz + A d_cs^2
+  double yc = 0.0, zc = 0.0;  // centroid offset from the reference line
+  double ys = 0.0, zs = 0.0;  // shear-centre offset from the reference line
   double Irr = 0.0;  // integral of r^4 dA (Wagner large-twist term); 0 drops the phi'^4 term
-  // Rotary inertias per unit length; negative means rho * (Ip, Iy, Iz).
+  // Rotary inertias per unit length about the centroid; negative means rho (Iy + Iz, Iy, Iz).
   double rho_Ix = -1.0, rho_Iy = -1.0, rho_Iz = -1.0;
 
-  double polar() const { return Ip > 0.0 ? Ip : Iy + Iz; }
+  double polar() const {
+    return Ip > 0.0 ? Ip : Iy + Iz + A * ((ys - yc) * (ys - yc) + (zs - zc) * (zs - zc));
+  }
   double mass_per_length() const { return rho * A; }
-  double rotary_x() const { return rho_Ix >= 0.0 ? rho_Ix : rho * polar(); }
+  double rotary_x() const { return rho_Ix >= 0.0 ? rho_Ix : rho * (Iy + Iz); }  // about centroid
   double rotary_y() const { return rho_Iy >= 0.0 ? rho_Iy : rho * Iy; }
   double rotary_z() const { return rho_Iz >= 0.0 ? rho_Iz : rho * Iz; }
 

@@ -9,8 +9,14 @@
 using namespace flapwing::beam;
 
 namespace {
-Section test_section() {
+Section test_section(bool offsets = false) {
   Section s = i_section(0.3, 0.15, 0.012, 0.008);
+  if (offsets) {  // centroid and shear centre off the node line (a monosymmetric-like case)
+    s.yc = 0.02;
+    s.zc = -0.01;
+    s.ys = 0.05;
+    s.zs = 0.015;
+  }
   s.E = 2.1e11;
   s.set_poisson(0.3);
   s.rho = 7850.0;
@@ -86,7 +92,8 @@ TEST_CASE("local beam tangent is the derivative of the local force", "[beam][uni
 }
 
 TEST_CASE("global tangent matches finite differences at large rotations", "[beam][unit]") {
-  const Section s = test_section();
+  const bool offsets = GENERATE(false, true);
+  const Section s = test_section(offsets);
   const Vec3 X1(0.1, -0.2, 0.3), X2(1.2, 0.4, 0.1);
   const CorotationalBeam el(s, X1, X2, Vec3(0.0, 0.0, 1.0));
   RandomState rs;
@@ -105,15 +112,16 @@ TEST_CASE("global tangent matches finite differences at large rotations", "[beam
       Kfd.col(k) = (fp - fm) / (2 * h);
       ffd[k] = (ep - em) / (2 * h);
     }
-    INFO("trial " << trial << " force error " << (ffd - f).norm() / f.norm() << " tangent error "
-                  << (Kfd - K).norm() / K.norm());
+    INFO("offsets " << offsets << " trial " << trial << " force error "
+                    << (ffd - f).norm() / f.norm() << " tangent error "
+                    << (Kfd - K).norm() / K.norm());
     CHECK((ffd - f).norm() / f.norm() < 1e-6);
     CHECK((Kfd - K).norm() / K.norm() < 1e-6);
   }
 }
 
 TEST_CASE("inertia force linearisation matches finite differences", "[beam][unit]") {
-  const Section s = test_section();
+  const Section s = test_section(GENERATE(false, true));
   const Vec3 X1(0.0, 0.0, 0.0), X2(0.8, 0.3, -0.2);
   const CorotationalBeam el(s, X1, X2, Vec3(0.0, 1.0, 0.0));
   RandomState rs;

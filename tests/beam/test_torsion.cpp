@@ -113,3 +113,60 @@ TEST_CASE("box girder: simply supported, warping free, mid-span torque", "[beam]
   INFO("St Venant-only error against the Vlasov twist " << sv_err);
   CHECK(sv_err > 0.3);
 }
+
+TEST_CASE("shear-centre and centroid offsets couple bending, torsion and stretching",
+          "[beam][verification]") {
+  // Linear closed forms (small load), cantilever of length L, nodes on a reference line:
+  // (a) tip force P along z at the reference line, shear centre at (ys, 0), Iw = 0: torque
+  //     -ys P about the shear centre, phi(L) = -ys P L / GJ, and the reference line deflects
+  //     w(L) = P L^3 / (3 EIy) + ys^2 P L / GJ; applying also the torque ys P (force through
+  //     the shear centre) leaves no twist.
+  // (b) axial tip force P at the reference line, centroid at (0, zc): constant moment, so
+  //     w(L) = zc P L^2 / (2 EIy) (P L^2 / EIy = 1e-3 keeps tension stiffening negligible).
+  // The root is clamped with the warping DOF fixed: the reference-line slope and phi' vanish,
+  // so the shear-centre slope does too. 40 elements, tolerance 1 %.
+  Section s = thin_rectangle(0.1, 0.004);
+  s.E = 70e9;
+  s.set_poisson(0.33);
+  s.Iw = 0.0;
+  const double L = 1.0;
+  const int n = 40;
+  auto cantilever = [&](const Section& sec) {
+    Structure st = chain(sec, L, n);
+    st.fix_all(0);
+    return st;
+  };
+  {
+    Section a = s;
+    a.ys = 0.03;
+    const Structure st = cantilever(a);
+    const double P = 0.5, GJ = a.G * a.J, EIy = a.E * a.Iy;
+    Eigen::VectorXd f = Eigen::VectorXd::Zero(st.dofs());
+    f[kNodeDofs * n + 2] = P;
+    BeamState state = st.initial_state();
+    REQUIRE(solve_static(st, state, f, 1).converged);
+    const double phi = log_so3(state.R[n]).x(), w = state.x[n].z();
+    const double phi_ref = -a.ys * P * L / GJ,
+                 w_ref = P * L * L * L / (3 * EIy) + a.ys * a.ys * P * L / GJ;
+    INFO("twist " << phi << " vs " << phi_ref << ", deflection " << w << " vs " << w_ref);
+    CHECK(std::abs(phi - phi_ref) / std::abs(phi_ref) < 0.01);
+    CHECK(std::abs(w - w_ref) / w_ref < 0.01);
+    f[kNodeDofs * n + 3] = a.ys * P;
+    BeamState through = st.initial_state();
+    REQUIRE(solve_static(st, through, f, 1).converged);
+    CHECK(std::abs(log_so3(through.R[n]).x()) < 1e-3 * std::abs(phi_ref));
+  }
+  {
+    Section b = s;
+    b.zc = 0.002;
+    const Structure st = cantilever(b);
+    const double EIy = b.E * b.Iy, P = 1e-3 * EIy / (L * L);
+    Eigen::VectorXd f = Eigen::VectorXd::Zero(st.dofs());
+    f[kNodeDofs * n + 0] = P;
+    BeamState state = st.initial_state();
+    REQUIRE(solve_static(st, state, f, 1).converged);
+    const double w_ref = b.zc * P * L * L / (2 * EIy);
+    INFO("eccentric axial load: w(L) = " << state.x[n].z() << " vs " << w_ref);
+    CHECK(std::abs(state.x[n].z() - w_ref) / std::abs(w_ref) < 0.01);
+  }
+}
