@@ -12,3 +12,5 @@ set_tests_properties(flow_parallel_np2 flow_parallel_np3 flow_parallel_np4 PROPE
                      FIXTURES_REQUIRED flow_parallel_reference)
 flapwing_add_test(NAME flow_moving_free_stream SOURCES test_moving_free_stream.cpp
                   LIBS flapwing::solver LABELS verification RANKS 1 3)
+flapwing_add_test(NAME flow_stokes_plate SOURCES test_stokes_plate.cpp LIBS flapwing::solver
+                  LABELS verification)
