@@ -51,11 +51,13 @@ int main(int argc, char** argv) {
   mesh::MpiSession mpi(argc, argv);
   const mesh::Comm comm = mesh::Comm::world();
   CLI::App app{"flapwing flow-solver benchmark (3D laminar flat plate, deforming grid)"};
-  int steps = 3, max_it = 30, scale = 1;
+  int steps = 3, max_it = 30, scale = 1, warmup = 0;
   double cfl = 20.0;
   app.add_option("--steps", steps, "physical time steps")->capture_default_str();
   app.add_option("--max-iterations", max_it, "pseudo iterations per step")->capture_default_str();
   app.add_option("--cfl", cfl, "pseudo-time CFL")->capture_default_str();
+  app.add_option("--warmup", warmup, "untimed steady iterations first (a developed flow)")
+      ->capture_default_str();
   app.add_option("--scale", scale, "divide the cell counts by this (quick runs)")
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
@@ -99,6 +101,14 @@ int main(int argc, char** argv) {
               << " ranks (" << part.summary() << "), first spacing "
               << spec.hi[1] * (spec.stretch[1] - 1) / (std::pow(spec.stretch[1], spec.cells[1]) - 1)
               << "\n";
+  if (warmup > 0) {
+    flow.config().unsteady = false;
+    const auto rep = flow.solve(warmup, 99.0);
+    flow.config().unsteady = true;
+    if (comm.is_root())
+      std::cout << "warm-up: " << warmup << " steady iterations, drop " << std::setprecision(3)
+                << rep.drop_decades() << " decades\n";
+  }
   double t_iter = 0.0;
   long iterations = 0;
   for (int s = 1; s <= steps; ++s) {

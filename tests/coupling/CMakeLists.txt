@@ -7,3 +7,13 @@ add_test(NAME program_restart
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(program_restart PROPERTIES LABELS "regression;mpi" RESOURCE_LOCK mpi
                      ENVIRONMENT "${FLAPWING_MPIEXEC_ENV}")
+
+# Every example also runs, shortened, as a test.
+add_test(NAME example_cavity
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_example.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR} cavity --set pseudo.max_iterations=60)
+add_test(NAME example_channel
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_example.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR} channel --set pseudo.max_iterations=40)
+set_tests_properties(example_cavity example_channel PROPERTIES LABELS "regression;mpi"
+                     RESOURCE_LOCK mpi ENVIRONMENT "${FLAPWING_MPIEXEC_ENV}")

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Runs an example case shortened (every example is also a test): builds its case file with
+# flapwing-case, runs it on 2 ranks with the given overrides, and checks the run finished with
+# a history and outputs that pass cgnscheck.
+# Arguments: <build dir> <source dir> <example> [--set key=value ...]
+set -euo pipefail
+build=$1 src=$2 example=$3
+shift 3
+work=$(mktemp -d "${TMPDIR:-/tmp}/flapwing-example.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+"$build/tools/flapwing-case" "$src/examples/$example/case.toml" -o case.cgns
+mpirun -np 2 --oversubscribe "$build/coupling/flapwing" case.cgns --set output.prefix=run "$@" |
+  tee run.log
+grep -q "done in" run.log || { echo "FAILED: run did not finish"; exit 1; }
+[ "$(wc -l < run.history.csv)" -ge 2 ] || { echo "FAILED: no history rows"; exit 1; }
+for f in run.volume.cgns run.surface.cgns; do
+  cgnscheck "$f" > check.log 2>&1 || { cat check.log; echo "FAILED: cgnscheck $f"; exit 1; }
+done
+echo "example $example: OK"
