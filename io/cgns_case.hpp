@@ -18,7 +18,8 @@ struct ReferenceValues {  // from FlowEquationSet_t / ReferenceState_t when the 
 
 struct CaseFile {
   std::string path;
-  mesh::MultiBlock grid;      // every zone, with node coordinates; ids = zone order in the file
+  mesh::MultiBlock grid;      // every zone, with node coordinates; ids = zone order as cgnslib
+                              // lists them (sorted by name, which need not be the written order)
   std::string settings_toml;  // empty when the file has no FlapwingSettings descriptor
   ReferenceValues reference;
 };

@@ -1,5 +1,6 @@
 #include "io/cgns_file.hpp"
 
+#include <cgns_io.h>
 #include <cgnslib.h>
 #include <hdf5.h>
 
@@ -67,6 +68,13 @@ void CgnsFile::close() {
   const int fn = fn_;
   fn_ = -1;
   if (cg_close(fn) != CG_OK) {
+    throw InputError(path_ + ": cannot write CGNS file (" + library_message() + ")");
+  }
+}
+
+void CgnsFile::flush() const {
+  int cgio = 0;
+  if (cg_get_cgio(fn_, &cgio) != CG_OK || cgio_flush_to_disk(cgio) != CG_OK) {
     throw InputError(path_ + ": cannot write CGNS file (" + library_message() + ")");
   }
 }

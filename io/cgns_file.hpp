@@ -25,6 +25,8 @@ class CgnsFile {
   const std::string& path() const { return path_; }
   // Closes the file (writing it out); throws if the library reports a failure.
   void close();
+  // Writes everything to disk, leaving the file open (complete on disk for other readers).
+  void flush() const;
 
   // Throws InputError "<file>: <node>: <what> (<CGNS message>)" unless ier == CG_OK.
   void check(int ier, const std::string& node, const std::string& what) const;

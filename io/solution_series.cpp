@@ -1,8 +1,10 @@
 #include "io/solution_series.hpp"
 
+#include <cgns_io.h>
 #include <cgnslib.h>
 
 #include <cstring>
+#include <map>
 
 #include "io/cgns_write_parts.hpp"
 #include "mesh/error.hpp"
@@ -64,12 +66,42 @@ std::vector<char> name_array(const std::vector<int>& steps, std::string (*name)(
   return chars;
 }
 
+// Replaces data and dimensions of the existing node `path` through the low-level cgio calls.
+// Deleting and recreating the node (cg_delete_node) costs time growing with the file: HDF5
+// then scans every open object, which made each output step slower than the one before.
+// False if there is no such node.
+bool rewrite_data(const CgnsFile& f, const std::string& path, const char* type,
+                  const std::vector<cgsize_t>& dims, const void* data) {
+  int cgio = 0;
+  double root = 0, id = 0;
+  if (cg_get_cgio(f.fn(), &cgio) != CG_OK || cg_root_id(f.fn(), &root) != CG_OK ||
+      cgio_get_node_id(cgio, root, path.c_str(), &id) != CG_OK) {
+    return false;
+  }
+  const bool ok = cgio_set_dimensions(cgio, id, type, int(dims.size()), dims.data()) == CG_OK &&
+                  cgio_write_all_data(cgio, id, data) == CG_OK;
+  cgio_release_id(cgio, id);
+  if (!ok) f.fail(path, "cannot write");
+  return true;
+}
+
+// Rewrites the values of BaseIterativeData in place when it exists.
+bool rewrite_base_iterative(const CgnsFile& f, const std::string& node,
+                            const std::vector<int>& steps, const std::vector<double>& times) {
+  const int n = int(steps.size());
+  const std::vector<cgsize_t> dims{cgsize_t(n)};
+  return rewrite_data(f, node, "I4", {1}, &n) &&
+         rewrite_data(f, node + "/TimeValues", "R8", dims, times.data()) &&
+         rewrite_data(f, node + "/IterationValues", "I4", dims, steps.data());
+}
+
 void write_base_iterative(const CgnsFile& f, int B, const std::vector<int>& steps,
                           const std::vector<double>& times) {
   const std::string node = "/Base/BaseIterativeData";
   char old[33] = {0};
   int nsteps = 0;
   const bool exists = cg_biter_read(f.fn(), B, old, &nsteps) == CG_OK;
+  if (exists && rewrite_base_iterative(f, "/Base/" + cgns_name(old), steps, times)) return;
   f.check(cg_goto(f.fn(), B, "end"), "/Base", "cannot open the base");
   if (exists) f.check(cg_delete_node(old), node, "cannot replace BaseIterativeData_t");
   f.check(cg_biter_write(f.fn(), B, "BaseIterativeData", int(steps.size())), node,
@@ -85,20 +117,48 @@ void write_base_iterative(const CgnsFile& f, int B, const std::vector<int>& step
 void write_zone_iterative(const CgnsFile& f, int B, int Z, const std::string& zone_node,
                           const std::vector<int>& steps) {
   const std::string node = zone_node + "/ZoneIterativeData";
+  const std::vector<char> grids = name_array(steps, grid_name);
+  const std::vector<char> sols = name_array(steps, solution_name);
   char old[33] = {0};
   const bool exists = cg_ziter_read(f.fn(), B, Z, old) == CG_OK;
+  const std::string old_node = zone_node + "/" + cgns_name(old);
+  const std::vector<cgsize_t> shape{32, cgsize_t(steps.size())};
+  if (exists && rewrite_data(f, old_node + "/GridCoordinatesPointers", "C1", shape, grids.data()) &&
+      rewrite_data(f, old_node + "/FlowSolutionPointers", "C1", shape, sols.data())) {
+    return;
+  }
   f.check(cg_goto(f.fn(), B, "Zone_t", Z, "end"), zone_node, "cannot open the zone");
   if (exists) f.check(cg_delete_node(old), node, "cannot replace ZoneIterativeData_t");
   f.check(cg_ziter_write(f.fn(), B, Z, "ZoneIterativeData"), node,
           "cannot write ZoneIterativeData_t");
   f.check(cg_goto(f.fn(), B, "Zone_t", Z, "ZoneIterativeData_t", 1, "end"), node, "cannot open it");
   const cgsize_t dims[2] = {32, cgsize_t(steps.size())};
-  const std::vector<char> grids = name_array(steps, grid_name);
-  const std::vector<char> sols = name_array(steps, solution_name);
   f.check(cg_array_write("GridCoordinatesPointers", CGNS_ENUMV(Character), 2, dims, grids.data()),
           node + "/GridCoordinatesPointers", "cannot write");
   f.check(cg_array_write("FlowSolutionPointers", CGNS_ENUMV(Character), 2, dims, sols.data()),
           node + "/FlowSolutionPointers", "cannot write");
+}
+
+// File index of every zone, found by name: cgnslib lists the zones of a file it opens sorted
+// by name, not in the order they were written. InputError (with `why`) if one is missing.
+std::vector<int> zone_indices(const CgnsFile& f, const std::vector<SeriesZone>& zones,
+                              const std::string& why) {
+  int nzones = 0;
+  f.check(cg_nzones(f.fn(), 1, &nzones), "/Base", "cannot count zones");
+  std::map<std::string, int> index;
+  for (int Z = 1; Z <= nzones; ++Z) {
+    char name[33] = {0};
+    cgsize_t size[9] = {0};
+    f.check(cg_zone_read(f.fn(), 1, Z, name, size), "/Base", "cannot read Zone_t");
+    index[cgns_name(name)] = Z;
+  }
+  std::vector<int> out;
+  for (const auto& z : zones) {
+    const auto it = index.find(z.name);
+    if (it == index.end()) f.fail("/Base/" + z.name, "zone missing from the file" + why);
+    out.push_back(it->second);
+  }
+  return out;
 }
 
 // Deletes GridCoordinates_<step> and FlowSolution_<step> of zone Z, if present.
@@ -111,15 +171,15 @@ void delete_level(const CgnsFile& f, int B, int Z, const std::string& zone_node,
   }
 }
 
-void append_level(const std::string& path, const std::vector<SeriesZone>& zones,
+void append_level(const CgnsFile& f, const std::vector<SeriesZone>& zones,
                   const std::vector<std::string>& variables, const std::vector<int>& steps,
                   const std::vector<double>& times, const std::vector<int>& dropped,
                   const std::vector<ZoneSolution>& data) {
   const int step = steps.back();
-  CgnsFile f(path, CG_MODE_MODIFY);
   const int B = 1;
+  const std::vector<int> indices = zone_indices(f, zones, "");
   for (std::size_t z = 0; z < zones.size(); ++z) {
-    const int Z = int(z) + 1;
+    const int Z = indices[z];
     const std::string node = "/Base/" + zones[z].name;
     int ncoords = 0;
     f.check(cg_ncoords(f.fn(), B, Z, &ncoords), node, "cannot count coordinates");
@@ -132,18 +192,18 @@ void append_level(const std::string& path, const std::vector<SeriesZone>& zones,
     write_zone_iterative(f, B, Z, node, steps);
   }
   write_base_iterative(f, B, steps, times);
-  f.close();
+  f.flush();
 }
 
 }  // namespace
 
-void write_level(const std::string& path, const std::vector<SeriesZone>& zones,
+void write_level(const CgnsFile& f, const std::vector<SeriesZone>& zones,
                  const std::vector<std::string>& variables, std::vector<int>& steps,
                  std::vector<double>& times, int step, double time,
                  const std::vector<ZoneSolution>& data, bool rewind) {
   check_sizes(zones, variables, data);
   if (!rewind && !steps.empty() && step < steps.back()) {
-    throw InputError(path + ": output step " + std::to_string(step) +
+    throw InputError(f.path() + ": output step " + std::to_string(step) +
                      " lies before the last step written, " + std::to_string(steps.back()));
   }
   // Levels at or after `step` go (without rewind: at most the last one, repeated).
@@ -159,7 +219,7 @@ void write_level(const std::string& path, const std::vector<SeriesZone>& zones,
   }
   new_steps.push_back(step);
   new_times.push_back(time);
-  append_level(path, zones, variables, new_steps, new_times, dropped, data);
+  append_level(f, zones, variables, new_steps, new_times, dropped, data);
   steps = std::move(new_steps);
   times = std::move(new_times);
 }
@@ -194,22 +254,22 @@ void check_zones(const CgnsFile& f, int cell_dim, const std::vector<SeriesZone>&
   if (dim != cell_dim) f.fail("/" + cgns_name(name), "cell dimension differs" + why);
   f.check(cg_nzones(f.fn(), 1, &nzones), "/Base", "cannot count zones");
   if (nzones != int(zones.size())) f.fail("/Base", "number of zones differs" + why);
-  for (int Z = 1; Z <= nzones; ++Z) {
+  const std::vector<int> indices = zone_indices(f, zones, why);
+  for (std::size_t z = 0; z < zones.size(); ++z) {
     cgsize_t size[9] = {0};
-    f.check(cg_zone_read(f.fn(), 1, Z, name, size), "/Base", "cannot read Zone_t");
-    const SeriesZone& z = zones[Z - 1];
-    bool same = cgns_name(name) == z.name;
-    for (std::size_t d = 0; d < z.nodes.size(); ++d) same = same && size[d] == z.nodes[d];
-    if (!same) f.fail("/Base/" + cgns_name(name), "zone differs from " + z.name + why);
+    f.check(cg_zone_read(f.fn(), 1, indices[z], name, size), "/Base", "cannot read Zone_t");
+    bool same = true;
+    for (std::size_t d = 0; d < zones[z].nodes.size(); ++d)
+      same = same && size[d] == zones[z].nodes[d];
+    if (!same) f.fail("/Base/" + zones[z].name, "zone size differs" + why);
   }
 }
 
 }  // namespace
 
-void continue_series(const std::string& path, int cell_dim, const std::vector<SeriesZone>& zones,
+void continue_series(const CgnsFile& f, int cell_dim, const std::vector<SeriesZone>& zones,
                      const std::string& settings_toml, std::vector<int>& steps,
                      std::vector<double>& times) {
-  CgnsFile f(path, CG_MODE_MODIFY);
   check_zones(f, cell_dim, zones);
   char name[33] = {0};
   int n = 0;
@@ -222,7 +282,7 @@ void continue_series(const std::string& path, int cell_dim, const std::vector<Se
     steps = read_values<int>(f, node, "IterationValues", CGNS_ENUMV(Integer), n);
   }
   write_settings_descriptor(f, 1, settings_toml, true);
-  f.close();
+  f.flush();
 }
 
 }  // namespace flapwing::io::detail

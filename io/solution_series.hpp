@@ -25,15 +25,16 @@ struct SeriesZone {
 // appended to them, or replaces the last one when `step` repeats it. If `step` lies before the
 // last level: with `rewind` all levels from `step` on are dropped first, without it is an
 // InputError naming the file. Asserts matching data sizes.
-void write_level(const std::string& path, const std::vector<SeriesZone>& zones,
+// `f` is the solution file, open for modification; it is flushed to disk at the end.
+void write_level(const CgnsFile& f, const std::vector<SeriesZone>& zones,
                  const std::vector<std::string>& variables, std::vector<int>& steps,
                  std::vector<double>& times, int step, double time,
                  const std::vector<ZoneSolution>& data, bool rewind);
 
-// Opens an existing solution file to continue its series: checks that its base and zones match
-// (cell dimension, zone names and node counts; InputError naming the file and node if not),
-// reads the levels it has into steps / times and replaces its settings descriptor.
-void continue_series(const std::string& path, int cell_dim, const std::vector<SeriesZone>& zones,
+// Continues the series of an existing solution file (open for modification): checks that its
+// base and zones match (cell dimension, zone names and node counts; InputError naming the file
+// and node if not), reads its levels into steps / times and replaces its settings descriptor.
+void continue_series(const CgnsFile& f, int cell_dim, const std::vector<SeriesZone>& zones,
                      const std::string& settings_toml, std::vector<int>& steps,
                      std::vector<double>& times);
 

@@ -33,7 +33,8 @@ VolumeWriter::VolumeWriter(std::string path, const mesh::MultiBlock& zones,
   for (auto& b : zones_.blocks) b.xyz.clear();  // only the topology is kept
   std::error_code ec;
   if (start == SeriesStart::Continue && std::filesystem::exists(path_, ec)) {
-    detail::continue_series(path_, 3, series_zones(zones_), settings_toml, steps_, times_);
+    file_ = std::make_unique<CgnsFile>(path_, CG_MODE_MODIFY);
+    detail::continue_series(*file_, 3, series_zones(zones_), settings_toml, steps_, times_);
     rewind_ = true;
     return;
   }
@@ -52,10 +53,15 @@ VolumeWriter::VolumeWriter(std::string path, const mesh::MultiBlock& zones,
   }
   detail::write_settings_descriptor(f, B, settings_toml, false);
   f.close();
+  file_ = std::make_unique<CgnsFile>(path_, CG_MODE_MODIFY);
 }
 
+VolumeWriter::~VolumeWriter() = default;
+VolumeWriter::VolumeWriter(VolumeWriter&&) noexcept = default;
+VolumeWriter& VolumeWriter::operator=(VolumeWriter&&) noexcept = default;
+
 void VolumeWriter::write(int step, double time, const std::vector<ZoneSolution>& data) {
-  detail::write_level(path_, series_zones(zones_), variables_, steps_, times_, step, time, data,
+  detail::write_level(*file_, series_zones(zones_), variables_, steps_, times_, step, time, data,
                       rewind_);
   rewind_ = false;
 }

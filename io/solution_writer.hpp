@@ -5,12 +5,17 @@
 // FlowSolutionPointers). A separate surface file holds the wall patches as 2D zones.
 // Only the writer rank (rank 0) uses these classes; the caller gathers zone data first.
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "mesh/block.hpp"
 
 namespace flapwing::io {
+
+namespace detail {
+class CgnsFile;
+}
 
 // Cell-centred data of one zone, no ghosts, i fastest; one vector per variable.
 struct ZoneSolution {
@@ -40,9 +45,13 @@ class VolumeWriter {
   // the first write() adds them.
   VolumeWriter(std::string path, const mesh::MultiBlock& zones, std::vector<std::string> variables,
                const std::string& settings_toml, SeriesStart start = SeriesStart::New);
+  ~VolumeWriter();  // closes the file
+  VolumeWriter(VolumeWriter&&) noexcept;
+  VolumeWriter& operator=(VolumeWriter&&) noexcept;
   // Appends one time level: data[z] for every zone. Safe to interrupt: the file is complete and
-  // valid after every call (BaseIterativeData rewritten each time). Writing the last step again
-  // replaces that level; an earlier step is an InputError.
+  // valid after every call (BaseIterativeData rewritten each time; the writer keeps the file
+  // open and flushes it to disk, so a file has one writer at a time). Writing the last step
+  // again replaces that level; an earlier step is an InputError.
   void write(int step, double time, const std::vector<ZoneSolution>& data);
   const std::string& path() const { return path_; }
 
@@ -53,6 +62,7 @@ class VolumeWriter {
   std::vector<double> times_;
   bool rewind_ = false;  // continuing a file: the first write may go back in steps
   mesh::MultiBlock zones_;
+  std::unique_ptr<detail::CgnsFile> file_;  // open for modification between writes
 };
 
 // Surface output of the wall patches: one 2D structured zone (cell dimension 2, physical 3) per
@@ -61,6 +71,9 @@ class SurfaceWriter {
  public:
   SurfaceWriter(std::string path, const mesh::MultiBlock& zones, std::vector<std::string> variables,
                 const std::string& settings_toml, SeriesStart start = SeriesStart::New);
+  ~SurfaceWriter();
+  SurfaceWriter(SurfaceWriter&&) noexcept;
+  SurfaceWriter& operator=(SurfaceWriter&&) noexcept;
   // data[p] for every wall patch in the order of wall_patches(): xyz of the patch nodes, fields
   // on patch faces. Steps as for VolumeWriter::write.
   void write(int step, double time, const std::vector<ZoneSolution>& data);
@@ -78,6 +91,7 @@ class SurfaceWriter {
   bool rewind_ = false;
   std::vector<WallPatch> walls_;
   mesh::MultiBlock zones_;
+  std::unique_ptr<detail::CgnsFile> file_;
 };
 
 }  // namespace flapwing::io

@@ -79,7 +79,8 @@ SurfaceWriter::SurfaceWriter(std::string path, const mesh::MultiBlock& zones,
   const auto series = surface_zones(zones_, walls_);
   std::error_code ec;
   if (start == SeriesStart::Continue && std::filesystem::exists(path_, ec)) {
-    detail::continue_series(path_, 2, series, settings_toml, steps_, times_);
+    file_ = std::make_unique<CgnsFile>(path_, CG_MODE_MODIFY);
+    detail::continue_series(*file_, 2, series, settings_toml, steps_, times_);
     rewind_ = true;
     return;
   }
@@ -102,10 +103,15 @@ SurfaceWriter::SurfaceWriter(std::string path, const mesh::MultiBlock& zones,
   }
   detail::write_settings_descriptor(f, B, settings_toml, false);
   f.close();
+  file_ = std::make_unique<CgnsFile>(path_, CG_MODE_MODIFY);
 }
 
+SurfaceWriter::~SurfaceWriter() = default;
+SurfaceWriter::SurfaceWriter(SurfaceWriter&&) noexcept = default;
+SurfaceWriter& SurfaceWriter::operator=(SurfaceWriter&&) noexcept = default;
+
 void SurfaceWriter::write(int step, double time, const std::vector<ZoneSolution>& data) {
-  detail::write_level(path_, surface_zones(zones_, walls_), variables_, steps_, times_, step, time,
+  detail::write_level(*file_, surface_zones(zones_, walls_), variables_, steps_, times_, step, time,
                       data, rewind_);
   rewind_ = false;
 }

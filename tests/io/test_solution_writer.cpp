@@ -309,7 +309,7 @@ TEST_CASE("writers continue the series of an existing file after a restart", "[i
     mesh::MultiBlock other = grid;
     other.blocks[1].name = "renamed";
     CHECK_THROWS_WITH(io::VolumeWriter(path, other, kVariables, "", io::SeriesStart::Continue),
-                      Catch::Contains(path) && Catch::Contains("/Base/blk2") &&
+                      Catch::Contains(path) && Catch::Contains("/Base/renamed") &&
                           Catch::Contains("written for another case"));
   }
   SECTION("a missing file is started new") {
@@ -339,7 +339,6 @@ TEST_CASE("a reader holding the file open does not stop the writer", "[io][cgns]
   }
   REQUIRE(std::filesystem::exists(marker));
   CHECK_NOTHROW(writer.write(kSteps[1], kTimes[1], data_at(1)));
-  CHECK_NOTHROW(io::VolumeWriter(path, grid, kVariables, "", io::SeriesStart::Continue));
   for (int i = 0; i < 200 && std::filesystem::exists(marker); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
