@@ -53,6 +53,9 @@ HhtAlpha::HhtAlpha(const Structure& st, const HhtOptions& opt) : st_(st), opt_(o
 }
 
 void HhtAlpha::set_root_motion(const RootMotion& m, const std::vector<int>& driven_nodes) {
+  if (opt_.floating_frame && m.theta0 != 0.0)
+    throw InputError("hht: the floating frame (eq. 34) supports plunge only, not theta0 = " +
+                     std::to_string(m.theta0));
   motion_ = m;
   driven_ = driven_nodes;
   constrained_ = st_.fixed_mask();
@@ -69,7 +72,37 @@ void HhtAlpha::set_loads(const Eigen::VectorXd& f) {
   f_ext_ = f;
 }
 
+Vec3 HhtAlpha::frame_offset() const {
+  if (!opt_.floating_frame) return Vec3::Zero();
+  Vec3 x;
+  Mat3 R;
+  Eigen::Matrix<double, 7, 1> v, a;
+  motion_.evaluate(trial_.t, motion_.pivot, x, R, v, a);  // no pitch: x = pivot + z_m d
+  return x - motion_.pivot;
+}
+
+Eigen::VectorXd HhtAlpha::frame_inertia(const BeamState& s) const {
+  // M A_frame: the inertia force of the uniform frame acceleration (g(0) = 0).
+  Eigen::VectorXd A = Eigen::VectorXd::Zero(st_.dofs()), zero = A;
+  Vec3 x;
+  Mat3 R;
+  Eigen::Matrix<double, 7, 1> v, a;
+  motion_.evaluate(s.t, Vec3::Zero(), x, R, v, a);
+  for (int n = 0; n < st_.nodes(); ++n) A.segment<3>(kNodeDofs * n) = a.head<3>();
+  return st_.inertia(s, zero, A, nullptr, 0.0, 0.0);
+}
+
 void HhtAlpha::prescribe(BeamState& s, double t) const {
+  if (opt_.floating_frame) {  // driven nodes rest at their initial place in the frame
+    for (int n : driven_) {
+      s.x[n] = st_.initial_position(n);
+      s.R[n] = Mat3::Identity();
+      s.alpha[n] = 0.0;
+      s.v.segment<7>(kNodeDofs * n).setZero();
+      s.a.segment<7>(kNodeDofs * n).setZero();
+    }
+    return;
+  }
   for (int n : driven_) {
     Eigen::Matrix<double, 7, 1> v, a;
     motion_.evaluate(t, st_.initial_position(n), s.x[n], s.R[n], v, a);
@@ -95,7 +128,8 @@ void HhtAlpha::initialize(const BeamState& s) {
   for (int i = 0; i < st_.dofs(); ++i)
     if (!constrained(i)) a[i] = 0.0;
   S_.set_zero();
-  const Eigen::VectorXd fk = st_.inertia(state_, state_.v, a, &S_, 1.0, 0.0);
+  Eigen::VectorXd fk = st_.inertia(state_, state_.v, a, &S_, 1.0, 0.0);
+  if (opt_.floating_frame) fk += frame_inertia(state_);
   Eigen::VectorXd r = f_ext_ - f_int_n_ - fk;
   bool any_mass = false;
   for (int i = 0; i < st_.dofs(); ++i) {
@@ -155,9 +189,11 @@ StepReport HhtAlpha::solve_step(double h) {
           S_(i, j) *= (1.0 + al);
       fk = st_.inertia(s, s.v, s.a, &S_, 1.0 / (b * h * h), g / (b * h));
       floor = roundoff_floor(S_, s);
+      if (opt_.floating_frame) fk += frame_inertia(s);  // eq. (34)
     } else {
       st_.internal(s, &f_int, nullptr);
       fk = st_.inertia(s, s.v, s.a, nullptr, 0.0, 0.0);
+      if (opt_.floating_frame) fk += frame_inertia(s);  // eq. (34)
     }
     r = (1.0 + al) * (f_ext_ - f_int) - fk - al * (f_ext_n_ - f_int_n_);
     scale = std::max({free_norm(fk), free_norm(f_int), free_norm(f_ext_), 1e-30});

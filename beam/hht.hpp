@@ -17,6 +17,11 @@ struct HhtOptions {
   double alpha = -0.05;  // in [-1/3, 0]; gamma = 1/2 - alpha, beta = (1 - alpha)^2 / 4
   int max_iterations = 30;
   double tolerance = 1e-8;  // on |residual| / max(|f_k|, |f_int|, |f_ext|)
+  // false: driven nodes follow the root motion exactly in the inertial frame. true: the paper's
+  // floating frame, eq. (34): the structure is solved relative to the plunging root frame
+  // (driven nodes held at their initial place) with the inertial load f_Km = f_K + M A_frame,
+  // i.e. a_fm = -A_frame; plunge only (a pitching frame would need Coriolis terms).
+  bool floating_frame = false;
 };
 
 // Rigid motion of the root frame: plunge z_m(t) = z0 cos(2 pi f t + phase_z) along
@@ -60,6 +65,9 @@ class HhtAlpha {
   StepReport step(double dt);
 
   const BeamState& current() const { return trial_; }
+  // Translation of the root frame at the current time (zero unless floating_frame): absolute
+  // positions are current().x[i] + frame_offset().
+  Vec3 frame_offset() const;
   const BeamState& accepted() const { return state_; }
   double time() const { return state_.t; }
   double strain_energy() const { return st_.internal(trial_, nullptr, nullptr); }
@@ -72,6 +80,7 @@ class HhtAlpha {
  private:
   bool constrained(int dof) const { return constrained_[dof] != 0; }
   void prescribe(BeamState& s, double t) const;
+  Eigen::VectorXd frame_inertia(const BeamState& s) const;
   double free_norm(const Eigen::VectorXd& r) const;
 
   const Structure& st_;

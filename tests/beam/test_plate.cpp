@@ -95,3 +95,56 @@ TEST_CASE("plate under small root plunge: steady tip/root amplitude", "[beam][ve
     CHECK(std::abs(got - ref) / ref < 0.01);
   }
 }
+
+TEST_CASE("floating frame (eq. 34) and absolute root motion agree", "[beam][verification]") {
+  // The paper's Fig. 7 run (z0 = 0.0175 m, 1.78 Hz, 10 elements) for 0.3 s from rest, once
+  // with the root moved in the inertial frame and once relative to the plunging frame with
+  // the inertial load of eq. (34). The two are the same continuous problem discretised
+  // differently in time (the rigid plunge is Newmark-integrated only in the first), so with
+  // alpha = 0 the absolute tip paths differ by O(dt^2): below 1e-5 z0 at dt = 1 ms and ~4x
+  // less at 0.5 ms. (With alpha < 0 the difference is O(alpha dt): the exact driven
+  // accelerations at t_n+1 do not match HHT's shifted force evaluation; 2e-4 z0 at -0.3.)
+  const Section s = plate_section();
+  Structure st;
+  for (int i = 0; i <= 10; ++i) st.add_node(Vec3(0.03 * i, 0.0, 0.0));
+  for (int i = 0; i < 10; ++i) st.add_element(i, i + 1, s, Vec3(0.0, 1.0, 0.0));
+  RootMotion m;
+  m.z0 = 0.0175;
+  m.frequency = 1.78;
+  auto difference = [&](double dt, double* peak) {
+    HhtOptions opt;
+    opt.tolerance = 1e-12;
+    opt.alpha = 0.0;
+    HhtAlpha absolute(st, opt);
+    absolute.set_root_motion(m, {0});
+    absolute.initialize(rigid_frame_state(st, m, 0.0));
+    opt.floating_frame = true;
+    HhtAlpha floating(st, opt);
+    floating.set_root_motion(m, {0});
+    floating.initialize(st.initial_state());
+    double worst = 0.0;
+    for (int k = 0; k < static_cast<int>(std::lround(0.3 / dt)); ++k) {
+      absolute.step(dt);
+      floating.step(dt);
+      const Vec3 a = absolute.current().x[10];
+      const Vec3 f = floating.current().x[10] + floating.frame_offset();
+      worst = std::max(worst, (a - f).norm());
+      *peak = std::max(*peak, std::abs(floating.current().x[10].z()));
+    }
+    return worst;
+  };
+  double peak = 0.0;
+  const double d1 = difference(1e-3, &peak), d2 = difference(5e-4, &peak);
+  INFO("max tip difference " << d1 / m.z0 << " z0 (dt = 1 ms), " << d2 / m.z0
+                             << " z0 (0.5 ms); max elastic tip deflection " << peak / m.z0
+                             << " z0");
+  CHECK(d1 < 1e-5 * m.z0);
+  CHECK(d1 / d2 > 3.0);
+  CHECK(peak > 0.05 * m.z0);  // the plate does bend relative to the frame
+  HhtOptions fo;
+  fo.floating_frame = true;
+  HhtAlpha floating(st, fo);
+  RootMotion pitch = m;
+  pitch.theta0 = 0.1;
+  CHECK_THROWS_WITH(floating.set_root_motion(pitch, {0}), Catch::Contains("plunge only"));
+}
