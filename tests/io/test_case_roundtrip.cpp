@@ -5,6 +5,7 @@
 
 #include "io/cgns_case.hpp"
 #include "io_support.hpp"
+#include "mesh/box_grid.hpp"
 
 using namespace flapwing;
 
@@ -172,4 +173,42 @@ TEST_CASE("a zone connected to itself (C-grid wake cut) round trips", "[io][cgns
   CHECK(check.exit_code == 0);
   CHECK(check.output.find("ERROR") == std::string::npos);
   CHECK(check.output.find("WARNING") == std::string::npos);
+}
+
+TEST_CASE("a case of twelve zones round trips; zone ids follow cgnslib's order by name",
+          "[io][cgns]") {
+  mesh::BoxGridSpec spec;
+  spec.cells = {6, 4, 4};
+  spec.blocks = {3, 2, 2};
+  spec.orientation = [](int bi, int bj, int) {
+    return (bi + bj) % 2 ? mesh::Transform{{2, -1, 3}} : mesh::Transform{{1, 2, 3}};
+  };
+  const mesh::MultiBlock grid = mesh::make_box_grid(spec);
+  const std::string path = test::scratch_dir("case_twelve") + "/case.cgns";
+  io::write_case(path, grid, "");
+  const io::CaseFile c = io::read_case(path);
+  REQUIRE(c.grid.blocks.size() == 12);
+  CHECK(c.grid.blocks[1].name == "blk10");  // sorted by name
+  auto find = [](const mesh::MultiBlock& mb, const std::string& name) -> const mesh::Block& {
+    for (const auto& b : mb.blocks)
+      if (b.name == name) return b;
+    FAIL("no zone " << name);
+    throw;
+  };
+  const mesh::MultiBlock want = with_unique_patch_names(grid);
+  for (const auto& w : want.blocks) {
+    const mesh::Block& g = find(c.grid, w.name);
+    CHECK(g.cells == w.cells);
+    CHECK(g.xyz == w.xyz);
+    check_patches_equal(g, w);
+    const auto gi = by_name(g.interfaces), wi = by_name(w.interfaces);
+    REQUIRE(gi.size() == wi.size());
+    for (std::size_t q = 0; q < gi.size(); ++q) {
+      INFO("zone " << w.name << " interface " << wi[q].name);
+      CHECK(c.grid.blocks[gi[q].donor].name == want.blocks[wi[q].donor].name);
+      CHECK(gi[q].range == wi[q].range);
+      CHECK(gi[q].donor_range == wi[q].donor_range);
+      CHECK(gi[q].transform == wi[q].transform);
+    }
+  }
 }

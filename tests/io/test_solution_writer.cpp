@@ -2,6 +2,7 @@
 // cgnslib calls; every file passes cgnscheck.
 #include <cgnslib.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cstdlib>
@@ -12,6 +13,7 @@
 
 #include "io/solution_writer.hpp"
 #include "io_support.hpp"
+#include "mesh/box_grid.hpp"
 #include "raw_cgns.hpp"
 
 using namespace flapwing;
@@ -122,8 +124,24 @@ int solution_index(int fn, int Z, const std::string& name) {
   return 0;
 }
 
+std::vector<std::string> names_of(const mesh::MultiBlock& grid) {
+  std::vector<std::string> names;
+  for (const auto& b : grid.blocks) names.push_back(b.name);
+  return names;
+}
+
+// Surface zones are named "<zone>_<patch>".
+std::vector<std::string> surface_names(const mesh::MultiBlock& grid,
+                                       const std::vector<io::SurfaceWriter::WallPatch>& walls) {
+  std::vector<std::string> names;
+  for (const auto& w : walls) {
+    names.push_back(grid.blocks[w.zone].name + "_" + grid.blocks[w.zone].patches[w.patch].name);
+  }
+  return names;
+}
+
 // Reads the time series of `path` back and compares it with what `expected` produces.
-void check_series(const std::string& path, int nzones,
+void check_series(const std::string& path, const std::vector<std::string>& names,
                   const std::function<io::ZoneSolution(int zone, int level)>& expected,
                   const std::vector<int>& steps = kSteps,
                   const std::vector<double>& times = kTimes) {
@@ -142,8 +160,14 @@ void check_series(const std::string& path, int nzones,
   CHECK(sim == CGNS_ENUMV(TimeAccurate));
   int nz = 0;
   CG(cg_nzones(fn, 1, &nz));
-  REQUIRE(nz == nzones);
-  for (int Z = 1; Z <= nzones; ++Z) {
+  REQUIRE(nz == int(names.size()));
+  for (int Z = 1; Z <= nz; ++Z) {
+    // cgnslib lists zones sorted by name: find the writer's zone index by name.
+    cgsize_t size[9];
+    CG(cg_zone_read(fn, 1, Z, name, size));
+    const auto it = std::find(names.begin(), names.end(), std::string(name));
+    REQUIRE(it != names.end());
+    const int zone = int(it - names.begin());
     CG(cg_ziter_read(fn, 1, Z, name));
     CG(cg_goto(fn, 1, "Zone_t", Z, "ZoneIterativeData_t", 1, "end"));
     const auto grids = pointer_names("GridCoordinatesPointers");
@@ -152,7 +176,7 @@ void check_series(const std::string& path, int nzones,
     REQUIRE(int(sols.size()) == n);
     REQUIRE(grid_index(fn, Z, "GridCoordinates") > 0);
     for (int level = 0; level < n; ++level) {
-      const io::ZoneSolution want = expected(Z - 1, level);
+      const io::ZoneSolution want = expected(zone, level);
       const int G = grid_index(fn, Z, grids[level]);
       REQUIRE(G > 0);
       CG(cg_goto(fn, 1, "Zone_t", Z, "GridCoordinates_t", G, "end"));
@@ -200,7 +224,7 @@ TEST_CASE("VolumeWriter writes a ParaView time series with moving grids", "[io][
     writer.write(kSteps[level], kTimes[level], data);
     check_clean(path);  // complete and valid after every write
   }
-  check_series(path, int(grid.blocks.size()), expected);
+  check_series(path, names_of(grid), expected);
 
   // BCs through families, as ParaView needs them to show patches.
   int fn = 0;
@@ -242,7 +266,7 @@ TEST_CASE("SurfaceWriter writes the wall patches as 2D zones", "[io][cgns]") {
     writer.write(kSteps[level], kTimes[level], data);
     check_clean(path);
   }
-  check_series(path, int(walls.size()), expected);
+  check_series(path, surface_names(grid, walls), expected);
   int fn = 0, B = 1, cell_dim = 0, phys_dim = 0;
   char name[33];
   CG(cg_open(path.c_str(), CG_MODE_READ, &fn));
@@ -270,7 +294,7 @@ TEST_CASE("VolumeWriter replaces a repeated last step and refuses earlier steps"
                     Catch::Contains(path) && Catch::Contains("lies before the last step"));
   writer.write(kSteps[2], kTimes[2], data_at(2));
   check_clean(path);
-  check_series(path, int(grid.blocks.size()), [&](int z, int level) {
+  check_series(path, names_of(grid), [&](int z, int level) {
     return make_data(grid.blocks[z].xyz, grid.blocks[z].num_cells(), z, level);
   });
 }
@@ -297,7 +321,7 @@ TEST_CASE("writers continue the series of an existing file after a restart", "[i
   again.write(40, 0.75, data_at(6));
   check_clean(path);
   const std::vector<int> levels = {0, 5, 6};
-  check_series(path, int(grid.blocks.size()),
+  check_series(path, names_of(grid),
                [&](int z, int level) {
                  return make_data(grid.blocks[z].xyz, grid.blocks[z].num_cells(), z, levels[level]);
                },
@@ -345,7 +369,27 @@ TEST_CASE("a reader holding the file open does not stop the writer", "[io][cgns]
   CHECK_FALSE(std::filesystem::exists(marker));
   writer.write(kSteps[2], kTimes[2], data_at(2));
   check_clean(path);
-  check_series(path, int(grid.blocks.size()), [&](int z, int level) {
+  check_series(path, names_of(grid), [&](int z, int level) {
     return make_data(grid.blocks[z].xyz, grid.blocks[z].num_cells(), z, level);
   });
+}
+
+TEST_CASE("more than nine zones keep their data (cgnslib lists zones sorted by name)",
+          "[io][cgns]") {
+  mesh::BoxGridSpec spec;
+  spec.cells = {6, 4, 4};
+  spec.blocks = {3, 2, 2};  // blk1 ... blk12: sorted, blk10 comes before blk2
+  const mesh::MultiBlock grid = mesh::make_box_grid(spec);
+  const std::string path = test::scratch_dir("volume_twelve") + "/flow.cgns";
+  io::VolumeWriter writer(path, grid, kVariables, "");
+  auto expected = [&](int z, int level) {
+    return make_data(grid.blocks[z].xyz, grid.blocks[z].num_cells(), z, level);
+  };
+  for (int level = 0; level < 3; ++level) {
+    std::vector<io::ZoneSolution> data;
+    for (int z = 0; z < int(grid.blocks.size()); ++z) data.push_back(expected(z, level));
+    writer.write(kSteps[level], kTimes[level], data);
+  }
+  check_clean(path);
+  check_series(path, names_of(grid), expected);
 }
