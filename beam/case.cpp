@@ -279,7 +279,7 @@ CaseSpec parse_case_text(const std::string& text, const std::string& src) {
     if (c.type != "dynamic") fail(src, "'root_motion' is only valid for a dynamic analysis");
     check_keys(*r, "root_motion",
                {"plunge_amplitude", "pitch_amplitude_deg", "frequency", "plunge_direction",
-                "pitch_axis", "pivot", "pitch_phase_deg"},
+                "pitch_axis", "pivot", "pitch_phase_deg", "frame"},
                src);
     const double z = 0.0;
     c.root_motion = true;
@@ -287,6 +287,12 @@ CaseSpec parse_case_text(const std::string& text, const std::string& src) {
     c.motion.theta0 = get_double(*r, "pitch_amplitude_deg", "root_motion", src, &z) * M_PI / 180;
     c.motion.phase_theta = get_double(*r, "pitch_phase_deg", "root_motion", src, &z) * M_PI / 180;
     c.motion.frequency = get_double(*r, "frequency", "root_motion", src);
+    const std::string frame = (*r)["frame"].value_or(std::string("absolute"));
+    if (frame != "absolute" && frame != "floating")
+      fail(src, "'root_motion.frame' = '" + frame + "' is not one of absolute, floating");
+    c.floating_frame = frame == "floating";
+    if (c.floating_frame && c.motion.theta0 != 0.0)
+      fail(src, "'root_motion.frame' = 'floating' supports plunge only (pitch_amplitude_deg = 0)");
     if (!(c.motion.frequency > 0.0)) fail(src, "'root_motion.frequency' must be positive");
     c.motion.direction = get_vec3(*r, "plunge_direction", "root_motion", src, &c.motion.direction);
     c.motion.axis = get_vec3(*r, "pitch_axis", "root_motion", src, &c.motion.axis);

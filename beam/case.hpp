@@ -36,6 +36,7 @@ struct CaseSpec {
   double dt = 0.0, end_time = 0.0, alpha = -0.05;
   int output_every = 1;
   bool root_motion = false;
+  bool floating_frame = false;  // root_motion.frame = "floating" (eq. 34) or "absolute"
   RootMotion motion;
   // modal
   int modes = 6;

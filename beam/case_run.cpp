@@ -56,11 +56,12 @@ void run_dynamic(const CaseSpec& c, std::ostream& log) {
   const Structure st = build_structure(c);
   HhtOptions opt;
   opt.alpha = c.alpha;
+  opt.floating_frame = c.floating_frame;
   HhtAlpha hht(st, opt);
   hht.set_loads(nodal_loads(c, st));
   if (c.root_motion) {
     hht.set_root_motion(c.motion, {0});
-    hht.initialize(rigid_frame_state(st, c.motion, 0.0));
+    hht.initialize(c.floating_frame ? st.initial_state() : rigid_frame_state(st, c.motion, 0.0));
   } else {
     hht.initialize(st.initial_state());
   }
@@ -68,7 +69,8 @@ void run_dynamic(const CaseSpec& c, std::ostream& log) {
   h << "t,root_x,root_y,root_z,tip_x,tip_y,tip_z,tip_twist,kinetic,strain,iterations\n";
   const int tip = st.nodes() - 1;
   auto record = [&](int iterations) {
-    const BeamState& s = hht.current();
+    BeamState s = hht.current();  // absolute positions (floating frame: add the frame offset)
+    for (Vec3& x : s.x) x += hht.frame_offset();
     // Elastic twist of the tip relative to the root frame, about the tip axis.
     const Vec3 rel = log_so3(s.R[0].transpose() * s.R[tip]);
     const Vec3 axis = (c.end - c.start).normalized();

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "beam/modal.hpp"
+#include "beam/statics.hpp"
 
 using namespace flapwing::beam;
 
@@ -117,4 +118,36 @@ TEST_CASE("lateral-torsional buckling of a simply supported I-beam", "[beam][ver
   const double got = b.load_factors[0] * 1e4;
   INFO("M_cr = " << got << " vs Timoshenko & Gere " << Mcr);
   CHECK(std::abs(got - Mcr) / Mcr < 0.02);
+}
+
+TEST_CASE("modes about a deformed state: a pinned beam stiffened by tension",
+          "[beam][verification]") {
+  // Pinned-pinned Euler-Bernoulli beam under axial tension N (e.g. Meirovitch 2001):
+  // omega_n^2 = [EI (n pi/L)^4 + N (n pi/L)^2] / (rho A). N = 50 pi^2 EI / L^2 raises f1 by a
+  // factor sqrt(51). Modes about the statically loaded state, 20 elements, tolerance 0.5 %.
+  Section s = thin_rectangle(0.02, 0.002);
+  s.E = 70e9;
+  s.set_poisson(0.33);
+  s.rho = 2700.0;
+  const double L = 1.0, EI = s.E * s.Iy, N = 50.0 * M_PI * M_PI * EI / (L * L);
+  const int n = 20;
+  Structure st = chain(s, L, n);
+  for (int i = 0; i <= n; ++i)
+    for (int d : {1, 3, 5, 6}) st.fix(i, d);  // bending in x-z only, no twist
+  st.fix(0, 0);
+  st.fix(0, 2);
+  st.fix(n, 2);
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(st.dofs());
+  f[kNodeDofs * n] = N;
+  BeamState state = st.initial_state();
+  REQUIRE(solve_static(st, state, f, 1).converged);
+  const Modes m = natural_modes(st, state, 8);
+  for (int k = 1; k <= 3; ++k) {
+    const double p = k * M_PI / L;
+    const double ref = std::sqrt((EI * p * p * p * p + N * p * p) / (s.rho * s.A)) / (2 * M_PI);
+    const double got = nearest(m.frequency_hz, ref);
+    INFO("mode " << k << ": " << got << " Hz vs " << ref << " Hz (unloaded "
+                 << std::sqrt(EI / (s.rho * s.A)) * p * p / (2 * M_PI) << ")");
+    CHECK(std::abs(got - ref) / ref < 5e-3);
+  }
 }
