@@ -87,9 +87,11 @@ void run_dynamic(const CaseSpec& c, std::ostream& log) {
     if (k % c.output_every == 0 || k == steps) record(r.iterations);
   }
   log << steps << " steps, " << double(total) / steps << " Newton iterations per step, tip at "
-      << hht.current().x[tip].transpose() << '\n';
-  write_nodes_csv(c.output + "_nodes.csv", st, hht.current());
-  write_vtk(c.output + ".vtk", st, hht.current(), "flapwing-beam dynamic, t = final");
+      << (hht.current().x[tip] + hht.frame_offset()).transpose() << '\n';
+  BeamState final_state = hht.current();
+  for (Vec3& x : final_state.x) x += hht.frame_offset();
+  write_nodes_csv(c.output + "_nodes.csv", st, final_state);
+  write_vtk(c.output + ".vtk", st, final_state, "flapwing-beam dynamic, t = final");
 }
 
 void run_modal(const CaseSpec& c, std::ostream& log) {
