@@ -14,3 +14,5 @@ flapwing_add_test(NAME flow_moving_free_stream SOURCES test_moving_free_stream.c
                   LIBS flapwing::solver LABELS verification RANKS 1 3)
 flapwing_add_test(NAME flow_stokes_plate SOURCES test_stokes_plate.cpp LIBS flapwing::solver
                   LABELS verification)
+flapwing_add_test(NAME flow_wing_free_stream SOURCES test_wing_free_stream.cpp
+                  LIBS flapwing::solver LABELS verification)
