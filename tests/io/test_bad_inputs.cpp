@@ -224,4 +224,16 @@ TEST_CASE("unsupported BC types, point lists and overset connectivity are reject
     CHECK_THROWS_WITH(io::read_case(path),
                       Contains("/Base/L/ZoneGridConnectivity/chimera") && Contains("overset"));
   }
+  SECTION("non-matching abutting") {
+    CG(cg_open(path.c_str(), CG_MODE_MODIFY, &fn));
+    const cgsize_t range[6] = {1, 1, 1, 1, 3, 3};
+    const cgsize_t donor[9] = {3, 1, 1, 3, 2, 1, 3, 3, 1};
+    int I = 0;
+    CG(cg_conn_write(fn, 1, 1, "sliding", CGNS_ENUMV(Vertex), CGNS_ENUMV(Abutting),
+                     CGNS_ENUMV(PointRange), 2, range, "R", CGNS_ENUMV(Structured),
+                     CGNS_ENUMV(PointListDonor), CGNS_ENUMV(Integer), 3, donor, &I));
+    test::raw_close(fn);
+    CHECK_THROWS_WITH(io::read_case(path), Contains("/Base/L/ZoneGridConnectivity/sliding") &&
+                                               Contains("non-matching (Abutting)"));
+  }
 }
