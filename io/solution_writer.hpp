@@ -4,6 +4,9 @@
 // (TimeValues, IterationValues) and ZoneIterativeData (GridCoordinatesPointers,
 // FlowSolutionPointers). A separate surface file holds the wall patches as 2D zones.
 // Only the writer rank (rank 0) uses these classes; the caller gathers zone data first.
+// Cost: a write takes time proportional to its own data only, but cgnslib keeps the node tree
+// of the open file in memory, about 25 kB per zone and output level with 6 variables (measured),
+// and reopening a long series (SeriesStart::Continue) reads that whole tree once.
 #include <array>
 #include <memory>
 #include <string>
