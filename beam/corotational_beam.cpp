@@ -314,7 +314,7 @@ double CorotationalBeam::kinetic_energy(const ElementConfig& c, const Vec14& v) 
 }
 
 Vec14 CorotationalBeam::inertia(const ElementConfig& c, const Vec14& ve, const Vec14& ae,
-                                Mat14* Mout, Mat14* Cout) const {
+                                Mat14* Mout, Mat14* Cout, Mat14* Kout) const {
   const RigidFrame fr = rigid_frame(c, R0_);
   const Mat3& Rr = fr.Rr;
   const Mat14 M = rotate_blocks(ML_, Rr);
@@ -360,6 +360,17 @@ Vec14 CorotationalBeam::inertia(const ElementConfig& c, const Vec14& ve, const V
     C.noalias() += Y.lazyProduct(W);
     C.noalias() -= W.transpose().lazyProduct(dsum);
     *Cout = to_element(C);
+  }
+  if (Kout) {
+    // d(E M_L E^T a) = [dw_r x (M a)_j] - E M_L [Rr^T (dw_r x a_j)], dw_r = W dq.
+    const Vec14 Ma = M * a;
+    Mat14 K = Mat14::Zero(), Z = Mat14::Zero();
+    for (int j = 0; j < 4; ++j) {
+      K.middleRows<3>(3 * j).noalias() = -skew(Ma.segment<3>(3 * j)).lazyProduct(W);
+      Z.middleRows<3>(3 * j).noalias() = skew(a.segment<3>(3 * j)).lazyProduct(W);
+    }
+    K.noalias() += M.lazyProduct(Z);
+    *Kout = to_element(K);
   }
   const Vec14 fk = M * a + g;
   return to_element(fk);

@@ -112,6 +112,19 @@ void HhtAlpha::prescribe(BeamState& s, double t) const {
   }
 }
 
+void HhtAlpha::rigid_predictor(const BeamState& s0, BeamState& s) const {
+  // Carry the free nodes along with the rigid increment of the (first) driven node's frame,
+  // so that Newton does not start with the whole root increment strained into one element.
+  if (driven_.empty() || opt_.floating_frame) return;
+  const int r = driven_[0];
+  const Mat3 dR = s.R[r] * s0.R[r].transpose();
+  for (int n = 0; n < s.nodes(); ++n) {
+    if (driven_dof_[kNodeDofs * n]) continue;
+    s.x[n] = s.x[r] + dR * (s0.x[n] - s0.x[r]);
+    s.R[n] = dR * s0.R[n];
+  }
+}
+
 double HhtAlpha::free_norm(const Eigen::VectorXd& r) const {
   double s = 0.0;
   for (int i = 0; i < r.size(); ++i)
@@ -159,6 +172,7 @@ StepReport HhtAlpha::solve_step(double h) {
   s = s0;
   s.t = s0.t + h;
   prescribe(s, s.t);
+  rigid_predictor(s0, s);
   Eigen::VectorXd dq = Eigen::VectorXd::Zero(n);  // total increment (rotation vectors)
   auto update_rates = [&]() {
     for (int node = 0; node < s.nodes(); ++node) {
@@ -187,7 +201,7 @@ StepReport HhtAlpha::solve_step(double h) {
       for (int j = 0; j < n; ++j)
         for (int i = std::max(0, j - S_.upper()); i <= std::min(n - 1, j + S_.lower()); ++i)
           S_(i, j) *= (1.0 + al);
-      fk = st_.inertia(s, s.v, s.a, &S_, 1.0 / (b * h * h), g / (b * h));
+      fk = st_.inertia(s, s.v, s.a, &S_, 1.0 / (b * h * h), g / (b * h), 1.0);
       floor = roundoff_floor(S_, s);
       if (opt_.floating_frame) fk += frame_inertia(s);  // eq. (34)
     } else {
@@ -198,6 +212,7 @@ StepReport HhtAlpha::solve_step(double h) {
     r = (1.0 + al) * (f_ext_ - f_int) - fk - al * (f_ext_n_ - f_int_n_);
     scale = std::max({free_norm(fk), free_norm(f_int), free_norm(f_ext_), 1e-30});
     rep.residuals.push_back(free_norm(r) / scale);
+
     return free_norm(r) <= std::max(opt_.tolerance * scale, floor);
   };
   bool expect_convergence = false;

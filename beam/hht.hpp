@@ -2,8 +2,9 @@
 // HHT-alpha time integration (Hilber, Hughes & Taylor 1977) of the co-rotational beam, paper
 // section 3.4, eqs. (28)-(37): Newmark kinematics (28)-(31) on the spatial incremental
 // rotation, the HHT equilibrium (35) solved by Newton-Raphson with the iteration matrix
-// (1 + alpha) K_G + K_Dyn (eqs. 32, 36). The first iteration from q_{n+1} = q_n is the
-// predictor of eqs. (36)-(37). Prescribed root motion (plunge z_m(t), pitch theta_m(t)) is
+// (1 + alpha) K_G + K_Dyn (eqs. 32, 36). Newton starts from q_n carried rigidly with the
+// increment of the root frame (without root motion: from q_n, where the first iteration is
+// the predictor of eqs. 36-37). Prescribed root motion (plunge z_m(t), pitch theta_m(t)) is
 // imposed on driven nodes as exact rigid-body kinematics, with loads supplied from outside
 // each step (the coupling may re-solve a step with new loads before accepting it).
 #include <Eigen/Dense>
@@ -80,6 +81,7 @@ class HhtAlpha {
  private:
   bool constrained(int dof) const { return constrained_[dof] != 0; }
   void prescribe(BeamState& s, double t) const;
+  void rigid_predictor(const BeamState& s0, BeamState& s) const;
   Eigen::VectorXd frame_inertia(const BeamState& s) const;
   double free_norm(const Eigen::VectorXd& r) const;
 

@@ -25,7 +25,7 @@ double roundoff_floor(const BandMatrix& K, const BeamState& s) {
   double kmax = 0.0, xmax = 1e-300;
   for (int i = 0; i < K.size(); ++i) kmax = std::max(kmax, std::abs(K(i, i)));
   for (const Vec3& x : s.x) xmax = std::max(xmax, x.cwiseAbs().maxCoeff());
-  return 10.0 * std::sqrt(double(K.size())) * 2.2e-16 * kmax * xmax;
+  return 8.0 * 2.2e-16 * kmax * xmax;
 }
 
 namespace {

@@ -26,7 +26,8 @@ struct StaticResult {
 };
 
 // Newton stops when |r| <= max(tolerance * scale, floor): floor is the round-off level of the
-// residual, ~ 10 sqrt(n) eps max|K_ii| max|x| (positions are stored absolutely).
+// residual, 8 eps max|K_ii| max|x| (positions are stored absolutely, so the stiffest DOF
+// turns their round-off into force noise).
 double roundoff_floor(const BandMatrix& K, const BeamState& s);
 
 // Applies lambda = k / steps, k = 1..steps, of the dead nodal load f_ext (7 per node). Fixed

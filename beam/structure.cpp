@@ -100,11 +100,11 @@ double Structure::internal(const BeamState& s, Eigen::VectorXd* f, BandMatrix* K
 }
 
 Eigen::VectorXd Structure::inertia(const BeamState& s, const Eigen::VectorXd& v,
-                                   const Eigen::VectorXd& a, BandMatrix* K, double cm,
-                                   double cc) const {
+                                   const Eigen::VectorXd& a, BandMatrix* K, double cm, double cc,
+                                   double ck) const {
   Eigen::VectorXd f = Eigen::VectorXd::Zero(dofs());
   Vec14 ve, ae;
-  Mat14 Me, Ce;
+  Mat14 Me, Ce, Ke = Mat14::Zero();
   int idx[14];
   for (int e = 0; e < elements(); ++e) {
     for_element_dofs(conn_[e], [&](int k, int g) {
@@ -112,12 +112,13 @@ Eigen::VectorXd Structure::inertia(const BeamState& s, const Eigen::VectorXd& v,
       ve[k] = v[g];
       ae[k] = a[g];
     });
-    const Vec14 fe =
-        beams_[e].inertia(element_config(s, e), ve, ae, K ? &Me : nullptr, K ? &Ce : nullptr);
+    const Vec14 fe = beams_[e].inertia(element_config(s, e), ve, ae, K ? &Me : nullptr,
+                                       K ? &Ce : nullptr, K && ck != 0.0 ? &Ke : nullptr);
     for (int k = 0; k < 14; ++k) f[idx[k]] += fe[k];
     if (K)
       for (int j = 0; j < 14; ++j)
-        for (int i = 0; i < 14; ++i) K->add(idx[i], idx[j], cm * Me(i, j) + cc * Ce(i, j));
+        for (int i = 0; i < 14; ++i)
+          K->add(idx[i], idx[j], cm * Me(i, j) + cc * Ce(i, j) + ck * Ke(i, j));
   }
   return f;
 }

@@ -52,9 +52,9 @@ class Structure {
 
   // Strain energy; f (size dofs) and K (band) if non-null.
   double internal(const BeamState& s, Eigen::VectorXd* f, BandMatrix* K) const;
-  // Inertia force for rates (v, a); adds cm * M + cc * C into K if non-null.
+  // Inertia force for rates (v, a); adds cm * M + cc * C + ck * d(M a)/dq into K if non-null.
   Eigen::VectorXd inertia(const BeamState& s, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
-                          BandMatrix* K, double cm, double cc) const;
+                          BandMatrix* K, double cm, double cc, double ck = 0.0) const;
   double kinetic_energy(const BeamState& s) const;
   // Dense consistent mass and (symmetrised) tangent stiffness, for modal analysis.
   Eigen::MatrixXd dense_mass(const BeamState& s) const;

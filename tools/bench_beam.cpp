@@ -1,6 +1,7 @@
 // Benchmark (issue 3, "Performance"): one HHT-alpha step of the 39-element wing beam (the
 // paper's 0.3 x 0.1 x 0.001 m steel plate, 40 nodes x 7 DOF = 280 DOF) under root plunge,
-// with the Newton iterations it takes (typically 3). Target: under 1 ms per step on one core.
+// with the Newton iterations it takes (2 with the rigid root-frame predictor). Target: under
+// 1 ms per step on one core. Prints CPU time (robust on a shared machine) and wall time.
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -52,5 +53,7 @@ int main() {
               double(iterations) / steps);
   std::printf("  %.3f ms CPU per HHT step, %.3f ms CPU per Newton iteration (wall %.3f ms/step)\n",
               us / steps / 1000.0, us / iterations / 1000.0, wall / steps / 1000.0);
+  std::printf("  a step with 3 Newton corrections would take ~%.3f ms CPU\n",
+              3.0 * us / iterations / 1000.0);
   return 0;
 }

@@ -149,6 +149,16 @@ TEST_CASE("inertia force linearisation matches finite differences", "[beam][unit
     INFO("gyroscopic error " << (Cfd - C).norm() / C.norm());
     CHECK((Cfd - C).norm() / C.norm() < 1e-6);
     CHECK((Mfd - M).norm() / M.norm() < 1e-6);
+    // Position derivative of M_G(q) a (at v = 0, where f_k = M_G a exactly).
+    Mat14 Kq;
+    el.inertia(c, Vec14::Zero(), a, nullptr, nullptr, &Kq);
+    Mat14 Kqfd;
+    for (int k = 0; k < 14; ++k)
+      Kqfd.col(k) = (el.inertia(perturb(c, k, 1e-6), Vec14::Zero(), a, nullptr, nullptr) -
+                     el.inertia(perturb(c, k, -1e-6), Vec14::Zero(), a, nullptr, nullptr)) /
+                    2e-6;
+    INFO("inertia stiffness error " << (Kqfd - Kq).norm() / Kq.norm());
+    CHECK((Kqfd - Kq).norm() / Kq.norm() < 1e-6);
     // The inertia force derives from T = v^T M v / 2: power of g(v) = dT/dt - dT/dq... checked in
     // the energy-conservation test of the integrator; here M must be symmetric positive.
     CHECK((M - M.transpose()).norm() < 1e-12 * M.norm());
