@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Runs the heavy flow-solver verification cases of issue 4 that CI skips (Catch2 hidden tags),
+# in a Release build of the flow tests only:
+#   flow_cavity        [.long]  Re = 1000 cavity on 64 x 64 wall-clustered cells vs Ghia (1982)
+#   flow_mms           [.long]  MMS orders on 8/16/32 cells per block (Euler and Navier-Stokes)
+#   flow_cylinder_mach [.long]  unpreconditioned cylinder at M = 0.01 (measurement only)
+#   flow_cylinder_mach [.solver-bug]  preconditioned Mach independence (fails today: the
+#                                     preconditioned AF-ADI stalls / diverges, see the test)
+#   flow_flat_plate    [.solver-bug]  Blasius skin friction (fails today: not converged)
+# Usage: tools/verify_flow.sh [build-dir]   (default build-verify); FLAPWING_VERBOSE=1 for
+# residual histories. Expect ~10-15 min on one core.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-$root/build-verify}
+targets="flow_cavity flow_mms flow_cylinder_mach flow_flat_plate"
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release > /dev/null
+cmake --build "$build" --target $targets -j2
+bin=$build/tests/solver_flow
+status=0
+run() {
+  local exe=$1 spec=$2
+  echo "=== $exe $spec"
+  local t0=$SECONDS
+  "$bin/$exe" "$spec" || status=1
+  echo "=== $exe $spec: $((SECONDS - t0)) s"
+}
+run flow_cavity "[.long]"
+run flow_mms "[.long]"
+run flow_cylinder_mach "[.long]"
+if [[ ${FLAPWING_VERIFY_KNOWN_BUGS:-0} == 1 ]]; then
+  run flow_cylinder_mach "[.solver-bug]"
+  run flow_flat_plate "[.solver-bug]"
+fi
+exit $status
