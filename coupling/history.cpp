@@ -2,20 +2,30 @@
 
 #include <filesystem>
 #include <iomanip>
+#include <string>
+#include <vector>
 
 #include "mesh/error.hpp"
 
 namespace flapwing::coupling {
 
-History::History(const std::string& path, bool append, const mesh::Comm& comm)
+History::History(const std::string& path, long restart_step, const mesh::Comm& comm)
     : root_(comm.is_root()) {
   if (!root_) return;
-  const bool exists = std::filesystem::exists(path);
-  out_.open(path, append ? std::ios::app : std::ios::trunc);
+  std::vector<std::string> kept;  // rows of steps up to the restart step
+  if (restart_step >= 0 && std::filesystem::exists(path)) {
+    std::ifstream in(path);
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line))
+      if (!line.empty() && std::stol(line) <= restart_step) kept.push_back(line);
+  }
+  out_.open(path, std::ios::trunc);
   if (!out_) throw InputError(path + ": cannot write the history file");
-  if (!append || !exists)
-    out_ << "step,time_s,pseudo_iterations,residual_first,residual_last,drop_decades,"
-            "CFx,CFy,CFz,CMx,CMy,CMz,wall_time_s\n";
+  out_ << "step,time_s,pseudo_iterations,residual_first,residual_last,drop_decades,"
+          "CFx,CFy,CFz,CMx,CMy,CMz,wall_time_s\n";
+  for (const std::string& l : kept) out_ << l << "\n";
+  out_.flush();
 }
 
 void History::append(const HistoryRow& r) {

@@ -21,8 +21,9 @@ struct HistoryRow {
 
 class History {
  public:
-  // append: continue an existing file (restart) instead of starting a new one.
-  History(const std::string& path, bool append, const mesh::Comm& comm);
+  // restart_step >= 0: continue an existing file (restart from that step), dropping its rows of
+  // later steps; < 0: start a new file.
+  History(const std::string& path, long restart_step, const mesh::Comm& comm);
   void append(const HistoryRow& row);
 
  private:

@@ -55,16 +55,21 @@ void tangential(mesh::Face f, int& t0, int& t1) {
 
 }  // namespace
 
-Outputs::Outputs(const CaseSetup& setup, const mesh::Comm& comm) : comm_(comm) {
+Outputs::Outputs(const CaseSetup& setup, const mesh::Comm& comm, bool continue_series)
+    : comm_(comm) {
   const auto& s = setup.settings;
   base_ = (std::filesystem::path(s.text("output.directory")) / s.text("output.prefix")).string();
   settings_toml_ = s.to_toml();
   on_root(comm_, [&] {
     std::filesystem::create_directories(s.text("output.directory"));
+    const auto start = continue_series && std::filesystem::exists(volume_path()) &&
+                               std::filesystem::exists(surface_path())
+                           ? io::SeriesStart::Continue
+                           : io::SeriesStart::New;
     volume_ = std::make_unique<io::VolumeWriter>(volume_path(), setup.file.grid, kVolumeVariables,
-                                                 settings_toml_);
+                                                 settings_toml_, start);
     surface_ = std::make_unique<io::SurfaceWriter>(surface_path(), setup.file.grid,
-                                                   kSurfaceVariables, settings_toml_);
+                                                   kSurfaceVariables, settings_toml_, start);
   });
 }
 

@@ -12,7 +12,9 @@ namespace flapwing::coupling {
 
 class Outputs {
  public:
-  Outputs(const CaseSetup& setup, const mesh::Comm& comm);
+  // continue_series: a restarted run appends to the existing time series (levels at or after
+  // its first written step are replaced) instead of starting new files.
+  Outputs(const CaseSetup& setup, const mesh::Comm& comm, bool continue_series = false);
   ~Outputs();
   void write_volume(const CaseSetup& setup, const State& st);
   void write_surface(const CaseSetup& setup, const State& st);

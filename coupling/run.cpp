@@ -71,8 +71,8 @@ void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) 
   const long first = st.step;
   const long last = unsteady ? s.integer("time.steps") : std::max<long>(first + 1, 1);
   const Scales sc = scales(s);
-  Outputs out(setup, comm);
-  History history(out.history_path(), !opt.restart.empty(), comm);
+  Outputs out(setup, comm, !opt.restart.empty());
+  History history(out.history_path(), opt.restart.empty() ? -1 : st.step, comm);
   const solver::Vec3 about = [&]() -> solver::Vec3 {
     const auto c = s.vec3("loads.moment_centre");
     return solver::Vec3(c[0], c[1], c[2]) / sc.length;
