@@ -49,6 +49,7 @@ HhtAlpha::HhtAlpha(const Structure& st, const HhtOptions& opt) : st_(st), opt_(o
   driven_dof_.assign(st.dofs(), 0);
   f_ext_ = Eigen::VectorXd::Zero(st.dofs());
   S_ = st.make_band();
+  rate_jacobian_.assign(st.nodes(), Mat3::Identity());
   initialize(st.initial_state());
 }
 
@@ -201,7 +202,10 @@ StepReport HhtAlpha::solve_step(double h) {
       for (int j = 0; j < n; ++j)
         for (int i = std::max(0, j - S_.upper()); i <= std::min(n - 1, j + S_.lower()); ++i)
           S_(i, j) *= (1.0 + al);
-      fk = st_.inertia(s, s.v, s.a, &S_, 1.0 / (b * h * h), g / (b * h), 1.0);
+      // d(dtheta)/d(correction) = T_s^{-1}(dtheta) for the rotations (R <- exp(d) R).
+      for (int node = 0; node < s.nodes(); ++node)
+        rate_jacobian_[node] = ts_inv(dq.segment<3>(kNodeDofs * node + 3));
+      fk = st_.inertia(s, s.v, s.a, &S_, 1.0 / (b * h * h), g / (b * h), 1.0, &rate_jacobian_);
       floor = roundoff_floor(S_, s);
       if (opt_.floating_frame) fk += frame_inertia(s);  // eq. (34)
     } else {

@@ -101,7 +101,7 @@ double Structure::internal(const BeamState& s, Eigen::VectorXd* f, BandMatrix* K
 
 Eigen::VectorXd Structure::inertia(const BeamState& s, const Eigen::VectorXd& v,
                                    const Eigen::VectorXd& a, BandMatrix* K, double cm, double cc,
-                                   double ck) const {
+                                   double ck, const std::vector<Mat3>* rate_jacobian) const {
   Eigen::VectorXd f = Eigen::VectorXd::Zero(dofs());
   Vec14 ve, ae;
   Mat14 Me, Ce, Ke = Mat14::Zero();
@@ -115,10 +115,16 @@ Eigen::VectorXd Structure::inertia(const BeamState& s, const Eigen::VectorXd& v,
     const Vec14 fe = beams_[e].inertia(element_config(s, e), ve, ae, K ? &Me : nullptr,
                                        K ? &Ce : nullptr, K && ck != 0.0 ? &Ke : nullptr);
     for (int k = 0; k < 14; ++k) f[idx[k]] += fe[k];
-    if (K)
-      for (int j = 0; j < 14; ++j)
-        for (int i = 0; i < 14; ++i)
-          K->add(idx[i], idx[j], cm * Me(i, j) + cc * Ce(i, j) + ck * Ke(i, j));
+    if (!K) continue;
+    Mat14 D = cm * Me + cc * Ce;
+    if (rate_jacobian)
+      for (int node = 0; node < 2; ++node) {
+        const Mat3& T = (*rate_jacobian)[conn_[e][node]];
+        D.middleCols<3>(7 * node + 3) = (D.middleCols<3>(7 * node + 3) * T).eval();
+      }
+    if (ck != 0.0) D += ck * Ke;
+    for (int j = 0; j < 14; ++j)
+      for (int i = 0; i < 14; ++i) K->add(idx[i], idx[j], D(i, j));
   }
   return f;
 }

@@ -52,9 +52,12 @@ class Structure {
 
   // Strain energy; f (size dofs) and K (band) if non-null.
   double internal(const BeamState& s, Eigen::VectorXd* f, BandMatrix* K) const;
-  // Inertia force for rates (v, a); adds cm * M + cc * C + ck * d(M a)/dq into K if non-null.
+  // Inertia force for rates (v, a); adds (cm M + cc C) T + ck d(M a)/dq into K if non-null,
+  // where T = diag(I, rate_jacobian[node], 1) per node (identity if null): the derivative of
+  // the incremental rotation vector with respect to the spatial correction, T_s^{-1}(dtheta).
   Eigen::VectorXd inertia(const BeamState& s, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
-                          BandMatrix* K, double cm, double cc, double ck = 0.0) const;
+                          BandMatrix* K, double cm, double cc, double ck = 0.0,
+                          const std::vector<Mat3>* rate_jacobian = nullptr) const;
   double kinetic_energy(const BeamState& s) const;
   // Dense consistent mass and (symmetrised) tangent stiffness, for modal analysis.
   Eigen::MatrixXd dense_mass(const BeamState& s) const;

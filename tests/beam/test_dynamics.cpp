@@ -178,3 +178,40 @@ TEST_CASE("checkpoint restore continues bit for bit; steps can be re-solved", "[
   CHECK_THROWS_WITH(other.restore(std::vector<double>(3, 0.0)),
                     Catch::Contains("checkpoint of size 3"));
 }
+
+TEST_CASE("dynamic Newton contracts fast near the solution", "[beam][verification]") {
+  // Large-rotation dynamics (tip velocity 20 m/s, 5 kN tip load, alpha = -0.1). The iteration
+  // matrix (1 + alpha) K + (M / (beta h^2) + gamma C / (beta h)) T_s^{-1} + d(M a)/dq omits only
+  // the position dependence of the gyroscopic force g(v), so once r < 1e-3 each correction
+  // must reduce the residual at least 100-fold (a mass-only iteration matrix without these
+  // terms contracts by ~0.1 here), and every step converges to 1e-10 in at most 6 corrections.
+  const Section s = steel_bar();
+  Structure st = chain(s, 1.0, 6);
+  st.fix_all(0);
+  BeamState s0 = st.initial_state();
+  for (int i = 0; i <= 6; ++i) {
+    const double x = i / 6.0;
+    s0.v[kNodeDofs * i + 2] = 20.0 * x * x;
+    s0.v[kNodeDofs * i + 1] = 10.0 * x * x;
+  }
+  HhtOptions opt;
+  opt.alpha = -0.1;
+  opt.tolerance = 1e-10;
+  HhtAlpha hht(st, opt);
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(st.dofs());
+  f[kNodeDofs * 6 + 2] = 5000.0;
+  hht.set_loads(f);
+  hht.initialize(s0);
+  int pairs = 0;
+  for (int k = 0; k < 20; ++k) {
+    const StepReport r = hht.step(1e-3);
+    CHECK(r.iterations <= 6);
+    for (size_t i = 0; i + 1 < r.residuals.size(); ++i)
+      if (r.residuals[i] < 1e-3 && r.residuals[i + 1] > 1e-10) {  // above the round-off floor
+        INFO("step " << k << ": " << r.residuals[i] << " -> " << r.residuals[i + 1]);
+        CHECK(r.residuals[i + 1] < 1e-2 * r.residuals[i]);
+        ++pairs;
+      }
+  }
+  CHECK(pairs >= 8);
+}
