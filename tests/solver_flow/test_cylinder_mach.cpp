@@ -62,7 +62,8 @@ struct CylinderResult {
   double drop = 0, seconds = 0, cp_err_potential = 0;
 };
 
-CylinderResult run_cylinder(double mach, bool precondition, int max_iter, double drop) {
+CylinderResult run_cylinder(double mach, bool precondition, int max_iter, double drop,
+                            double cfl = 10.0) {
   const int ni = 32, nj = 64;
   const auto zones = cylinder_ogrid(ni, nj, 20.0, 1.12);
   auto cfg = test::basic_config(mach, 1e6, false);
@@ -72,7 +73,7 @@ CylinderResult run_cylinder(double mach, bool precondition, int max_iter, double
   if (std::getenv("CYL_EPS")) cfg.ur_epsilon = std::atof(std::getenv("CYL_EPS"));
   if (std::getenv("CYL_NOPREC")) cfg.roe.precondition = false;
   if (std::getenv("CYL_LIM")) cfg.muscl.limiter = solver::Limiter(std::atoi(std::getenv("CYL_LIM")));
-  cfg.cfl = std::getenv("CYL_CFL") ? std::atof(std::getenv("CYL_CFL")) : 10.0;
+  cfg.cfl = std::getenv("CYL_CFL") ? std::atof(std::getenv("CYL_CFL")) : cfl;
   test::FlowFixture fx(zones, cfg);
   REQUIRE(fx.metrics.size() == 1);
   test::Stopwatch sw;
@@ -122,5 +123,7 @@ TEST_CASE("flow: preconditioned cylinder flow is Mach independent",
 }
 
 TEST_CASE("flow: unpreconditioned cylinder at M = 0.01 (measurement)", "[.long][flow][cylinder]") {
-  run_cylinder(0.01, false, 5000, 8.0);
+  // Measured: 5000 iterations (CFL 5), drop 6.94 decades, max |Cp - potential| 0.385 at the
+  // first cells (69 s).
+  run_cylinder(0.01, false, 5000, 8.0, 5.0);
 }

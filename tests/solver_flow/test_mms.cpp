@@ -129,6 +129,24 @@ MmsResult run_mms(int n, bool viscous, int max_iter, double kappa, bool truncati
             s2[5] += v;
           }
     }
+    if (std::getenv("MMS_TRUNC_LAYERS")) {  // diagnosis: max by distance from the boundary
+      double mx[4][5] = {};
+      for (std::size_t l = 0; l < fx.metrics.size(); ++l) {
+        const auto& m = fx.metrics[l];
+        const auto& res = fx.flow->blocks()[l].res;
+        for (int k = 0; k < m.cells[2]; ++k)
+          for (int j = 0; j < m.cells[1]; ++j)
+            for (int i = 0; i < m.cells[0]; ++i) {
+              const int d = std::min({3, i, j, k, m.cells[0] - 1 - i, m.cells[1] - 1 - j,
+                                      m.cells[2] - 1 - k});
+              for (int c = 0; c < 5; ++c)
+                mx[d][c] = std::max(mx[d][c], std::abs(res(i, j, k, c)) / m.volume(i, j, k, 0));
+            }
+      }
+      for (int d = 0; d < 4; ++d)
+        std::printf("  n %d layer %d: %.3e %.3e %.3e %.3e %.3e\n", n, d, mx[d][0], mx[d][1],
+                    mx[d][2], mx[d][3], mx[d][4]);
+    }
     const auto t = fx.comm.sum_ordered(s2);
     for (int c = 0; c < 5; ++c) out.l2[c] = std::sqrt(t[c] / t[5]);
     std::printf("mms truncation %s n %d: L2 %.3e %.3e %.3e %.3e %.3e, max %.3e %.3e %.3e %.3e "
@@ -235,6 +253,9 @@ TEST_CASE("flow: MMS three grids 8-16-32 per block - Euler", "[.long][flow][mms]
   check_orders(false, {8, 16, 32}, -1.0, 0.2);
 }
 
+// Measured (kappa = -1, 16/32): p 1.38 (8/16: 1.76), u 1.87, v 1.96, w 2.07, T 1.98 -> FAILS on
+// the pressure today; see the issue-4 report (boundary cells: the truncation error of the v and w
+// momentum in the first layer converges at ~1.4 on this grid, the mirrored-ghost MUSCL closure).
 TEST_CASE("flow: MMS three grids 8-16-32 per block - Navier-Stokes", "[.long][flow][mms]") {
   check_orders(true, {8, 16, 32}, -1.0, 0.2);
 }
