@@ -22,6 +22,8 @@ solver::FlowConfig flow_config(const io::Settings& s) {
   c.roe.precondition = s.flag("numerics.precondition");
   c.roe.entropy_fix = s.real("numerics.entropy_fix");
   c.cfl = s.real("numerics.cfl");
+  c.cfl_start = s.real("numerics.cfl_start");
+  c.cfl_ramp = s.integer("numerics.cfl_ramp");
   c.second_order = s.flag("numerics.second_order");
   const std::string lim = s.text("numerics.limiter");
   c.muscl.limiter = lim == "minmod" ? solver::Limiter::Minmod

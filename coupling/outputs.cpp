@@ -183,6 +183,7 @@ std::string Outputs::write_checkpoint(const CaseSetup& setup, const State& st) {
       mesh::gather_zone_cells(setup.part, zones, pointers(st, &solver::BlockFlow::vw_nm1), comm_);
   c.zone_fields["xyz"] = zone_nodes_si(setup, comm_);
   c.integers["time_levels"] = {static_cast<std::int64_t>(st.flow->time_levels())};
+  c.integers["pseudo_iterations_done"] = {st.flow->iterations_done()};
   std::string path;
   on_root(comm_, [&] {
     path = io::write_rotating_checkpoint(checkpoint_prefix(), c,
@@ -218,6 +219,10 @@ std::string restore_checkpoint(const std::string& path, const CaseSetup& setup, 
   st.step = c.step;
   st.time = c.time;
   st.flow->set_time_levels(static_cast<solver::TimeLevels>(lv->second[0]));
+  const auto done = c.integers.find("pseudo_iterations_done");
+  if (done == c.integers.end() || done->second.size() != 1)
+    throw InputError(path + ": checkpoint has no 'pseudo_iterations_done'");
+  st.flow->set_iterations_done(done->second[0]);
   auto& blocks = st.flow->blocks();
   for (std::size_t l = 0; l < setup.part.local.size(); ++l) {
     const auto& piece = setup.part.pieces.blocks[setup.part.local[l]];

@@ -109,7 +109,8 @@ void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) 
       const double per = seconds_since(t_loop) / double(step - first);
       log << "  step " << step << "/" << last;
       if (unsteady) log << "  t " << std::setprecision(5) << st.time << " s";
-      log << "  it " << rep.iterations << "  drop " << std::setprecision(3)
+      log << "  it " << rep.iterations << "  cfl " << std::setprecision(3) << flow.current_cfl()
+          << "  drop " << std::setprecision(3)
           << rep.drop_decades() << "  C_F (" << std::setprecision(4) << row.force[0] << ", "
           << row.force[1] << ", " << row.force[2] << ")  " << std::setprecision(3)
           << seconds_since(t_step) << " s";

@@ -97,8 +97,9 @@ FaceJacobians face_jacobians(const FlowConfig& cfg, const Vec5& ql, const Vec5& 
   const double area = S.norm();
   const Vec5 qf = 0.5 * (ql + qr);
   const double u_rel = velocity(qf).dot(S) / area - vgn / area;
-  const double ur = face_reference_velocity(cfg.gas, qf, u_rel, face_ur_floor(cfg, qf, area, vol),
-                                            cfg.roe.precondition);
+  const double ur = face_reference_velocity(
+      cfg.gas, qf, u_rel, face_ur_floor(cfg, qf, area, vol, qr[kP] - ql[kP]),
+      cfg.roe.precondition);
   const Mat5 d = preconditioned_dissipation_matrix(cfg.gas, qf, S, vgn, ur, cfg.roe.entropy_fix,
                                                    cfg.roe.entropy_fix_convective);
   fj.plus_left = 0.5 * (inviscid_flux_jacobian(cfg.gas, ql, S, vgn) + d);
@@ -133,7 +134,8 @@ void AfAdi::solve(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMet
     const CMap5 qc(q(i, j, k));
     const double vol = m.volume(i, j, k, 0);
     const double c = sound_speed(cfg.gas, qc[kT]);
-    const double floor = face_ur_floor(cfg, qc, std::cbrt(vol) * std::cbrt(vol), vol);
+    const double floor = face_ur_floor(cfg, qc, std::cbrt(vol) * std::cbrt(vol), vol,
+                                       cell_pressure_jump(q, i, j, k));
     const double ur =
         cfg.roe.precondition ? reference_velocity(velocity(qc).norm(), c, floor) : c;
     Mat5 N = (vol / dtau(i, j, k, 0)) * weiss_smith_matrix(cfg.gas, qc, ur);

@@ -17,6 +17,10 @@ struct FlowConfig {
   bool second_order = true;  // MUSCL reconstruction (false: first-order upwind)
   bool viscous = true;       // Navier-Stokes (false: Euler; walls become slip walls)
   double cfl = 20.0;         // pseudo-time CFL number of the local time steps
+  // CFL ramp: the first cfl_ramp pseudo-iterations of a run go linearly from cfl_start to cfl
+  // (an impulsive start on stretched wall grids needs small steps; 0: no ramp).
+  double cfl_start = 0.0;
+  long cfl_ramp = 0;
   double ur_epsilon = 1e-3;  // Weiss-Smith floor Ur >= eps U_inf (U_inf = 1)
   // Dual time stepping: BDF2 in physical time (BDF1 on the first step), dt non-dimensional.
   bool unsteady = false;

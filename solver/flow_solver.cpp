@@ -162,18 +162,28 @@ void FlowSolver::check_state() const {
   if (!first.empty()) throw RunError(first);
 }
 
+double FlowSolver::current_cfl() const {
+  if (cfg_.cfl_ramp <= 0 || cfg_.cfl_start <= 0.0 || iterations_done_ >= cfg_.cfl_ramp)
+    return cfg_.cfl;
+  const double f = double(iterations_done_) / double(cfg_.cfl_ramp);
+  return cfg_.cfl_start + f * (cfg_.cfl - cfg_.cfl_start);
+}
+
 ResidualNorms FlowSolver::iterate() {
   check_state();
   assemble_residual();
   const ResidualNorms r = norms();
+  FlowConfig step_cfg = cfg_;
+  step_cfg.cfl = current_cfl();
   for (std::size_t l = 0; l < blocks_.size(); ++l) {
     BlockFlow& b = blocks_[l];
     const GridMotion& gm = motion_ ? (*motion_)[l] : at_rest_[l];
-    local_time_steps(cfg_, (*metrics_)[l], gm, b.q.view(), b.dtau.view());
+    local_time_steps(step_cfg, (*metrics_)[l], gm, b.q.view(), b.dtau.view());
     adi_[l].solve(cfg_, levels_, (*metrics_)[l], gm, bmaps_[l], b.q.view(), b.dtau.view(),
                   b.res.view(), b.dq.view());
   }
   update();
+  ++iterations_done_;
   return r;
 }
 

@@ -63,6 +63,11 @@ class FlowSolver {
   std::function<void(int slot, const mesh::CellView& q)> ghost_hook;
   std::function<void(int slot, const mesh::CellView& res)> residual_hook;
 
+  // Pseudo-iterations done so far in the run (drives the CFL ramp; part of a checkpoint).
+  long iterations_done() const { return iterations_done_; }
+  void set_iterations_done(long n) { iterations_done_ = n; }
+  double current_cfl() const;
+
   // Zone names for messages (bad cells are reported in zone indices).
   std::vector<std::string> zone_names;
 
@@ -84,6 +89,7 @@ class FlowSolver {
   const std::vector<GridMotion>* motion_ = nullptr;
   std::vector<GridMotion> at_rest_;
   TimeLevels levels_ = TimeLevels::Steady;
+  long iterations_done_ = 0;
 };
 
 }  // namespace flapwing::solver

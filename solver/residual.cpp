@@ -1,5 +1,6 @@
 #include "solver/residual.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "solver/face_gradient.hpp"
@@ -32,8 +33,20 @@ inline bool physical(const Vec5& q) { return q[kP] > 0.0 && q[kT] > 0.0; }
 
 }  // namespace
 
-double face_ur_floor(const FlowConfig& cfg, const Vec5& q, double area, double volume) {
-  double floor = cfg.ur_epsilon;
+double cell_pressure_jump(const mesh::CellView& q, int i, int j, int k) {
+  const long c = q.cell(i, j, k);
+  const double p = q.data[5 * c];
+  double jump = 0.0;
+  for (int d = 0; d < 3; ++d) {
+    const long s = q.stride(d);
+    jump = std::max({jump, std::abs(q.data[5 * (c + s)] - p), std::abs(q.data[5 * (c - s)] - p)});
+  }
+  return jump;
+}
+
+double face_ur_floor(const FlowConfig& cfg, const Vec5& q, double area, double volume,
+                     double dp) {
+  double floor = std::max(cfg.ur_epsilon, std::sqrt(std::abs(dp) / density(cfg.gas, q)));
   if (cfg.viscous) {
     const double nu = viscosity(cfg.gas, q[kT]) / density(cfg.gas, q);
     floor = std::max(floor, nu * area / volume);  // nu / dx with dx = V / |S|
@@ -67,7 +80,7 @@ void inviscid_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m, const
       const Eigen::Map<const Vec3> S(m.face(d, i, j, k));
       const double area = S.norm();
       const double vol = 0.5 * (m.volume.raw()[cl] + m.volume.raw()[cr]);
-      const double floor = face_ur_floor(cfg, 0.5 * (q0 + q1), area, vol);
+      const double floor = face_ur_floor(cfg, 0.5 * (q0 + q1), area, vol, q1[kP] - q0[kP]);
       const Vec5 f = roe.flux(qL, qR, S, face_vgn(gm, m, d, i, j, k), floor);
       const int t = (d == 0 ? i : (d == 1 ? j : k));
       if (t > 0) Map5(res(i - e[0], j - e[1], k - e[2])) += f;
@@ -184,6 +197,7 @@ void local_time_steps(const FlowConfig& cfg, const mesh::BlockMetrics& m, const 
       for (int i = 0; i < n[0]; ++i) {
         const CMap5 qc(q(i, j, k));
         const double vol = m.volume(i, j, k, 0);
+        const double dp = cell_pressure_jump(q, i, j, k);
         double lambda = 0.0;
         for (int d = 0; d < 3; ++d) {
           mesh::Ijk hi{i, j, k};
@@ -195,7 +209,7 @@ void local_time_steps(const FlowConfig& cfg, const mesh::BlockMetrics& m, const 
           const double area = S.norm();
           const double u_rel = velocity(qc).dot(S) / area - vgn / area;
           const double ur = face_reference_velocity(cfg.gas, qc, u_rel,
-                                                    face_ur_floor(cfg, qc, area, vol),
+                                                    face_ur_floor(cfg, qc, area, vol, dp),
                                                     cfg.roe.precondition);
           lambda += preconditioned_spectral_radius(cfg.gas, qc, S, vgn, ur);
           if (cfg.viscous) lambda += viscous_spectral_radius(cfg.gas, qc, S, vol);

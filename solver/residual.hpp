@@ -17,8 +17,16 @@ inline double face_vgn(const GridMotion& gm, const mesh::BlockMetrics& m, int d,
   return gm.moving() ? gm.vgn[d][m.face_index(d, i, j, k)] : 0.0;
 }
 
-// Lower bound of the Weiss-Smith reference velocity at a face: max(eps U_inf, nu/dx, L/(pi dt)).
-double face_ur_floor(const FlowConfig& cfg, const Vec5& q, double area, double volume);
+// Lower bound of the Weiss-Smith reference velocity at a face:
+//   max(eps U_inf, nu/dx, L/(pi dt), sqrt(|dp|/rho))
+// (Weiss & Smith 1995 sec. "Choice of Ur"; the pressure-difference term keeps stagnation regions
+// robust, where |u| -> 0 but the pressure varies by O(rho U^2)). dp: the pressure difference
+// across the face (or the largest to a cell's neighbours).
+double face_ur_floor(const FlowConfig& cfg, const Vec5& q, double area, double volume,
+                     double dp = 0.0);
+
+// Largest |p_neighbour - p| over the six face neighbours of cell (i, j, k) (ghosts filled).
+double cell_pressure_jump(const mesh::CellView& q, int i, int j, int k);
 
 // res = 0 on the interior, then adds the Roe fluxes (MUSCL states) of every face.
 void inviscid_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m, const GridMotion& gm,
