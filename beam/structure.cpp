@@ -52,6 +52,11 @@ BandMatrix Structure::make_band() const {
   return BandMatrix(dofs(), b, b);
 }
 
+const BeamState& Structure::initial_state_cache() const {
+  if (initial_cache_.nodes() != nodes()) initial_cache_ = initial_state();
+  return initial_cache_;
+}
+
 BeamState Structure::initial_state() const {
   BeamState s;
   s.x = X_;
@@ -112,8 +117,16 @@ Eigen::VectorXd Structure::inertia(const BeamState& s, const Eigen::VectorXd& v,
       ve[k] = v[g];
       ae[k] = a[g];
     });
-    const Vec14 fe = beams_[e].inertia(element_config(s, e), ve, ae, K ? &Me : nullptr,
-                                       K ? &Ce : nullptr, K && ck != 0.0 ? &Ke : nullptr);
+    Vec14 fe;
+    if (constant_mass_) {
+      Me = beams_[e].mass(element_config(initial_state_cache(), e));
+      Ce.setZero();
+      Ke.setZero();
+      fe = Me * ae;
+    } else {
+      fe = beams_[e].inertia(element_config(s, e), ve, ae, K ? &Me : nullptr, K ? &Ce : nullptr,
+                             K && ck != 0.0 ? &Ke : nullptr);
+    }
     for (int k = 0; k < 14; ++k) f[idx[k]] += fe[k];
     if (!K) continue;
     Mat14 D = cm * Me + cc * Ce;
@@ -134,7 +147,8 @@ double Structure::kinetic_energy(const BeamState& s) const {
   Vec14 ve;
   for (int e = 0; e < elements(); ++e) {
     for_element_dofs(conn_[e], [&](int k, int g) { ve[k] = s.v[g]; });
-    T += beams_[e].kinetic_energy(element_config(s, e), ve);
+    T +=
+        beams_[e].kinetic_energy(element_config(constant_mass_ ? initial_state_cache() : s, e), ve);
   }
   return T;
 }

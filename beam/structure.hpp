@@ -36,6 +36,10 @@ class Structure {
   // Constrains DOF d (0-6) of a node; the solver keeps it at its prescribed value.
   void fix(int node, int dof);
   void fix_all(int node);
+  // Constant (Timoshenko) mass for comparison: the consistent mass of the initial
+  // configuration used throughout, f_k = M_0 a, no gyroscopic terms (cf. Le et al. 2012).
+  void set_constant_mass(bool on) { constant_mass_ = on; }
+  bool constant_mass() const { return constant_mass_; }
 
   int nodes() const { return static_cast<int>(X_.size()); }
   int dofs() const { return kNodeDofs * nodes(); }
@@ -72,6 +76,9 @@ class Structure {
   std::vector<CorotationalBeam> beams_;
   std::vector<std::array<int, 2>> conn_;
   std::vector<char> fixed_;
+  bool constant_mass_ = false;
+  const BeamState& initial_state_cache() const;
+  mutable BeamState initial_cache_;
 };
 
 }  // namespace flapwing::beam

@@ -215,3 +215,61 @@ TEST_CASE("dynamic Newton contracts fast near the solution", "[beam][verificatio
   }
   CHECK(pairs >= 8);
 }
+
+TEST_CASE("constant (Timoshenko) mass option: same at small rotation, wrong when spinning",
+          "[beam][verification]") {
+  // The constant mass M_0 (initial configuration, no gyroscopic terms) is the classical
+  // comparison of Le, Battini & Hjiaj (2012): it reproduces small-amplitude vibration but not
+  // the energy of a spinning beam, which the co-rotated consistent inertia conserves.
+  const Section s = steel_bar();
+  auto tip_after = [&](bool constant, double amplitude) {
+    Structure st = chain(s, 1.0, 8);
+    st.fix_all(0);
+    st.set_constant_mass(constant);
+    BeamState s0 = st.initial_state();
+    for (int i = 0; i <= 8; ++i) s0.v[kNodeDofs * i + 2] = amplitude * std::pow(i / 8.0, 2);
+    HhtOptions opt;
+    opt.alpha = 0.0;
+    opt.tolerance = 1e-12;
+    HhtAlpha hht(st, opt);
+    hht.initialize(s0);
+    for (int k = 0; k < 100; ++k) hht.step(2e-4);
+    return hht.current().x[8].z();
+  };
+  const double small_c = tip_after(false, 1e-3), small_k = tip_after(true, 1e-3);
+  INFO("small amplitude tip z: consistent " << small_c << ", constant " << small_k);
+  CHECK(std::abs(small_c - small_k) < 1e-6 * std::abs(small_c));
+
+  auto energy_drift = [&](bool constant) {
+    Structure st = chain(s, 1.0, 10);
+    st.set_constant_mass(constant);
+    BeamState b = st.initial_state();
+    const Vec3 omega(0.0, 0.0, 2.0 * M_PI * 20.0), centre(0.5, 0.0, 0.0);
+    for (int i = 0; i < st.nodes(); ++i) {
+      b.v.segment<3>(kNodeDofs * i) = omega.cross(b.x[i] - centre);
+      b.v.segment<3>(kNodeDofs * i + 3) = omega;
+    }
+    HhtOptions opt;
+    opt.alpha = 0.0;
+    HhtAlpha hht(st, opt);
+    hht.initialize(b);
+    // True kinetic energy with the co-rotated mass, for both runs.
+    Structure ref = chain(s, 1.0, 10);
+    auto total = [&] {
+      return ref.kinetic_energy(hht.current()) + ref.internal(hht.current(), nullptr, nullptr);
+    };
+    const double E0 = total();
+    double worst = 0.0;
+    for (int k = 0; k < 300; ++k) {
+      hht.step(5e-5);
+      worst = std::max(worst, std::abs(total() - E0) / E0);
+    }
+    return worst;
+  };
+  const double drift_c = energy_drift(false), drift_k = energy_drift(true);
+  INFO("energy drift over 300 steps (0.3 turn): consistent " << drift_c << ", constant "
+                                                             << drift_k);
+  CHECK(drift_c < 1e-4);
+  CHECK(drift_k > 1e-3);
+  CHECK(drift_k > 20.0 * drift_c);
+}
