@@ -192,7 +192,12 @@ void parse_analysis(const toml::table& root, CaseSpec& c, const std::string& src
     c.load_steps = get_int(a, "load_steps", "analysis", src, c.load_steps);
     if (c.load_steps < 1) fail(src, "'analysis.load_steps' must be at least 1");
   } else if (c.type == "dynamic") {
-    check_keys(a, "analysis", {"type", "output", "dt", "end_time", "alpha", "output_every"}, src);
+    check_keys(a, "analysis", {"type", "output", "dt", "end_time", "alpha", "output_every", "mass"},
+               src);
+    const std::string mass = a["mass"].value_or(std::string("consistent"));
+    if (mass != "consistent" && mass != "constant")
+      fail(src, "'analysis.mass' = '" + mass + "' is not one of consistent, constant");
+    c.constant_mass = mass == "constant";
     c.dt = get_double(a, "dt", "analysis", src);
     c.end_time = get_double(a, "end_time", "analysis", src);
     c.alpha = get_double(a, "alpha", "analysis", src, &c.alpha);

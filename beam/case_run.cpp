@@ -53,7 +53,8 @@ void run_static(const CaseSpec& c, std::ostream& log) {
 }
 
 void run_dynamic(const CaseSpec& c, std::ostream& log) {
-  const Structure st = build_structure(c);
+  Structure st = build_structure(c);
+  st.set_constant_mass(c.constant_mass);
   HhtOptions opt;
   opt.alpha = c.alpha;
   opt.floating_frame = c.floating_frame;
