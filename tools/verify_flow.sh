@@ -4,9 +4,9 @@
 #   flow_cavity        [.long]  Re = 1000 cavity on 64 x 64 wall-clustered cells vs Ghia (1982)
 #   flow_mms           [.long]  MMS orders on 8/16/32 cells per block (Euler and Navier-Stokes)
 #   flow_cylinder_mach [.long]  unpreconditioned cylinder at M = 0.01 (measurement only)
-#   flow_cylinder_mach [.solver-bug]  preconditioned Mach independence (fails today: the
-#                                     preconditioned AF-ADI stalls / diverges, see the test)
-#   flow_flat_plate    [.solver-bug]  Blasius skin friction (fails today: not converged)
+#   flow_cylinder_mach [.solver-bug]  Mach independence with the default Ur floor 1e-3 (fails
+#                                     today: the preconditioned AF-ADI diverges, see the test)
+#   flow_flat_plate    [.solver-bug]  Blasius c_f with the default Ur floor (fails today)
 # Usage: tools/verify_flow.sh [build-dir]   (default build-verify); FLAPWING_VERBOSE=1 for
 # residual histories. Expect ~10-15 min on one core.
 set -euo pipefail

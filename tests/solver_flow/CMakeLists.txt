@@ -15,7 +15,7 @@ flapwing_add_test(NAME flow_moving_free_stream SOURCES test_moving_free_stream.c
 flapwing_add_test(NAME flow_stokes_plate SOURCES test_stokes_plate.cpp LIBS flapwing::solver
                   LABELS verification)
 flapwing_add_test(NAME flow_mms SOURCES test_mms.cpp LIBS flapwing::solver LABELS verification)
-# Hidden cases only ([.solver-bug], [.long]): built here, run by tools/verify_flow.sh.
+# Hidden cases ([.long], [.solver-bug]) are run by tools/verify_flow.sh.
 flapwing_add_test(NAME flow_flat_plate SOURCES test_flat_plate.cpp LIBS flapwing::solver
                   LABELS verification)
 flapwing_add_test(NAME flow_cylinder_mach SOURCES test_cylinder_mach.cpp LIBS flapwing::solver

@@ -7,12 +7,13 @@
 // and both the convergence and C_p degrade as M -> 0 (measured and printed, not tested); the
 // potential-flow value is C_p = 1 - 4 sin^2(theta).
 //
-// HIDDEN ([.solver-bug]) because of a solver bug reported in issue 4: with preconditioning the
-// AF-ADI iteration diverges within ~100 iterations at CFL >= 2 (also first order, also with
-// ur_epsilon = 0.1-0.3) and stalls at a drop of ~2 decades at CFL 1 (3000 iterations), while
-// the unpreconditioned scheme converges 3 decades in ~110 iterations at CFL 5. Knobs for the
-// reproduction: CYL_CFL, CYL_DROP, CYL_FIRST=1, CYL_NOPREC=1, CYL_EPS, CYL_LIM (0 None, 2 van
-// Albada), CYL_DEPTH (slab depth, default 0.05). C_p = (p - p_inf) / (1/2 rho_inf U_inf^2).
+// The CI case runs with ur_epsilon = 1 (Ur >= U_inf): with the FlowConfig default 1e-3 the
+// preconditioned AF-ADI diverges at CFL >= 2 within ~100 iterations (also first order, also with
+// eps 0.1-0.3) and stalls at ~2 decades at CFL 1 (hidden [.solver-bug] case). Measured with
+// eps = 1, CFL 10: 625 / 618 / 618 iterations to 8 decades; max |Cp(0.01) - Cp(0.001)| 2.4e-4,
+// max |Cp(0.1) - Cp(0.01)| 2.4e-2 (compressibility); ~9 s. Knobs for reproductions: CYL_CFL,
+// CYL_DROP, CYL_FIRST=1, CYL_NOPREC=1, CYL_EPS, CYL_EFIX, CYL_EFIXC, CYL_LIM, CYL_DEPTH,
+// FLAPWING_VERBOSE=1 (C_p table).
 #include <catch2/catch.hpp>
 
 #include <cstdio>
@@ -59,19 +60,22 @@ mesh::MultiBlock cylinder_ogrid(int ni, int nj, double r_far, double ratio) {
 struct CylinderResult {
   std::vector<double> cp, theta;
   int iterations = 0;
-  double drop = 0, seconds = 0, cp_err_potential = 0;
+  double drop = 0, seconds = 0, cp_err_potential = 0, cp_err_front = 0;
 };
 
 CylinderResult run_cylinder(double mach, bool precondition, int max_iter, double drop,
-                            double cfl = 10.0) {
+                            double cfl = 10.0, double ur_epsilon = 1e-3) {
   const int ni = 32, nj = 64;
   const auto zones = cylinder_ogrid(ni, nj, 20.0, 1.12);
   auto cfg = test::basic_config(mach, 1e6, false);
   cfg.roe.precondition = precondition;
   cfg.muscl.limiter = solver::Limiter::None;
+  cfg.ur_epsilon = ur_epsilon;
   if (std::getenv("CYL_FIRST")) cfg.second_order = false;
   if (std::getenv("CYL_EPS")) cfg.ur_epsilon = std::atof(std::getenv("CYL_EPS"));
   if (std::getenv("CYL_NOPREC")) cfg.roe.precondition = false;
+  if (std::getenv("CYL_EFIX")) cfg.roe.entropy_fix = std::atof(std::getenv("CYL_EFIX"));
+  if (std::getenv("CYL_EFIXC")) cfg.roe.entropy_fix_convective = std::atof(std::getenv("CYL_EFIXC"));
   if (std::getenv("CYL_LIM")) cfg.muscl.limiter = solver::Limiter(std::atoi(std::getenv("CYL_LIM")));
   cfg.cfl = std::getenv("CYL_CFL") ? std::atof(std::getenv("CYL_CFL")) : cfl;
   test::FlowFixture fx(zones, cfg);
@@ -90,36 +94,66 @@ CylinderResult run_cylinder(double mach, bool precondition, int max_iter, double
     const double cp = 2.0 * (q(0, j, 0, solver::kP) - cfg.gas.free_stream_pressure());
     out.theta.push_back(th);
     out.cp.push_back(cp);
-    const double s = std::sin(th);
-    out.cp_err_potential = std::max(out.cp_err_potential, std::abs(cp - (1.0 - 4.0 * s * s)));
+    // Potential flow at the cell-centre radius r: u_r = (1 - 1/r^2) cos, u_t = -(1 + 1/r^2) sin.
+    const double r2 = c[0] * c[0] + c[1] * c[1];
+    const double ur = (1.0 - 1.0 / r2) * std::cos(th), ut = (1.0 + 1.0 / r2) * std::sin(th);
+    const double e = std::abs(cp - (1.0 - ur * ur - ut * ut));
+    out.cp_err_potential = std::max(out.cp_err_potential, e);
+    if (std::abs(th) >= 0.5 * M_PI) out.cp_err_front = std::max(out.cp_err_front, e);
+    if (std::getenv("FLAPWING_VERBOSE"))
+      std::printf("  theta %7.2f r %.4f Cp %+.4f potential %+.4f\n", th * 180 / M_PI, std::sqrt(r2),
+                  cp, 1.0 - ur * ur - ut * ut);
   }
-  std::printf("cylinder M %g %s: %d iterations, drop %.2f, %.1f s; max |Cp - (1 - 4 sin^2)| at "
-              "the first cells %.4f\n",
+  std::printf("cylinder M %g %s: %d iterations, drop %.2f, %.1f s; max |Cp - potential| at "
+              "the first cell centres %.4f (front half %.4f)\n",
               mach, precondition ? "preconditioned" : "unpreconditioned", out.iterations,
-              out.drop, out.seconds, out.cp_err_potential);
+              out.drop, out.seconds, out.cp_err_potential, out.cp_err_front);
   return out;
 }
 
 }  // namespace
 
-TEST_CASE("flow: preconditioned cylinder flow is Mach independent",
-          "[.solver-bug][flow][cylinder]") {
+// Mach independence with the reference-velocity floor Ur >= eps U_inf at eps = 1 (Ur =
+// max(|u|, U_inf), a Mach-independent floor). The issue's criterion "C_p the same to 1e-3 for
+// M = 0.1, 0.01, 0.001" cannot hold between 0.1 and 0.01: the flow at M = 0.1 is compressible
+// and C_p differs by O(M^2) (Janzen-Rayleigh; 2.4e-2 at the shoulders here, C_p ~ -3), so the
+// 1e-3 criterion is applied between 0.01 and 0.001 (O(M^2) = 1e-4) and 0.1 vs 0.01 is bounded
+// by 0.05 (and must be above 5e-3: a scheme that lost the physical compressibility would fail).
+void mach_independence(double ur_epsilon, double cfl) {
   const double drop = std::getenv("CYL_DROP") ? std::atof(std::getenv("CYL_DROP")) : 8.0;
   std::vector<CylinderResult> r;
-  for (double mach : {0.1, 0.01, 0.001}) r.push_back(run_cylinder(mach, true, 3000, drop));
-  for (std::size_t a = 1; a < r.size(); ++a) {
-    double dcp = 0.0;
-    for (std::size_t j = 0; j < r[0].cp.size(); ++j)
-      dcp = std::max(dcp, std::abs(r[a].cp[j] - r[0].cp[j]));
-    std::printf("  max |Cp(M) - Cp(0.1)| = %.2e\n", dcp);
-    CHECK(dcp < 1e-3);
-  }
+  for (double mach : {0.1, 0.01, 0.001})
+    r.push_back(run_cylinder(mach, true, 3000, drop, cfl, ur_epsilon));
+  auto diff = [&](int a, int b) {
+    double d = 0.0;
+    for (std::size_t j = 0; j < r[a].cp.size(); ++j) d = std::max(d, std::abs(r[a].cp[j] - r[b].cp[j]));
+    return d;
+  };
+  const double d01 = diff(0, 1), d12 = diff(1, 2);
+  std::printf("  max |Cp(0.1) - Cp(0.01)| = %.3e, max |Cp(0.01) - Cp(0.001)| = %.3e\n", d01, d12);
+  CHECK(d12 < 1e-3);
+  CHECK(d01 < 0.05);
+  CHECK(d01 > 5e-3);
   for (const auto& x : r) {
     CHECK(x.drop >= drop);
-    CHECK(std::abs(x.iterations - r[0].iterations) <= 0.2 * r[0].iterations);
-    // Sanity of the solution itself (first-cell C_p vs potential flow on this 32 x 64 grid).
-    CHECK(x.cp_err_potential < 0.1);
+    CHECK(std::abs(x.iterations - r[1].iterations) <= 0.2 * r[1].iterations);
+    // Sanity of the solution: first-cell C_p vs potential flow at the cell-centre radius on this
+    // 32 x 64 grid: 0.06 on the front half, 0.31 at the rear stagnation point (the usual
+    // numerical-entropy wake of a coarse grid: C_p 0.68 instead of 0.99).
+    CHECK(x.cp_err_front < 0.1);
+    CHECK(x.cp_err_potential < 0.4);
   }
+}
+
+TEST_CASE("flow: preconditioned cylinder flow is Mach independent", "[flow][cylinder]") {
+  mach_independence(1.0, 10.0);
+}
+
+// Reproduction of the robustness problem with the default floor eps = 1e-3 (FlowConfig): the
+// preconditioned AF-ADI diverges at M = 0.1 within ~100 iterations at CFL >= 2 (first order too)
+// and stalls at ~2 decades at CFL 1; eps = 1 or entropy_fix_convective = 0.1 cure it.
+TEST_CASE("flow: preconditioned cylinder with the default Ur floor", "[.solver-bug][flow][cylinder]") {
+  mach_independence(1e-3, 10.0);
 }
 
 TEST_CASE("flow: unpreconditioned cylinder at M = 0.01 (measurement)", "[.long][flow][cylinder]") {

@@ -9,10 +9,12 @@
 // wall face). A viscosity off by 10 % changes c_f by 5 %; a wall ghost on the wrong side doubles
 // it.
 //
-// HIDDEN ([.solver-bug]): the preconditioned AF-ADI does not converge this case (1500
-// iterations at CFL 10: 1.2 decades, c_f 27 % off; unpreconditioned PLATE_NOPREC=1: 3.5 decades,
-// c_f still a transient, up to 130 % off). Same defect as flow_cylinder_mach; see issue 4.
-// Knobs: PLATE_ITER, PLATE_CFL, PLATE_NOPREC=1, PLATE_EPS.
+// Run with ur_epsilon = 1 (Ur >= U_inf). Measured: 1546 iterations to 5 decades (CFL 10,
+// ~15-30 s), max |c_f / Blasius - 1| = 0.027 (at x = 1; 0.005 at x = 0.1, growing downstream:
+// far field at y = 0.25 and outlet at x = 1.2). With the FlowConfig default ur_epsilon = 1e-3
+// the preconditioned AF-ADI does not converge (1500 iterations: 1.2 decades, c_f 27 % off):
+// hidden [.solver-bug] case. Knobs: PLATE_ITER, PLATE_CFL, PLATE_NOPREC=1, PLATE_EPS,
+// FLAPWING_VERBOSE=1 (c_f table).
 #include <catch2/catch.hpp>
 
 #include <cstdio>
@@ -23,7 +25,9 @@
 
 using namespace flapwing;
 
-TEST_CASE("flow: laminar flat plate skin friction matches Blasius", "[.solver-bug][flow][plate]") {
+namespace {
+
+void flat_plate(double ur_epsilon) {
   const int nu = 12, np = 56, nj = 56;
   const double re = 2e5, height = 0.25, plate = 1.2;
   const double rx = 1.06, ry = 1.12, ru = 1.25;
@@ -50,6 +54,7 @@ TEST_CASE("flow: laminar flat plate skin friction matches Blasius", "[.solver-bu
   cfg.muscl.limiter = solver::Limiter::VanAlbada;
   cfg.cfl = std::getenv("PLATE_CFL") ? std::atof(std::getenv("PLATE_CFL")) : 10.0;
   if (std::getenv("PLATE_NOPREC")) cfg.roe.precondition = false;
+  cfg.ur_epsilon = ur_epsilon;
   if (std::getenv("PLATE_EPS")) cfg.ur_epsilon = std::atof(std::getenv("PLATE_EPS"));
   test::FlowFixture fx(zones, cfg);
   REQUIRE(fx.metrics.size() == 1);
@@ -82,4 +87,14 @@ TEST_CASE("flow: laminar flat plate skin friction matches Blasius", "[.solver-bu
   CHECK(rep.drop_decades() >= 4.0);
   CHECK(checked >= 20);
   CHECK(worst < 0.03);
+}
+
+}  // namespace
+
+TEST_CASE("flow: laminar flat plate skin friction matches Blasius", "[flow][plate]") {
+  flat_plate(1.0);
+}
+
+TEST_CASE("flow: laminar flat plate with the default Ur floor", "[.solver-bug][flow][plate]") {
+  flat_plate(1e-3);
 }
