@@ -7,6 +7,7 @@
 #   flow_cylinder_mach [.solver-bug]  Mach independence with the default Ur floor 1e-3 (fails
 #                                     today: the preconditioned AF-ADI diverges, see the test)
 #   flow_flat_plate    [.solver-bug]  Blasius c_f with the default Ur floor (fails today)
+# (the [.solver-bug] ones only with FLAPWING_VERIFY_KNOWN_BUGS=1)
 # Usage: tools/verify_flow.sh [build-dir]   (default build-verify); FLAPWING_VERBOSE=1 for
 # residual histories. Expect ~10-15 min on one core.
 set -euo pipefail

@@ -42,11 +42,10 @@ struct CavityResult {
 };
 
 // n x n cells (n even), symmetric tanh clustering beta towards all four walls; the slab is one
-// cell thick with depth = the mean cell width (the AF-ADI diverges on this cavity with depth 0.1,
-// aspect ratio 3.2 in k: see tools/verify_flow.sh and the issue-4 report). Iterates until the
+// cell thick with depth = the mean cell width by default (see the depth-0.1 case below). Iterates until the
 // residual is `drop` decades below its peak (the start from rest has a tiny first residual).
 CavityResult run_cavity(double re, int n, double beta, int max_iter, double drop, double cfl,
-                        int column) {
+                        int column, double depth = 0.0) {
   using test::SlabBc;
   const SlabBc wall{mesh::BcKind::Wall, "wall"}, lid{mesh::BcKind::Wall, "lid"};
   const auto zones = test::make_slab(
@@ -54,7 +53,7 @@ CavityResult run_cavity(double re, int n, double beta, int max_iter, double drop
       [&](int i, int j) {
         return std::array<double, 2>{test::tanh_both(i, n, beta), test::tanh_both(j, n, beta)};
       },
-      {wall, wall, wall, lid}, 1.0 / n);
+      {wall, wall, wall, lid}, depth > 0.0 ? depth : 1.0 / n);
   auto cfg = test::basic_config(0.05, re, true);
   cfg.wall_temperature = {{"lid", 1.0}, {"wall", 1.0}};
   cfg.wall_velocity = {{"lid", solver::Vec3(1, 0, 0)}};
@@ -128,6 +127,19 @@ TEST_CASE("flow: lid-driven cavity at Re = 1000 matches Ghia et al. (1982)",
           "[.long][flow][cavity]") {
   const auto r = run_cavity(1000.0, 64, 1.2, 6000, 5.0, 10.0, 2);
   CHECK(r.drop >= 4.0);
+  CHECK(r.max_err_u < 0.02);
+  CHECK(r.max_err_v < 0.02);
+}
+
+// Regression case for the issue-4 report: the same Re = 100 case with slab depth 0.1 (cells
+// 1/32 x 1/32 x 0.1) diverged at the 2nd iteration at CFL 10 with the solver of 21373b6-e64420a
+// (residual 5.1 -> 2.4e3, then a non-physical state near the lid corner; also at CFL 2-3, with
+// van Albada, first order, without implicit viscous terms and with ur_epsilon = 1; stable with
+// depth 1/32 or 1 or unpreconditioned). Converges since 314f7dc (pressure-difference floor of
+// Ur): 450 iterations to 5 decades, same Ghia errors (0.0033, 0.0071).
+TEST_CASE("flow: lid-driven cavity with slab depth 0.1", "[flow][cavity]") {
+  const auto r = run_cavity(100.0, 32, 0.0, 2000, 5.0, 10.0, 1, 0.1);
+  CHECK(r.drop >= 5.0);
   CHECK(r.max_err_u < 0.02);
   CHECK(r.max_err_v < 0.02);
 }

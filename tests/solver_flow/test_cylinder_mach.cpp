@@ -9,10 +9,12 @@
 //
 // The CI case runs with ur_epsilon = 1 (Ur >= U_inf): with the FlowConfig default 1e-3 the
 // preconditioned AF-ADI diverges at CFL >= 2 within ~100 iterations (also first order, also with
-// eps 0.1-0.3) and stalls at ~2 decades at CFL 1 (hidden [.solver-bug] case). Measured with
+// eps 0.1-0.3; still after 314f7dc, also with a CFL ramp 1 -> 10 over 300 iterations) and
+// stalls at ~2 decades at CFL 1 (hidden [.solver-bug] case). Measured with
 // eps = 1, CFL 10: 625 / 618 / 618 iterations to 8 decades; max |Cp(0.01) - Cp(0.001)| 2.4e-4,
 // max |Cp(0.1) - Cp(0.01)| 2.4e-2 (compressibility); ~9 s. Knobs for reproductions: CYL_CFL,
 // CYL_DROP, CYL_FIRST=1, CYL_NOPREC=1, CYL_EPS, CYL_EFIX, CYL_EFIXC, CYL_LIM, CYL_DEPTH,
+// CYL_RAMP=<iterations> (CFL ramp from 1),
 // FLAPWING_VERBOSE=1 (C_p table).
 #include <catch2/catch.hpp>
 
@@ -72,6 +74,10 @@ CylinderResult run_cylinder(double mach, bool precondition, int max_iter, double
   cfg.muscl.limiter = solver::Limiter::None;
   cfg.ur_epsilon = ur_epsilon;
   if (std::getenv("CYL_FIRST")) cfg.second_order = false;
+  if (std::getenv("CYL_RAMP")) {
+    cfg.cfl_start = 1.0;
+    cfg.cfl_ramp = std::atol(std::getenv("CYL_RAMP"));
+  }
   if (std::getenv("CYL_EPS")) cfg.ur_epsilon = std::atof(std::getenv("CYL_EPS"));
   if (std::getenv("CYL_NOPREC")) cfg.roe.precondition = false;
   if (std::getenv("CYL_EFIX")) cfg.roe.entropy_fix = std::atof(std::getenv("CYL_EFIX"));

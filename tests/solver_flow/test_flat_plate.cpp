@@ -12,8 +12,8 @@
 // Run with ur_epsilon = 1 (Ur >= U_inf). Measured: 1546 iterations to 5 decades (CFL 10,
 // ~15-30 s), max |c_f / Blasius - 1| = 0.027 (at x = 1; 0.005 at x = 0.1, growing downstream:
 // far field at y = 0.25 and outlet at x = 1.2). With the FlowConfig default ur_epsilon = 1e-3
-// the preconditioned AF-ADI does not converge (1500 iterations: 1.2 decades, c_f 27 % off):
-// hidden [.solver-bug] case. Knobs: PLATE_ITER, PLATE_CFL, PLATE_NOPREC=1, PLATE_EPS,
+// the preconditioned AF-ADI does not converge (1500 iterations: 1.2 decades, c_f 27 % off;
+// after 314f7dc: 3000 iterations, 1.54 decades, c_f 12 % off): hidden [.solver-bug] case. Knobs: PLATE_ITER, PLATE_CFL, PLATE_NOPREC=1, PLATE_EPS,
 // FLAPWING_VERBOSE=1 (c_f table).
 #include <catch2/catch.hpp>
 

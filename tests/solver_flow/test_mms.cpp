@@ -39,6 +39,7 @@ void wiggle_orthogonal_at_boundary(mesh::MultiBlock& mb, const std::array<double
       for (int d = 0; d < 3; ++d) s[d] = (x[d] - lo[d]) / (hi[d] - lo[d]);
       double bump = std::sin(M_PI * s[0]) * std::sin(M_PI * s[1]) * std::sin(M_PI * s[2]);
       bump *= bump;
+      if (std::getenv("MMS_BUMP_CUBED")) bump *= std::sqrt(bump);  // diagnosis: bump^3
       x[0] += amp * (hi[0] - lo[0]) * bump * std::sin(2 * M_PI * s[1]);
       x[1] += amp * (hi[1] - lo[1]) * bump * std::sin(2 * M_PI * s[2]);
       x[2] += amp * (hi[2] - lo[2]) * bump * std::sin(2 * M_PI * s[0]);
