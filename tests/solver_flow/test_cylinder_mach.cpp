@@ -163,7 +163,12 @@ TEST_CASE("flow: preconditioned cylinder with the default Ur floor", "[.solver-b
 }
 
 TEST_CASE("flow: unpreconditioned cylinder at M = 0.01 (measurement)", "[.long][flow][cylinder]") {
-  // Measured: 5000 iterations (CFL 5), drop 6.94 decades, max |Cp - potential| 0.385 at the
-  // first cells (69 s).
-  run_cylinder(0.01, false, 5000, 8.0, 5.0);
+  // Measured: 5000 iterations (CFL 5), drop 6.94 decades (8 not reached), ~20-70 s; max
+  // |Cp - potential| 0.289 (front half 0.104; preconditioned 0.310 / 0.043); max |Cp(unprec.) -
+  // Cp(prec.)| 0.196.
+  const auto u = run_cylinder(0.01, false, 5000, 8.0, 5.0);
+  const auto p = run_cylinder(0.01, true, 3000, 8.0, 10.0, 1.0);
+  double d = 0.0;
+  for (std::size_t j = 0; j < u.cp.size(); ++j) d = std::max(d, std::abs(u.cp[j] - p.cp[j]));
+  std::printf("  max |Cp(unpreconditioned) - Cp(preconditioned)| at M = 0.01: %.3e\n", d);
 }

@@ -67,7 +67,7 @@ MmsResult run_mms(int n, bool viscous, int max_iter, double kappa, bool truncati
   const double amp = std::getenv("MMS_AMP") ? std::atof(std::getenv("MMS_AMP")) : 0.04;
   if (std::getenv("MMS_LINEAR_BUMP")) test::wiggle(zones, spec.lo, spec.hi, amp);
   else wiggle_orthogonal_at_boundary(zones, spec.lo, spec.hi, amp);
-  auto cfg = test::basic_config(0.3, 20.0, viscous);
+  auto cfg = test::basic_config(0.3, std::getenv("MMS_RE") ? std::atof(std::getenv("MMS_RE")) : 20.0, viscous);
   cfg.muscl.limiter = solver::Limiter::None;
   cfg.muscl.kappa = std::getenv("MMS_KAPPA") ? std::atof(std::getenv("MMS_KAPPA")) : kappa;
   cfg.cfl = 5.0;
