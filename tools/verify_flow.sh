@@ -7,6 +7,7 @@
 #   flow_cylinder_mach [.solver-bug]  Mach independence with the default Ur floor 1e-3 (fails
 #                                     today: the preconditioned AF-ADI diverges, see the test)
 #   flow_flat_plate    [.solver-bug]  Blasius c_f with the default Ur floor (fails today)
+#   flow_mms           [.solver-bug]  NS orders at Re = 20 (pressure 1.38 today: viscous Ur floor)
 # (the [.solver-bug] ones only with FLAPWING_VERIFY_KNOWN_BUGS=1)
 # Usage: tools/verify_flow.sh [build-dir]   (default build-verify); FLAPWING_VERBOSE=1 for
 # residual histories. Expect ~10-15 min on one core.
@@ -31,5 +32,6 @@ run flow_cylinder_mach "[.long]"
 if [[ ${FLAPWING_VERIFY_KNOWN_BUGS:-0} == 1 ]]; then
   run flow_cylinder_mach "[.solver-bug]"
   run flow_flat_plate "[.solver-bug]"
+  run flow_mms "[.solver-bug]"
 fi
 exit $status

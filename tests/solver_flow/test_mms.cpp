@@ -52,7 +52,8 @@ struct MmsResult {
   double drop = 0, seconds = 0;
 };
 
-MmsResult run_mms(int n, bool viscous, int max_iter, double kappa, bool truncation = false) {
+MmsResult run_mms(int n, bool viscous, int max_iter, double kappa, bool truncation = false,
+                  double re = 20.0) {
   mesh::BoxGridSpec spec;
   spec.lo = {0, 0, 0};
   spec.hi = {2, 1, 1};
@@ -67,7 +68,8 @@ MmsResult run_mms(int n, bool viscous, int max_iter, double kappa, bool truncati
   const double amp = std::getenv("MMS_AMP") ? std::atof(std::getenv("MMS_AMP")) : 0.04;
   if (std::getenv("MMS_LINEAR_BUMP")) test::wiggle(zones, spec.lo, spec.hi, amp);
   else wiggle_orthogonal_at_boundary(zones, spec.lo, spec.hi, amp);
-  auto cfg = test::basic_config(0.3, std::getenv("MMS_RE") ? std::atof(std::getenv("MMS_RE")) : 20.0, viscous);
+  auto cfg =
+      test::basic_config(0.3, std::getenv("MMS_RE") ? std::atof(std::getenv("MMS_RE")) : re, viscous);
   cfg.muscl.limiter = solver::Limiter::None;
   cfg.muscl.kappa = std::getenv("MMS_KAPPA") ? std::atof(std::getenv("MMS_KAPPA")) : kappa;
   cfg.cfl = 5.0;
@@ -191,9 +193,10 @@ MmsResult run_mms(int n, bool viscous, int max_iter, double kappa, bool truncati
 
 // Observed orders of the converged solution error between successive grids; every variable
 // within `tol` of 2.
-void check_orders(bool viscous, const std::vector<int>& ns, double kappa, double tol) {
+void check_orders(bool viscous, const std::vector<int>& ns, double kappa, double tol,
+                  double re = 20.0) {
   std::vector<MmsResult> r;
-  for (int n : ns) r.push_back(run_mms(n, viscous, 2000, kappa));
+  for (int n : ns) r.push_back(run_mms(n, viscous, 2000, kappa, false, re));
   for (std::size_t g = 0; g < r.size(); ++g) CHECK(r[g].drop >= 9.0);
   for (std::size_t g = 1; g < r.size(); ++g)
     for (int c = 0; c < 5; ++c) {
@@ -254,9 +257,20 @@ TEST_CASE("flow: MMS three grids 8-16-32 per block - Euler", "[.long][flow][mms]
   check_orders(false, {8, 16, 32}, -1.0, 0.2);
 }
 
-// Measured (kappa = -1, 16/32): p 1.38 (8/16: 1.76), u 1.87, v 1.96, w 2.07, T 1.98 -> FAILS on
-// the pressure today; see the issue-4 report (boundary cells: the truncation error of the v and w
-// momentum in the first layer converges at ~1.4 on this grid, the mirrored-ghost MUSCL closure).
+// Navier-Stokes at Re = 200, where the viscous floor of the Weiss-Smith reference velocity
+// nu |S| / V (<= 0.16 on these grids) stays below |u| ~ 1. Measured (kappa = -1, 16/32): p 1.91,
+// u 2.02, v 2.02, w 2.09, T 1.88 (8/16: T 1.56). ~2 min.
 TEST_CASE("flow: MMS three grids 8-16-32 per block - Navier-Stokes", "[.long][flow][mms]") {
-  check_orders(true, {8, 16, 32}, -1.0, 0.2);
+  check_orders(true, {8, 16, 32}, -1.0, 0.2, 200.0);
+}
+
+// Re = 20: nu |S| / V = 0.4 / 0.8 / 1.6 on 8/16/32 cells per block exceeds |u|, so Ur (and with
+// it the preconditioned pressure dissipation |S| Gamma |Gamma^-1 A|) grows like 1/h: the pressure
+// dissipation of the O(h^2) MUSCL jumps becomes O(h) -> pressure order 1.38 on 16/32 (8/16: 1.76;
+// u 1.87, v 1.96, w 2.07, T 1.98), the same with the boundary-orthogonal bump^3 grid. FAILS
+// today (issue-4 report: viscous Ur floor in the dissipation, not only in the pseudo-time
+// preconditioner). ~6 min.
+TEST_CASE("flow: MMS three grids 8-16-32 per block - Navier-Stokes Re 20",
+          "[.solver-bug][flow][mms]") {
+  check_orders(true, {8, 16, 32}, -1.0, 0.2, 20.0);
 }
