@@ -47,8 +47,9 @@ const std::vector<KeySpec>& settings_schema() {
        "kappa of the unlimited MUSCL scheme (limiter = none)"},
       {"numerics.entropy_fix", T::Real, "0.05", 0.0, 1.0, {},
        "Harten entropy fix on the acoustic waves, fraction of the spectral radius"},
-      {"numerics.ur_epsilon", T::Real, "1.0e-3", 1e-8, 1.0, {},
-       "floor of the preconditioning reference velocity, fraction of U_inf"},
+      {"numerics.ur_epsilon", T::Real, "1.0", 1e-8, 1.0, {},
+       "floor of the preconditioning reference velocity Ur >= eps U_inf; 1 is robust in "
+       "stagnation regions and slow flow, smaller values (1e-3) can stall or diverge"},
       {"numerics.implicit_viscous", T::Boolean, "true", -kInf, kInf, {},
        "thin-layer viscous Jacobians in the AF-ADI factors"},
       // Time stepping.
