@@ -1,17 +1,17 @@
 // Laminar flat plate at zero incidence (2D slab, M = 0.2, Re = 2e5 per unit length): skin
 // friction against Blasius, c_f = 0.664 / sqrt(Re_x) (Schlichting & Gersten, Boundary-Layer
 // Theory, 8th ed., eq. 6.59; 0.664 = 2 f''(0) with f''(0) = 0.33206), within 3 % for
-// Re_x in [2e4, 2e5] (x in [0.1, 1]). Inlet (velocity, T) at x = -0.19, pressure outlet at
-// x = 1.2, far field at y = 0.25, a symmetry patch upstream of the leading edge and the adiabatic
-// no-slip plate for x > 0; geometric clustering to the wall (first cell 5e-5, ~20 cells in the
-// boundary layer at x = 0.1) and to the leading edge. c_f from the wall-adjacent cell and its
+// Re_x in [2e4, 2e5] (x in [0.1, 1]). Inlet (velocity, T) at x = -0.157, pressure outlet at
+// x = 1.2, far field at y = 0.5, a symmetry patch upstream of the leading edge and the adiabatic
+// no-slip plate for x > 0; geometric clustering to the wall (first cell 1.05e-4, ~14 cells in
+// the boundary layer at x = 0.1) and to the leading edge. c_f from the wall-adjacent cell and its
 // wall ghost: tau_w = mu (u_1 - u_g) / |x_1 - x_g| (the viscous face gradient of the solver at a
 // wall face). A viscosity off by 10 % changes c_f by 5 %; a wall ghost on the wrong side doubles
 // it.
 //
-// Run with ur_epsilon = 1 (Ur >= U_inf). Measured: 1546 iterations to 5 decades (CFL 10,
-// ~15-30 s), max |c_f / Blasius - 1| = 0.027 (at x = 1; 0.005 at x = 0.1, growing downstream:
-// far field at y = 0.25 and outlet at x = 1.2). With the FlowConfig default ur_epsilon = 1e-3
+// Run with ur_epsilon = 1 (Ur >= U_inf). Measured: 1514 iterations to 5 decades (CFL 10,
+// ~15 s), max |c_f / Blasius - 1| = 0.0146 (at x = 1; 0.0015 at x = 0.1, growing downstream;
+// with the far field at y = 0.25 instead: 0.027). With the FlowConfig default ur_epsilon = 1e-3
 // the preconditioned AF-ADI does not converge (1500 iterations: 1.2 decades, c_f 27 % off;
 // after 314f7dc: 3000 iterations, 1.54 decades, c_f 12 % off): hidden [.solver-bug] case. Knobs: PLATE_ITER, PLATE_CFL, PLATE_NOPREC=1, PLATE_EPS,
 // FLAPWING_VERBOSE=1 (c_f table).
@@ -29,7 +29,8 @@ namespace {
 
 void flat_plate(double ur_epsilon) {
   const int nu = 12, np = 56, nj = 56;
-  const double re = 2e5, height = 0.25, plate = 1.2;
+  const double re = 2e5, plate = 1.2;
+  const double height = std::getenv("PLATE_H") ? std::atof(std::getenv("PLATE_H")) : 0.5;
   const double rx = 1.06, ry = 1.12, ru = 1.25;
   const double dx1 = plate * (rx - 1) / (std::pow(rx, np) - 1);
   auto xnode = [&](int i) {
