@@ -13,7 +13,8 @@
 // ~15 s), max |c_f / Blasius - 1| = 0.0146 (at x = 1; 0.0015 at x = 0.1, growing downstream;
 // with the far field at y = 0.25 instead: 0.027). With the FlowConfig default ur_epsilon = 1e-3
 // the preconditioned AF-ADI does not converge (1500 iterations: 1.2 decades, c_f 27 % off;
-// after 314f7dc: 3000 iterations, 1.54 decades, c_f 12 % off): hidden [.solver-bug] case. Knobs: PLATE_ITER, PLATE_CFL, PLATE_NOPREC=1, PLATE_EPS,
+// after 314f7dc: 3000 iterations, 1.60 decades, c_f 6.9 % off with the far field at y = 0.5):
+// hidden [.solver-bug] case. Knobs: PLATE_ITER, PLATE_CFL, PLATE_NOPREC=1, PLATE_EPS,
 // FLAPWING_VERBOSE=1 (c_f table).
 #include <catch2/catch.hpp>
 
