@@ -35,7 +35,7 @@ void face_nodes(const Block& b, int d, int i, int j, int k, const double* n[4]) 
   n[3] = at(0, 1);
 }
 
-// Mirror the first kGhost interior layers across face f into the ghost layers.
+// Reflect the first kGhost interior layers through the face centres into the ghost layers.
 void mirror_ghosts(const Block& b, BlockMetrics& m, Face f) {
   const int d = face_dir(f);
   const bool hi = face_is_max(f);
@@ -46,9 +46,6 @@ void mirror_ghosts(const Block& b, BlockMetrics& m, Face f) {
       fi[d] = hi ? b.cells[d] : 0;
       fi[t0] = c0;
       fi[t1] = c1;
-      const double* s = m.face(d, fi[0], fi[1], fi[2]);
-      const double area = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
-      const double nrm[3] = {s[0] / area, s[1] / area, s[2] / area};
       const double* nodes[4];
       face_nodes(b, d, fi[0], fi[1], fi[2], nodes);
       double xf[3];
@@ -60,9 +57,9 @@ void mirror_ghosts(const Block& b, BlockMetrics& m, Face f) {
         gh[d] = hi ? b.cells[d] - 1 + depth : -depth;
         const double* ci = m.centre(in[0], in[1], in[2]);
         double* cg = m.centre(gh[0], gh[1], gh[2]);
-        const double dist = (ci[0] - xf[0]) * nrm[0] + (ci[1] - xf[1]) * nrm[1] +
-                            (ci[2] - xf[2]) * nrm[2];
-        for (int q = 0; q < 3; ++q) cg[q] = ci[q] - 2.0 * dist * nrm[q];
+        // Point reflection through the face centre: continues the grid line across the
+        // boundary (a plane mirror would kink it on oblique grids and spoil MUSCL there).
+        for (int q = 0; q < 3; ++q) cg[q] = 2.0 * xf[q] - ci[q];
         m.volume(gh[0], gh[1], gh[2], 0) = m.volume(in[0], in[1], in[2], 0);
       }
     }
