@@ -1,6 +1,7 @@
 #include "coupling/history.hpp"
 
 #include <filesystem>
+#include <cstdlib>
 #include <iomanip>
 #include <string>
 #include <vector>
@@ -17,8 +18,15 @@ History::History(const std::string& path, long restart_step, const mesh::Comm& c
     std::ifstream in(path);
     std::string line;
     std::getline(in, line);  // header
-    while (std::getline(in, line))
-      if (!line.empty() && std::stol(line) <= restart_step) kept.push_back(line);
+    while (std::getline(in, line)) {
+      if (line.empty()) continue;
+      char* end = nullptr;
+      const long step = std::strtol(line.c_str(), &end, 10);
+      if (end == line.c_str() || *end != ',')
+        throw InputError(path + ": not a flapwing history file (row '" + line.substr(0, 40) +
+                         "'); move it away or choose another output.prefix");
+      if (step <= restart_step) kept.push_back(line);
+    }
   }
   out_.open(path, std::ios::trunc);
   if (!out_) throw InputError(path + ": cannot write the history file");

@@ -75,10 +75,18 @@ Outputs::Outputs(const CaseSetup& setup, const mesh::Comm& comm, bool continue_s
 
 Outputs::~Outputs() = default;
 
-void Outputs::write_volume(const CaseSetup& setup, const State& st) {
+std::string Outputs::write(const CaseSetup& setup, const State& st, bool volume, bool surface,
+                           bool checkpoint) {
+  if (!volume && !surface && !checkpoint) return {};
+  const ZoneNodes xyz = zone_nodes_si(setup, comm_);
+  if (volume) write_volume(setup, st, xyz);
+  if (surface) write_surface(setup, st, xyz);
+  return checkpoint ? write_checkpoint(setup, st, xyz) : std::string();
+}
+
+void Outputs::write_volume(const CaseSetup& setup, const State& st, const ZoneNodes& xyz) {
   const auto& zones = setup.file.grid;
   const auto q = mesh::gather_zone_cells(setup.part, zones, pointers(st, &solver::BlockFlow::q), comm_);
-  const auto xyz = zone_nodes_si(setup, comm_);
   const double gm2 = setup.settings.real("flow.gamma") * std::pow(setup.settings.real("flow.mach"), 2);
   on_root(comm_, [&] {
     std::vector<io::ZoneSolution> data(zones.blocks.size());
@@ -98,7 +106,7 @@ void Outputs::write_volume(const CaseSetup& setup, const State& st) {
   });
 }
 
-void Outputs::write_surface(const CaseSetup& setup, const State& st) {
+void Outputs::write_surface(const CaseSetup& setup, const State& st, const ZoneNodes& xyz) {
   const auto& zones = setup.file.grid;
   const double p_inf = st.flow->config().gas.free_stream_pressure();
   // Each rank packs (wall index, face index, p) for the wall faces of its pieces.
@@ -141,7 +149,6 @@ void Outputs::write_surface(const CaseSetup& setup, const State& st) {
     }
   }
   const auto all = comm_.gather(mine, nullptr);
-  const auto xyz = zone_nodes_si(setup, comm_);
   on_root(comm_, [&] {
     std::vector<io::ZoneSolution> data(walls.size());
     for (std::size_t w = 0; w < walls.size(); ++w) {
@@ -168,7 +175,8 @@ void Outputs::write_surface(const CaseSetup& setup, const State& st) {
   });
 }
 
-std::string Outputs::write_checkpoint(const CaseSetup& setup, const State& st) {
+std::string Outputs::write_checkpoint(const CaseSetup& setup, const State& st,
+                                      const ZoneNodes& xyz) {
   const auto& zones = setup.file.grid;
   io::Checkpoint c;
   c.step = st.step;
@@ -181,7 +189,7 @@ std::string Outputs::write_checkpoint(const CaseSetup& setup, const State& st) {
       mesh::gather_zone_cells(setup.part, zones, pointers(st, &solver::BlockFlow::vw_n), comm_);
   c.zone_fields["vw_nm1"] =
       mesh::gather_zone_cells(setup.part, zones, pointers(st, &solver::BlockFlow::vw_nm1), comm_);
-  c.zone_fields["xyz"] = zone_nodes_si(setup, comm_);
+  c.zone_fields["xyz"] = xyz;
   c.integers["time_levels"] = {static_cast<std::int64_t>(st.flow->time_levels())};
   c.integers["pseudo_iterations_done"] = {st.flow->iterations_done()};
   std::string path;

@@ -16,15 +16,21 @@ class Outputs {
   // its first written step are replaced) instead of starting new files.
   Outputs(const CaseSetup& setup, const mesh::Comm& comm, bool continue_series = false);
   ~Outputs();
-  void write_volume(const CaseSetup& setup, const State& st);
-  void write_surface(const CaseSetup& setup, const State& st);
-  std::string write_checkpoint(const CaseSetup& setup, const State& st);  // path (root only)
+  // Writes what is asked for at this step; the node coordinates are gathered once for all.
+  // Returns the checkpoint path (root only; empty if none was written).
+  std::string write(const CaseSetup& setup, const State& st, bool volume, bool surface,
+                    bool checkpoint);
   std::string volume_path() const { return base_ + ".volume.cgns"; }
   std::string surface_path() const { return base_ + ".surface.cgns"; }
   std::string checkpoint_prefix() const { return base_ + ".checkpoint"; }
   std::string history_path() const { return base_ + ".history.csv"; }
 
  private:
+  using ZoneNodes = std::vector<std::vector<double>>;  // SI coordinates per zone (root only)
+  void write_volume(const CaseSetup& setup, const State& st, const ZoneNodes& xyz);
+  void write_surface(const CaseSetup& setup, const State& st, const ZoneNodes& xyz);
+  std::string write_checkpoint(const CaseSetup& setup, const State& st, const ZoneNodes& xyz);
+
   mesh::Comm comm_;
   std::string base_;
   std::string settings_toml_;

@@ -78,15 +78,9 @@ void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) 
     return solver::Vec3(c[0], c[1], c[2]) / sc.length;
   }();
   const double coef = 1.0 / (0.5 * s.real("loads.reference_area") / (sc.length * sc.length));
-  auto write_outputs = [&](bool force) {
-    if (force || due(st.step, first, last, s.integer("output.volume_interval")))
-      out.write_volume(setup, st);
-    if (force || due(st.step, first, last, s.integer("output.surface_interval")))
-      out.write_surface(setup, st);
-  };
   if (st.step == first) {
     flow.residual();  // fills ghosts for the surface output
-    write_outputs(true);
+    out.write(setup, st, true, true, last == first);
   }
   const auto t_loop = Clock::now();
   long cell_iterations = 0;
@@ -117,11 +111,10 @@ void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) 
       if (step < last) log << "  ETA " << std::setprecision(3) << per * double(last - step) << " s";
       log << "\n";
     }
-    write_outputs(false);
-    if (due(st.step, first, last, s.integer("output.checkpoint_interval")))
-      out.write_checkpoint(setup, st);
+    out.write(setup, st, due(st.step, first, last, s.integer("output.volume_interval")),
+              due(st.step, first, last, s.integer("output.surface_interval")),
+              due(st.step, first, last, s.integer("output.checkpoint_interval")));
   }
-  if (last == first) out.write_checkpoint(setup, st);
   if (root) {
     const double t_iter = seconds_since(t_loop);
     log << "  wrote " << out.volume_path() << ", " << out.surface_path() << ", "

@@ -41,8 +41,8 @@ TEST_CASE("flow: a non-physical state stops the run naming zone, cell and positi
   auto cfg = test::basic_config(0.1, 1000.0, false);
   test::FlowFixture fx(zones, cfg);
   fx.flow->zone_names = {"blk1"};
-  // Cell (3, 2, 1) of the zone (0-based) gets a negative pressure: the update keeps it negative
-  // only if the residual does not fix it in one step, so make it very negative.
+  // Cell (3, 2, 1) of the zone (0-based) gets a negative pressure; the state check before the
+  // iteration names it (1-based) before anything else is computed from it.
   for (std::size_t l = 0; l < fx.flow->blocks().size(); ++l) {
     const auto& p = fx.piece(int(l));
     const mesh::Ijk c{3 - p.zone_offset[0], 2 - p.zone_offset[1], 1 - p.zone_offset[2]};
