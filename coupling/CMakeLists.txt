@@ -1,8 +1,9 @@
 # flapwing::coupling — the whole program: case set-up, time loop, outputs, restart.
-add_library(flapwing_coupling setup.cpp flow_setup.cpp outputs.cpp history.cpp run.cpp)
+add_library(flapwing_coupling setup.cpp flow_setup.cpp outputs.cpp history.cpp run.cpp
+            transfer.cpp)
 add_library(flapwing::coupling ALIAS flapwing_coupling)
 target_link_libraries(flapwing_coupling PUBLIC flapwing::io flapwing::solver flapwing::mesh
-                      flapwing_root)
+                      flapwing::beam Eigen3::Eigen flapwing_root)
 
 add_executable(flapwing main.cpp)
 target_link_libraries(flapwing PRIVATE flapwing::coupling CLI11::CLI11)

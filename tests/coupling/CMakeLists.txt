@@ -1,3 +1,5 @@
+flapwing_add_test(NAME coupling_transfer SOURCES test_transfer.cpp LIBS flapwing::coupling
+                  LABELS unit)
 flapwing_add_test(NAME coupling_checkpoint_partition SOURCES test_checkpoint_partition.cpp
                   LIBS flapwing::coupling LABELS regression RANKS 1 2 3 4)
 
