@@ -1,2 +1,15 @@
 flapwing_add_test(NAME tools_case_builder SOURCES test_case_builder.cpp LIBS flapwing_tools
                   LABELS unit)
+
+# tools/plot-history (Python, Debian's /usr/bin/python3 with python3-matplotlib): registered only
+# when that interpreter can import matplotlib.
+execute_process(COMMAND /usr/bin/python3 -c "import matplotlib"
+                RESULT_VARIABLE FLAPWING_HAVE_MATPLOTLIB OUTPUT_QUIET ERROR_QUIET)
+if(FLAPWING_HAVE_MATPLOTLIB EQUAL 0)
+  add_test(NAME tools_plot_history
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_history.sh ${PROJECT_SOURCE_DIR})
+  set_tests_properties(tools_plot_history PROPERTIES LABELS unit)
+else()
+  message(STATUS "tools_plot_history skipped: /usr/bin/python3 cannot import matplotlib "
+                 "(install python3-matplotlib)")
+endif()
