@@ -1,5 +1,6 @@
 # flapwing::coupling — the whole program: case set-up, time loop, outputs, restart.
-add_library(flapwing_coupling setup.cpp flow_setup.cpp outputs.cpp history.cpp run.cpp)
+add_library(flapwing_coupling setup.cpp flow_setup.cpp outputs.cpp history.cpp run.cpp
+            accelerator.cpp relaxation.cpp iqn_ils.cpp)
 add_library(flapwing::coupling ALIAS flapwing_coupling)
 target_link_libraries(flapwing_coupling PUBLIC flapwing::io flapwing::solver flapwing::mesh
                       flapwing_root)

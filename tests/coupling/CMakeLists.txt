@@ -17,3 +17,6 @@ add_test(NAME example_channel
                  ${PROJECT_SOURCE_DIR} channel --set pseudo.max_iterations=40)
 set_tests_properties(example_cavity example_channel PROPERTIES LABELS "regression;mpi"
                      RESOURCE_LOCK mpi ENVIRONMENT "${FLAPWING_MPIEXEC_ENV}")
+
+flapwing_add_test(NAME coupling_accelerators SOURCES test_accelerators.cpp
+                  LIBS flapwing::coupling LABELS unit)

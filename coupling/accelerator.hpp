@@ -1,0 +1,69 @@
+#pragma once
+// Coupling accelerators for the implicit partitioned sub-iterations of one time step (after
+// preCICE's acceleration module). Sub-iteration k hands the fluid the interface value x_k (beam
+// displacements), the structure answers x~_k = S(F(x_k)); the accelerator turns the pair into
+// x_{k+1}. The residual is r_k = x~_k - x_k; the step has converged when r_k is small.
+//
+//   constant  x_{k+1} = x_k + omega r_k                                  (fixed relaxation)
+//   aitken    x_{k+1} = x_k + omega_k r_k, omega_k from the last two residuals
+//             (Küttler & Wall 2008, "Fixed-point fluid-structure interaction solvers with
+//             dynamic relaxation", Comput. Mech. 43:61-72), see relaxation.hpp
+//   iqn-ils   interface quasi-Newton with an inverse Jacobian from least squares (Degroote,
+//             Bathe & Vierendeels 2009, "Performance of a new partitioned procedure versus a
+//             monolithic procedure in fluid-structure interaction", Comput. Struct.
+//             87:793-801), with reuse of past time steps and a QR filter (Haelterman et al.
+//             2016, "Improving the performance of the partitioned QN-ILS procedure for
+//             fluid-structure interaction problems: filtering", Comput. Struct. 171:9-17),
+//             see iqn_ils.hpp
+//
+// Settings keys (section [coupling]): accelerator = the method, relaxation, max_relaxation,
+// reuse, filter; errors name them as "coupling.<key>".
+#include <Eigen/Dense>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace flapwing::coupling {
+
+struct AcceleratorOptions {
+  std::string method = "iqn-ils";  // "constant", "aitken", "iqn-ils"
+  // omega: constant relaxation; first iteration of Aitken/IQN-ILS (no history). For Aitken the
+  // first iteration of a later step uses the previous step's last omega, limited to this value
+  // in magnitude (relaxation.hpp).
+  double relaxation = 0.5;
+  double max_relaxation = 1.0;  // |omega| cap of Aitken
+  int reuse = 8;                // IQN-ILS: past time steps whose V, W columns are reused (0: none)
+  // IQN-ILS QR filter (Haelterman et al.'s QR2): while V is orthogonalised column by column,
+  // newest first, a column is dropped (for good) when the part of it orthogonal to the columns
+  // kept before it is shorter than filter * its own length, i.e. |R_ii| < filter * |v_i|. The
+  // test is per column, so it does not depend on how small the residuals have become. 0: keep
+  // every column that is not exactly dependent (|R_ii| = 0).
+  double filter = 1e-8;
+};
+
+class Accelerator {
+ public:
+  virtual ~Accelerator() = default;
+  // x: the interface value the fluid used in sub-iteration k (x_k); xt: what the structure
+  // returned for it (x~_k = S(F(x_k))). Returns x_{k+1}, the value for the next sub-iteration.
+  // The size of x may not change over the life of an accelerator (FLAPWING_ASSERT).
+  virtual Eigen::VectorXd update(const Eigen::VectorXd& x, const Eigen::VectorXd& xt) = 0;
+  // The time step is accepted: step-local data are cleared, what is reused is kept.
+  virtual void end_step() = 0;
+  // Full state for checkpoints (flat vector); restore() continues bit for bit. The data start
+  // with a tag of the method: restoring another method's state (a restart whose settings
+  // changed coupling.accelerator) or a truncated vector is an InputError.
+  virtual std::vector<double> save() const = 0;
+  virtual void restore(const std::vector<double>& data) = 0;
+  virtual std::string name() const = 0;
+  // omega used in the last update; IQN-ILS: NaN when the quasi-Newton step was taken, its
+  // relaxation when it had no columns. NaN before the first update.
+  virtual double last_relaxation() const = 0;
+};
+
+// InputError naming "coupling.accelerator" and the value for an unknown method, and naming the
+// key for bad numbers: relaxation <= 0 or > 2, max_relaxation <= 0, reuse < 0, filter < 0 (or
+// NaN).
+std::unique_ptr<Accelerator> make_accelerator(const AcceleratorOptions& options);
+
+}  // namespace flapwing::coupling
