@@ -30,18 +30,23 @@ History::History(const std::string& path, long restart_step, const mesh::Comm& c
   }
   out_.open(path, std::ios::trunc);
   if (!out_) throw InputError(path + ": cannot write the history file");
-  out_ << "step,time_s,pseudo_iterations,residual_first,residual_last,drop_decades,"
-          "CFx,CFy,CFz,CMx,CMy,CMz,wall_time_s\n";
+  out_ << "step,time_s,t_over_T,CL,CT,CFx,CFy,CFz,CMx,CMy,CMz,tip_z_ratio,tip_twist_deg,"
+          "subiterations,pseudo_iterations,interface_residual,fluid_drop_decades,converged,"
+          "residual_first,residual_last,wall_time_s\n";
   for (const std::string& l : kept) out_ << l << "\n";
   out_.flush();
 }
 
 void History::append(const HistoryRow& r) {
   if (!root_) return;
-  out_ << r.step << "," << std::setprecision(17) << r.time << "," << r.pseudo_iterations << ","
-       << r.residual_first << "," << r.residual_last << "," << r.drop << "," << r.force[0] << ","
-       << r.force[1] << "," << r.force[2] << "," << r.moment[0] << "," << r.moment[1] << ","
-       << r.moment[2] << "," << std::setprecision(6) << r.wall_time << "\n";
+  out_ << r.step << "," << std::setprecision(17) << r.time << "," << r.t_over_T << "," << r.lift
+       << "," << r.thrust;
+  for (int c = 0; c < 3; ++c) out_ << "," << r.force[c];
+  for (int c = 0; c < 3; ++c) out_ << "," << r.moment[c];
+  out_ << "," << r.tip_ratio << "," << r.tip_twist << "," << r.subiterations << ","
+       << r.pseudo_iterations << "," << r.interface_residual << "," << r.fluid_drop << ","
+       << (r.converged ? 1 : 0) << "," << r.residual_first << "," << r.residual_last << ","
+       << std::setprecision(6) << r.wall_time << "\n";
   out_.flush();
 }
 

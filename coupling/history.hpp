@@ -11,12 +11,20 @@ namespace flapwing::coupling {
 
 struct HistoryRow {
   long step;
-  double time;  // s
-  int pseudo_iterations;
-  double residual_first, residual_last, drop;  // RMS residual norms, decades
+  double time;          // s
+  double t_over_T;      // t f (0 without a prescribed motion)
+  double lift, thrust;  // C_L (normal to the free stream, in its x-z plane), C_T = -C_F . e_U
   solver::Vec3 force;   // force coefficients F / (1/2 rho U^2 A_ref)
   solver::Vec3 moment;  // moment coefficients M / (1/2 rho U^2 A_ref L)
-  double wall_time;     // s since the start of the run
+  double tip_ratio;     // z_tip / z0 (z_tip / length units without plunge)
+  double tip_twist;     // elastic tip twist, degrees
+  int subiterations;
+  int pseudo_iterations;  // of all sub-iterations
+  double interface_residual;
+  double fluid_drop;                     // decades below the first residual of the step
+  bool converged;                        // sub-iterations (and fluid) converged
+  double residual_first, residual_last;  // RMS residual norms
+  double wall_time;                      // s since the start of the run
 };
 
 class History {

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "io/checkpoint.hpp"
+#include "coupling/wing_coupling.hpp"
 #include "mesh/error.hpp"
 #include "mesh/zone_data.hpp"
 
@@ -192,6 +193,7 @@ std::string Outputs::write_checkpoint(const CaseSetup& setup, const State& st,
   c.zone_fields["xyz"] = xyz;
   c.integers["time_levels"] = {static_cast<std::int64_t>(st.flow->time_levels())};
   c.integers["pseudo_iterations_done"] = {st.flow->iterations_done()};
+  if (st.wing) st.wing->save(c);
   std::string path;
   on_root(comm_, [&] {
     path = io::write_rotating_checkpoint(checkpoint_prefix(), c,
@@ -200,7 +202,7 @@ std::string Outputs::write_checkpoint(const CaseSetup& setup, const State& st,
   return path;
 }
 
-std::string restore_checkpoint(const std::string& path, const CaseSetup& setup, State& st) {
+io::Checkpoint restore_checkpoint(const std::string& path, const CaseSetup& setup, State& st) {
   const io::Checkpoint c = io::read_checkpoint(path);
   const auto& zones = setup.file.grid;
   if (c.zone_names.size() != zones.blocks.size())
@@ -240,7 +242,14 @@ std::string restore_checkpoint(const std::string& path, const CaseSetup& setup, 
     mesh::extract_piece_cells(c.zone_fields.at("vw_nm1")[piece.zone], zone, piece,
                               blocks[l].vw_nm1);
   }
-  return c.settings_toml;
+  if (st.wing) {
+    try {
+      st.wing->restore(c, setup.settings.real("time.dt"));
+    } catch (const InputError& e) {
+      throw InputError(path + ": " + e.what());
+    }
+  }
+  return c;
 }
 
 }  // namespace flapwing::coupling

@@ -6,6 +6,7 @@
 
 #include "coupling/setup.hpp"
 #include "coupling/state.hpp"
+#include "io/checkpoint.hpp"
 #include "io/solution_writer.hpp"
 
 namespace flapwing::coupling {
@@ -38,8 +39,9 @@ class Outputs {
   std::unique_ptr<io::SurfaceWriter> surface_;
 };
 
-// Loads a checkpoint into `st` (every rank reads the file and takes its pieces). The zones of
-// the checkpoint must be those of the case. Returns the checkpoint's settings text.
-std::string restore_checkpoint(const std::string& path, const CaseSetup& setup, State& st);
+// Loads a checkpoint into `st` (every rank reads the file and takes its pieces; st.wing, if
+// set, restores its grid levels, beam and accelerator). The zones of the checkpoint must be
+// those of the case. Returns the checkpoint (its settings text, ...).
+io::Checkpoint restore_checkpoint(const std::string& path, const CaseSetup& setup, State& st);
 
 }  // namespace flapwing::coupling

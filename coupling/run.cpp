@@ -11,6 +11,7 @@
 #include "coupling/history.hpp"
 #include "coupling/outputs.hpp"
 #include "coupling/state.hpp"
+#include "coupling/wing_coupling.hpp"
 #include "flapwing_version.hpp"
 #include "mesh/error.hpp"
 #include "solver/loads.hpp"
@@ -42,6 +43,33 @@ bool due(long step, long first, long last, long every) {
   return every > 0 && step % every == 0;
 }
 
+// Free-stream direction and the lift direction normal to it in its x-z plane.
+void wind_axes(const io::Settings& s, solver::Vec3& drag, solver::Vec3& lift) {
+  const double a = s.real("flow.angle_of_attack") * M_PI / 180.0;
+  const double b = s.real("flow.sideslip") * M_PI / 180.0;
+  drag = solver::Vec3(std::cos(a) * std::cos(b), std::sin(b), std::sin(a) * std::cos(b));
+  lift = solver::Vec3(-std::sin(a), 0.0, std::cos(a));
+}
+
+void print_progress(std::ostream& log, const HistoryRow& row, long last, bool unsteady,
+                    bool flexible, double cfl, double step_seconds, double eta) {
+  log << "  step " << row.step << "/" << last;
+  if (unsteady) log << "  t " << std::setprecision(5) << row.time << " s";
+  if (row.t_over_T != 0.0) log << "  t/T " << std::fixed << std::setprecision(3) << row.t_over_T
+                               << std::defaultfloat;
+  if (flexible)
+    log << "  sub " << row.subiterations << "  res " << std::setprecision(2)
+        << row.interface_residual;
+  log << "  it " << row.pseudo_iterations << "  cfl " << std::setprecision(3) << cfl << "  drop "
+      << std::setprecision(3) << row.fluid_drop << "  CL " << std::setprecision(4) << row.lift
+      << "  CT " << row.thrust;
+  if (row.t_over_T != 0.0) log << "  tip " << std::setprecision(4) << row.tip_ratio;
+  log << "  " << std::setprecision(3) << step_seconds << " s";
+  if (eta > 0.0) log << "  ETA " << std::setprecision(3) << eta << " s";
+  if (!row.converged && flexible) log << "  NOT CONVERGED";
+  log << "\n";
+}
+
 void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) {
   const auto t0 = Clock::now();
   const bool root = comm.is_root();
@@ -49,67 +77,71 @@ void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) 
   const io::Settings& s = setup.settings;
   const GridSummary grid = summarise_grid(setup, comm);  // collective
   if (root) print_header(opt, setup, grid, comm, log);
-  if (opt.check_only) {
-    if (root) log << "  case checked: OK\n";
-    return;
-  }
   const solver::FlowConfig cfg = flow_config(s);
   cfg.gas.validate();
   solver::FlowSolver flow(setup.part, *setup.halo, comm, cfg);
   for (const auto& z : setup.file.grid.blocks) flow.zone_names.push_back(z.name);
   flow.set_geometry(&setup.metrics, nullptr);
+  WingCoupling wing(setup, flow, comm);  // checks the motion, structure and coupling settings
+  if (opt.check_only) {
+    if (root) log << "  case checked: OK\n";
+    return;
+  }
   flow.set_uniform_state(cfg.q_inf);
   State st;
   st.flow = &flow;
+  st.wing = &wing;
+  const double f = s.real("motion.frequency");
+  const double z0 = s.real("motion.plunge_amplitude");
   if (!opt.restart.empty()) {
     restore_checkpoint(opt.restart, setup, st);
     if (root)
       log << "  restarted from " << opt.restart << " at step " << st.step << ", t = " << st.time
           << " s\n";
+  } else {
+    wing.start(st.time);
   }
+  if (root && wing.moving())
+    log << "  " << (wing.flexible() ? "flexible" : "rigid") << " wing, f = " << f
+        << " Hz, k = " << M_PI * f * s.real("flow.length") / s.real("flow.velocity")
+        << ", " << std::setprecision(4) << 1.0 / (f * s.real("time.dt")) << " steps per period"
+        << (wing.flexible() ? ", accelerator " + s.text("coupling.accelerator") : "") << "\n";
   const bool unsteady = cfg.unsteady;
   const long first = st.step;
   const long last = unsteady ? s.integer("time.steps") : std::max<long>(first + 1, 1);
-  const Scales sc = scales(s);
   Outputs out(setup, comm, !opt.restart.empty());
   History history(out.history_path(), opt.restart.empty() ? -1 : st.step, comm);
-  const solver::Vec3 about = [&]() -> solver::Vec3 {
-    const auto c = s.vec3("loads.moment_centre");
-    return solver::Vec3(c[0], c[1], c[2]) / sc.length;
-  }();
-  const double coef = 1.0 / (0.5 * s.real("loads.reference_area") / (sc.length * sc.length));
+  const double coef = 1.0 / (0.5 * s.real("loads.reference_area") /
+                             (s.real("flow.length") * s.real("flow.length")));
+  solver::Vec3 e_drag, e_lift;
+  wind_axes(s, e_drag, e_lift);
   if (st.step == first) {
     flow.residual();  // fills ghosts for the surface output
     out.write(setup, st, true, true, last == first);
   }
   const auto t_loop = Clock::now();
-  long cell_iterations = 0;
+  long cell_iterations = 0, unconverged = 0;
+  const double dt = unsteady ? s.real("time.dt") : 0.0;
   for (long step = first + 1; step <= last; ++step) {
     const auto t_step = Clock::now();
     if (unsteady) flow.start_time_step();
-    const solver::PseudoReport rep =
-        flow.solve(int(s.integer("pseudo.max_iterations")), s.real("pseudo.drop"));
-    flow.residual();  // the state's own residual, ghosts and gradients for the loads
-    const auto loads = solver::integrate_loads(
-        solver::wall_face_loads(flow, setup.part, setup.metrics), about, comm);
+    const CoupledStep cs = wing.step(st.time, dt, root ? &log : nullptr);
     st.step = step;
-    if (unsteady) st.time += s.real("time.dt");
-    cell_iterations += long(rep.iterations) * setup.part.pieces.num_cells();
-    HistoryRow row{st.step, st.time, rep.iterations, rep.first.total(), rep.last.total(),
-                   rep.drop_decades(), coef * loads.total(), coef * loads.moment,
-                   seconds_since(t0)};
+    if (unsteady) st.time = s.real("time.dt") * double(step);
+    cell_iterations += long(cs.pseudo_iterations) * setup.part.pieces.num_cells();
+    const solver::Vec3 cf = coef * cs.loads.total();
+    HistoryRow row{st.step, st.time, st.time * f, cf.dot(e_lift), -cf.dot(e_drag), cf,
+                   coef * cs.loads.moment,
+                   z0 > 0.0 ? cs.tip_z / z0 : cs.tip_z / s.real("flow.length"),
+                   cs.tip_twist * 180.0 / M_PI, cs.subiterations, cs.pseudo_iterations,
+                   cs.interface_residual, cs.fluid_drop, cs.converged, cs.residual_first,
+                   cs.residual_last, seconds_since(t0)};
+    if (wing.flexible() && !cs.converged) ++unconverged;
     history.append(row);
     if (root) {
       const double per = seconds_since(t_loop) / double(step - first);
-      log << "  step " << step << "/" << last;
-      if (unsteady) log << "  t " << std::setprecision(5) << st.time << " s";
-      log << "  it " << rep.iterations << "  cfl " << std::setprecision(3) << flow.current_cfl()
-          << "  drop " << std::setprecision(3)
-          << rep.drop_decades() << "  C_F (" << std::setprecision(4) << row.force[0] << ", "
-          << row.force[1] << ", " << row.force[2] << ")  " << std::setprecision(3)
-          << seconds_since(t_step) << " s";
-      if (step < last) log << "  ETA " << std::setprecision(3) << per * double(last - step) << " s";
-      log << "\n";
+      print_progress(log, row, last, unsteady, wing.flexible(), flow.current_cfl(),
+                     seconds_since(t_step), step < last ? per * double(last - step) : 0.0);
     }
     out.write(setup, st, due(st.step, first, last, s.integer("output.volume_interval")),
               due(st.step, first, last, s.integer("output.surface_interval")),
@@ -118,8 +150,12 @@ void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) 
   if (root) {
     const double t_iter = seconds_since(t_loop);
     log << "  wrote " << out.volume_path() << ", " << out.surface_path() << ", "
-        << out.history_path() << "\n  done in " << std::setprecision(3) << seconds_since(t0)
-        << " s";
+        << out.history_path() << "\n";
+    if (unconverged > 0)
+      log << "  WARNING: " << unconverged << " step(s) did not converge in "
+          << s.integer("coupling.max_subiterations") << " sub-iterations (history column "
+          << "'converged' = 0)\n";
+    log << "  done in " << std::setprecision(3) << seconds_since(t0) << " s";
     if (cell_iterations > 0)
       log << " (" << std::setprecision(3) << 1e6 * t_iter * comm.size() / double(cell_iterations)
           << " us per cell and pseudo-iteration, x ranks)";

@@ -7,10 +7,13 @@
 
 namespace flapwing::coupling {
 
+class WingCoupling;
+
 struct State {
   long step = 0;
   double time = 0.0;  // physical time, s
   solver::FlowSolver* flow = nullptr;
+  WingCoupling* wing = nullptr;  // grid motion, beam and accelerator (checkpointed with the flow)
 };
 
 }  // namespace flapwing::coupling

@@ -4,6 +4,7 @@
 // symmetry patches keep their normal coordinate, nodes of far-field, inlet and outlet patches
 // stay fixed, and every deformation is followed by the folded-cell guard (RunError naming the
 // block and cell). The rigid motion (mesh/motion.hpp) is applied afterwards to the result.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,9 @@ struct DeformOptions {
   double tolerance = 1e-3;      // max wall error / max wall displacement
   int max_centres = 3000;
   bool symmetry = true;  // use the symmetry patches as a mirror plane (must be planar)
+  // The mirror plane, if known (a partitioned run gives the plane of the whole grid, so that
+  // every rank fits the same interpolant); else found from the reference's symmetry patches.
+  std::optional<SymmetryPlane> plane;
   // Where the RBF is evaluated: at every node, or on the block faces only with transfinite
   // interpolation inside the blocks (mesh/deform_tfi.hpp). TFI is 3-4 times faster but not of
   // equal quality on the wing grids (paper level, 0.5 c tip deflection and 5 deg twist: min
@@ -50,6 +54,7 @@ class GridDeformer {
                      const std::string& when = "after the RBF deformation");
 
   const RbfInterpolant& interpolant() const { return rbf_; }
+  RbfInterpolant& interpolant() { return rbf_; }
 
  private:
   const MultiBlock* reference_;

@@ -184,6 +184,19 @@ void RbfInterpolant::wall_errors(const std::vector<Vec3>& d, std::vector<double>
     err[i] = dist({s[3 * i], s[3 * i + 1], s[3 * i + 2]}, d[i]);
 }
 
+void RbfInterpolant::set_centres(const std::vector<int>& centres) {
+  std::fill(is_centre_.begin(), is_centre_.end(), 0);
+  centres_.clear();
+  for (int c : centres) {
+    if (c < 0 || c >= int(points_.size()) || is_centre_[c])
+      throw InputError("RBF deformation: restored centre " + std::to_string(c) +
+                       " is not a distinct wall node (0.." + std::to_string(points_.size() - 1) +
+                       ")");
+    centres_.push_back(c);
+    is_centre_[c] = 1;
+  }
+}
+
 RbfFitStats RbfInterpolant::fit(const std::vector<Vec3>& d) {
   FLAPWING_ASSERT(d.size() == points_.size());
   RbfFitStats st;

@@ -66,6 +66,9 @@ class RbfInterpolant {
   void evaluate(const double* xyz, long n, double* out) const;
 
   const std::vector<int>& centres() const { return centres_; }
+  // Restores the centre set of an earlier run (checkpoint): the next fit starts from it, as the
+  // uninterrupted run would. InputError for an index that is not a wall node.
+  void set_centres(const std::vector<int>& centres);
   const std::vector<Vec3>& points() const { return points_; }
   const RbfOptions& options() const { return opt_; }
 

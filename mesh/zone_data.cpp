@@ -66,10 +66,37 @@ std::vector<std::vector<double>> gather_zone_cells(const Partition& part, const 
 
 std::vector<std::vector<double>> gather_zone_nodes(const Partition& part, const MultiBlock& zones,
                                                    const Comm& comm) {
+  std::vector<const std::vector<double>*> xyz;
+  for (int id : part.local) xyz.push_back(&part.pieces.blocks[id].xyz);
+  return gather_zone_nodes(part, zones, xyz, comm);
+}
+
+std::vector<double> extract_piece_nodes(const std::vector<double>& zone_xyz, const Block& zone,
+                                        const Block& piece) {
+  FLAPWING_ASSERT(long(zone_xyz.size()) == 3 * zone.num_nodes());
+  std::vector<double> out(std::size_t(3) * piece.num_nodes());
+  double* dst = out.data();
+  for (int k = 0; k <= piece.cells[2]; ++k)
+    for (int j = 0; j <= piece.cells[1]; ++j)
+      for (int i = 0; i <= piece.cells[0]; ++i, dst += 3) {
+        const double* src = &zone_xyz[3 * zone.node_index(i + piece.zone_offset[0],
+                                                          j + piece.zone_offset[1],
+                                                          k + piece.zone_offset[2])];
+        dst[0] = src[0];
+        dst[1] = src[1];
+        dst[2] = src[2];
+      }
+  return out;
+}
+
+std::vector<std::vector<double>> gather_zone_nodes(
+    const Partition& part, const MultiBlock& zones,
+    const std::vector<const std::vector<double>*>& piece_xyz, const Comm& comm) {
+  FLAPWING_ASSERT(piece_xyz.size() == part.local.size());
   std::vector<double> mine;
-  for (int id : part.local) {
-    const auto& xyz = part.pieces.blocks[id].xyz;
-    mine.insert(mine.end(), xyz.begin(), xyz.end());
+  for (std::size_t l = 0; l < part.local.size(); ++l) {
+    FLAPWING_ASSERT(long(piece_xyz[l]->size()) == 3 * part.pieces.blocks[part.local[l]].num_nodes());
+    mine.insert(mine.end(), piece_xyz[l]->begin(), piece_xyz[l]->end());
   }
   std::vector<int> counts;
   const std::vector<double> all = comm.gather(mine, &counts);

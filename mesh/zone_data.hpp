@@ -19,6 +19,15 @@ std::vector<std::vector<double>> gather_zone_cells(const Partition& part, const 
 std::vector<std::vector<double>> gather_zone_nodes(const Partition& part, const MultiBlock& zones,
                                                    const Comm& comm);
 
+// The same for node arrays other than the pieces' own coordinates (e.g. earlier time levels of
+// a moving grid): piece_xyz[l] belongs to piece part.local[l] (3 per node).
+std::vector<std::vector<double>> gather_zone_nodes(
+    const Partition& part, const MultiBlock& zones,
+    const std::vector<const std::vector<double>*>& piece_xyz, const Comm& comm);
+// The nodes of piece `piece` cut from its zone's node array (3 per node).
+std::vector<double> extract_piece_nodes(const std::vector<double>& zone_xyz, const Block& zone,
+                                        const Block& piece);
+
 // Fills the interior of `field` (piece `piece`) from its zone's array.
 void extract_piece_cells(const std::vector<double>& zone_cells, const Block& zone,
                          const Block& piece, CellField& field);

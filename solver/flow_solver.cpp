@@ -187,14 +187,14 @@ ResidualNorms FlowSolver::iterate() {
   return r;
 }
 
-PseudoReport FlowSolver::solve(int max_iter, double drop) {
+PseudoReport FlowSolver::solve(int max_iter, double drop, double target) {
   PseudoReport rep;
   for (int it = 0; it < max_iter; ++it) {
     const ResidualNorms r = iterate();
     if (it == 0) rep.first = r;
     rep.last = r;
     rep.iterations = it + 1;
-    if (rep.drop_decades() >= drop) break;
+    if (rep.drop_decades() >= drop || r.total() <= target) break;
   }
   return rep;
 }

@@ -55,8 +55,10 @@ class FlowSolver {
   ResidualNorms residual();
   // One pseudo-time iteration; returns the norms of the residual it started from.
   ResidualNorms iterate();
-  // Iterates until the residual dropped by `drop` decades or `max_iter` iterations.
-  PseudoReport solve(int max_iter, double drop);
+  // Iterates until the residual dropped by `drop` decades, or is at most `target` (the norm
+  // of ResidualNorms::total(); coupling sub-iterations aim at a level set by the first residual
+  // of the physical step), or `max_iter` iterations.
+  PseudoReport solve(int max_iter, double drop, double target = 0.0);
 
   // Verification hooks: after the boundary ghosts are filled (e.g. exact Dirichlet ghosts of a
   // manufactured solution) and after the residual is assembled (e.g. minus its source term).

@@ -38,6 +38,7 @@ std::vector<WallFaceLoad> wall_face_loads(const FlowSolver& flow, const mesh::Pa
           WallFaceLoad w;
           w.zone = b.zone;
           w.zone_patch = p.zone_patch >= 0 ? p.zone_patch : int(pi);
+          for (int c = 0; c < 3; ++c) w.zone_cell[c] = in[c] + b.zone_offset[c];
           w.area = S;
           const double* xc = m.centre.raw().data();
           w.centre = 0.5 * (Eigen::Map<const Vec3>(xc + 3 * ci) + Eigen::Map<const Vec3>(xc + 3 * cg));

@@ -16,6 +16,8 @@ namespace flapwing::solver {
 struct WallFaceLoad {
   int zone = -1;        // input zone of the face
   int zone_patch = -1;  // patch index in that zone
+  mesh::Ijk zone_cell{0, 0, 0};  // the wall cell in zone indices (with zone and patch: a
+                                 // key of the face independent of the partition)
   Vec3 centre;          // face centre
   Vec3 area;            // area vector out of the fluid (into the body)
   Vec3 pressure;        // (p - p_inf) S

@@ -3,6 +3,7 @@
 //   flapwing-wing-grid --level coarse -o wing.cgns [--set section.key=value]...
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -42,7 +43,7 @@ int main(int argc, char** argv) {
   CLI::App app{"flapwing-wing-grid " FLAPWING_VERSION
                ": C-H grid around a rectangular NACA 00xx wing (Heathcote et al. 2008) as a "
                "flapwing case file"};
-  std::string level = "coarse", output = "wing.cgns", plot3d;
+  std::string level = "coarse", output = "wing.cgns", plot3d, settings_file;
   std::vector<std::string> overrides;
   bool no_case = false;
   flapwing::mesh::WingGridSpec cli;
@@ -50,6 +51,10 @@ int main(int argc, char** argv) {
                  "coarse (~27k cells), medium (~100k), paper (~390k), fine (~1.2M)")
       ->capture_default_str();
   app.add_option("-o,--output", output, "case file to write")->capture_default_str();
+  app.add_option("--settings", settings_file,
+                 "TOML settings of the case (e.g. examples/heathcote-flexible/settings.toml) "
+                 "instead of the built-in Heathcote flow conditions")
+      ->check(CLI::ExistingFile);
   app.add_option("--set", overrides, "override a setting: section.key=value (repeatable)");
   app.add_option("--thickness", cli.thickness, "section thickness t/c")->capture_default_str();
   app.add_option("--chord", cli.chord, "chord c, m")->capture_default_str();
@@ -69,9 +74,16 @@ int main(int argc, char** argv) {
     spec.far_field = cli.far_field;
     spec.first_cell = cli.first_cell;
     // Settings first: a bad --set fails before any work.
-    const auto settings = flapwing::io::Settings::parse(heathcote_settings(spec, level),
-                                                        "flapwing-wing-grid", overrides)
-                              .to_toml();
+    std::string text = heathcote_settings(spec, level), source = "flapwing-wing-grid";
+    if (!settings_file.empty()) {
+      std::ifstream in(settings_file);
+      std::stringstream buf;
+      buf << in.rdbuf();
+      if (!in) throw flapwing::InputError(settings_file + ": cannot read the settings file");
+      text = buf.str();
+      source = settings_file;
+    }
+    const auto settings = flapwing::io::Settings::parse(text, source, overrides).to_toml();
     const auto t0 = std::chrono::steady_clock::now();
     const auto grid = flapwing::mesh::make_wing_grid(spec);
     const double secs =

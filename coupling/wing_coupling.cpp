@@ -1,0 +1,379 @@
+#include "coupling/wing_coupling.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <limits>
+
+#include "coupling/flow_setup.hpp"
+#include "mesh/error.hpp"
+#include "mesh/zone_data.hpp"
+
+namespace flapwing::coupling {
+
+namespace {
+
+beam::Vec3 to_eigen(const mesh::Vec3& a) { return beam::Vec3(a[0], a[1], a[2]); }
+mesh::Vec3 to_array(const beam::Vec3& a) { return {a[0], a[1], a[2]}; }
+
+// Runs fn on every rank; a RunError or InputError on any rank stops all of them with the
+// message of the lowest failing rank (no rank waits in a collective that never comes).
+template <class Fn>
+void together(const mesh::Comm& comm, Fn&& fn) {
+  std::string msg;
+  try {
+    fn();
+  } catch (const RunError& e) {
+    msg = e.what();
+  } catch (const InputError& e) {
+    msg = e.what();
+  }
+  const std::string first = comm.first_message(msg, !msg.empty());
+  if (!first.empty()) throw RunError(first);
+}
+
+AcceleratorOptions accelerator_options(const io::Settings& s) {
+  AcceleratorOptions o;
+  o.method = s.text("coupling.accelerator");
+  o.relaxation = s.real("coupling.relaxation");
+  o.max_relaxation = s.real("coupling.max_relaxation");
+  o.reuse = int(s.integer("coupling.reuse"));
+  o.filter = s.real("coupling.filter");
+  return o;
+}
+
+// Relative interface residual |xt - x| / max(|xt|, 1e-6 sqrt(n)) (the floor: a micro-chord per
+// component, so that a step that starts from rest is not judged against zero).
+double relative_residual(const Eigen::VectorXd& x, const Eigen::VectorXd& xt) {
+  const double scale = std::max(xt.norm(), 1e-6 * std::sqrt(double(xt.size())));
+  return (xt - x).norm() / scale;
+}
+
+}  // namespace
+
+WingCoupling::WingCoupling(CaseSetup& setup, solver::FlowSolver& flow, const mesh::Comm& comm)
+    : setup_(setup), flow_(flow), comm_(comm) {
+  const io::Settings& s = setup.settings;
+  const Scales sc = scales(s);
+  length_ = sc.length;
+  force_scale_ = sc.force();
+  motion_ = rigid_motion(s);
+  const bool flexible = s.text("structure.model") == "beam";
+  moving_ = flexible || motion_.plunge_amplitude != 0.0 || motion_.pitch_amplitude != 0.0;
+  if (!moving_) return;
+  if (s.text("time.mode") != "unsteady")
+    throw InputError(setup.file.path + ": a moving or flexible wing needs 'time.mode' = "
+                     "\"unsteady\" (it is \"" + s.text("time.mode") + "\")");
+  if (flexible && !(motion_.frequency > 0.0))
+    throw InputError("settings: 'structure.model' = \"beam\" needs a prescribed root motion "
+                     "('motion.frequency' > 0)");
+  grid_ = std::make_unique<WingGrid>(
+      setup, motion_, flexible ? std::optional<mesh::DeformOptions>(deform_options(s)) : std::nullopt);
+  ale_ = std::make_unique<solver::MovingGrid>(setup.part, setup.metrics, *setup.halo);
+  if (flexible) {
+    beam_ = std::make_unique<WingBeam>(s, motion_);
+    std::vector<beam::Vec3> pts;
+    for (const auto& p : grid_->wall_points()) pts.push_back(to_eigen(p));
+    wall_stations_ = stations_of(beam_->reference(), pts);
+    if (comm.is_root()) accelerator_ = make_accelerator(accelerator_options(s));
+    x_n_ = x_nm1_ = Eigen::VectorXd::Zero(6 * beam_->nodes());
+  }
+  flow.set_geometry(&setup.metrics, &ale_->motion());
+}
+
+void WingCoupling::start(double t0) {
+  steps_ = 0;
+  if (!moving_) return;
+  std::vector<std::vector<double>> x0;
+  together(comm_, [&] { x0 = grid_->place(t0, nullptr); });
+  ale_->restore(x0, x0, x0, 0, 1.0);
+  if (beam_) {
+    if (comm_.is_root()) beam_->start(t0);
+    x_n_.setZero();
+    x_nm1_.setZero();
+    std::vector<beam::Vec3> x;
+    std::vector<beam::Mat3> R;
+    from_beam_interface_vector(motion_, t0, length_, beam_->reference(), x_n_, x, R);
+    set_tip(t0, x, R);
+  } else {
+    set_tip(t0, {}, {});
+  }
+}
+
+void WingCoupling::set_tip(double t, const std::vector<beam::Vec3>& x,
+                           const std::vector<beam::Mat3>& R) {
+  if (beam_) {
+    tip_z_ = x.back()[2];
+    const beam::Vec3 axis = (beam_->reference().back() - beam_->reference().front()).normalized();
+    const beam::Mat3 Rm = [&] {
+      const auto r = motion_.rotation(t);
+      beam::Mat3 m;
+      m << r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8];
+      return m;
+    }();
+    tip_twist_ = beam::log_so3(Rm.transpose() * R.back()).dot(axis);
+    return;
+  }
+  const auto tip = setup_.settings.vec3("structure.tip");
+  tip_z_ = motion_.position(tip, t)[2];
+  tip_twist_ = 0.0;
+}
+
+void WingCoupling::place(double t, const Eigen::VectorXd* x, bool stage, double dt) {
+  std::vector<std::vector<double>> xyz;
+  together(comm_, [&] {
+    if (!x) {
+      xyz = grid_->place(t, nullptr);
+      return;
+    }
+    std::vector<beam::Vec3> bx;
+    std::vector<beam::Mat3> bR;
+    from_beam_interface_vector(motion_, t, length_, beam_->reference(), *x, bx, bR);
+    std::vector<beam::Vec3> ref;
+    for (const auto& p : grid_->wall_points()) ref.push_back(to_eigen(p));
+    const auto cur = follow_sections(beam_->reference(), bx, bR, wall_stations_, ref);
+    const auto d = body_frame_displacements(motion_, t, cur, ref);
+    std::vector<mesh::Vec3> disp;
+    for (const auto& v : d) disp.push_back(to_array(v));
+    xyz = grid_->place(t, &disp);
+  });
+  if (stage) ale_->stage(xyz, dt / (length_ / setup_.settings.real("flow.velocity")));
+}
+
+beam::Vec3 WingCoupling::reference_face_centre(const FaceKey& key) const {
+  const mesh::Block& z = setup_.file.grid.blocks[key.zone];
+  const mesh::Patch& p = z.patches[key.patch];
+  const int d = mesh::face_dir(p.face);
+  const int t0 = (d + 1) % 3, t1 = (d + 2) % 3;
+  mesh::Ijk n{key.i, key.j, key.k};
+  if (mesh::face_is_max(p.face)) n[d] += 1;
+  beam::Vec3 c = beam::Vec3::Zero();
+  for (int a = 0; a < 4; ++a) {
+    mesh::Ijk q = n;
+    q[t0] += a & 1;
+    q[t1] += a >> 1;
+    const double* x = z.node(q[0], q[1], q[2]);
+    c += 0.25 * beam::Vec3(x[0], x[1], x[2]);
+  }
+  return c;
+}
+
+Eigen::VectorXd WingCoupling::gathered_beam_loads(const std::vector<solver::WallFaceLoad>& faces,
+                                                  const std::vector<beam::Vec3>& beam_x) {
+  constexpr int kPer = 11;
+  std::vector<double> mine;
+  mine.reserve(kPer * faces.size());
+  for (const auto& f : faces) {
+    const solver::Vec3 F = f.pressure + f.viscous;
+    mine.insert(mine.end(), {double(f.zone), double(f.zone_patch), double(f.zone_cell[0]),
+                             double(f.zone_cell[1]), double(f.zone_cell[2]), f.centre[0],
+                             f.centre[1], f.centre[2], F[0], F[1], F[2]});
+  }
+  const std::vector<double> all = comm_.gather(mine, nullptr);  // MPI_Gatherv to rank 0
+  if (!comm_.is_root()) return {};
+  // A fixed order of the faces whatever the partition: the sums do not depend on it.
+  std::vector<std::pair<FaceKey, std::size_t>> order;
+  for (std::size_t e = 0; e < all.size(); e += kPer)
+    order.push_back({FaceKey{int(all[e]), int(all[e + 1]), int(all[e + 2]), int(all[e + 3]),
+                             int(all[e + 4])},
+                     e});
+  std::sort(order.begin(), order.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Station> st;
+  std::vector<beam::Vec3> pos, force;
+  for (const auto& [key, e] : order) {
+    auto it = face_stations_.find(key);
+    if (it == face_stations_.end())
+      it = face_stations_
+               .emplace(key, stations_of(beam_->reference(), {reference_face_centre(key)})[0])
+               .first;
+    st.push_back(it->second);
+    pos.push_back(length_ * beam::Vec3(all[e + 5], all[e + 6], all[e + 7]));
+    force.push_back(force_scale_ * beam::Vec3(all[e + 8], all[e + 9], all[e + 10]));
+  }
+  return nodal_loads(beam_x, st, pos, force);
+}
+
+CoupledStep WingCoupling::step(double t, double dt, std::ostream* log) {
+  const io::Settings& s = setup_.settings;
+  const int max_iter = int(s.integer("pseudo.max_iterations"));
+  const double drop = s.real("pseudo.drop");
+  const solver::Vec3 about = [&]() -> solver::Vec3 {
+    const auto c = s.vec3("loads.moment_centre");
+    return solver::Vec3(c[0], c[1], c[2]) / length_;
+  }();
+  CoupledStep out;
+  if (moving_ && !beam_) place(t + dt, nullptr, true, dt);
+  if (!beam_) {  // a wing at rest or in prescribed rigid motion: one fluid solve
+    const solver::PseudoReport rep = flow_.solve(max_iter, drop);
+    flow_.residual();
+    out.loads = solver::integrate_loads(
+        solver::wall_face_loads(flow_, setup_.part, setup_.metrics), about, comm_);
+    out.subiterations = 1;
+    out.pseudo_iterations = rep.iterations;
+    out.residual_first = rep.first.total();
+    out.residual_last = rep.last.total();
+    out.fluid_drop = rep.drop_decades();
+    out.converged = out.fluid_drop >= drop;
+    if (moving_) {
+      ale_->accept();
+      set_tip(t + dt, {}, {});
+    }
+    ++steps_;
+    out.tip_z = tip_z_;
+    return out;
+  }
+  // Flexible wing: implicit coupling sub-iterations.
+  const int max_sub = int(s.integer("coupling.max_subiterations"));
+  const double tol = s.real("coupling.tolerance");
+  Eigen::VectorXd x = x_n_;
+  if (steps_ >= 2 && s.text("coupling.predictor") == "linear") x = 2.0 * x_n_ - x_nm1_;
+  double r0 = 0.0;
+  std::vector<beam::Vec3> bx;
+  std::vector<beam::Mat3> bR;
+  for (int k = 1; k <= max_sub; ++k) {
+    place(t + dt, &x, true, dt);
+    // Each sub-iteration converges the fluid on its grid by pseudo.drop decades (or to that
+    // level below the first residual of the step): fluid loads that are not converged would
+    // keep the interface residual from falling.
+    const solver::PseudoReport rep =
+        flow_.solve(max_iter, drop, k == 1 ? 0.0 : r0 * std::pow(10.0, -2.0 * drop));
+    if (k == 1) r0 = rep.first.total();
+    flow_.residual();
+    const auto faces = solver::wall_face_loads(flow_, setup_.part, setup_.metrics);
+    out.loads = solver::integrate_loads(faces, about, comm_);
+    out.subiterations = k;
+    out.pseudo_iterations += rep.iterations;
+    out.residual_first = r0;
+    out.residual_last = rep.last.total();
+    out.fluid_drop = std::log10(r0 / rep.last.total());
+    const bool fluid_ok = out.fluid_drop >= drop;
+    from_beam_interface_vector(motion_, t + dt, length_, beam_->reference(), x, bx, bR);
+    const Eigen::VectorXd f = gathered_beam_loads(faces, bx);
+    // Rank 0: beam step, residual, next interface value; broadcast [status, residual, x].
+    std::vector<double> msg;
+    if (comm_.is_root()) {
+      const beam::StepReport br = beam_->solve(dt, f);
+      const beam::BeamState& tr = beam_->trial();
+      const Eigen::VectorXd xt =
+          beam_interface_vector(motion_, t + dt, length_, beam_->reference(), tr.x, tr.R);
+      const double res = relative_residual(x, xt);
+      if (log && s.flag("coupling.log_subiterations"))
+        *log << "    sub-iteration " << k << ": pseudo " << rep.iterations << ", fluid drop "
+             << std::setprecision(3) << out.fluid_drop << ", |x| " << x.norm() << ", |x~| "
+             << xt.norm() << ", residual " << res << ", |f| " << f.norm() << " N, beam Newton "
+             << br.iterations << "\n";
+      const bool done = res <= tol && fluid_ok;
+      Eigen::VectorXd next = x;
+      if (!done && k < max_sub) next = accelerator_->update(x, xt);
+      msg.assign(2, 0.0);
+      msg[0] = !br.converged ? 2.0 : done ? 1.0 : 0.0;
+      msg[1] = res;
+      msg.insert(msg.end(), next.data(), next.data() + next.size());
+    }
+    comm_.broadcast(msg);
+    if (msg[0] == 2.0)
+      throw RunError("beam: the HHT-alpha Newton iterations did not converge at t = " +
+                     std::to_string(t + dt) + " s (sub-iteration " + std::to_string(k) + ")");
+    out.interface_residual = msg[1];
+    out.converged = msg[0] == 1.0;
+    if (out.converged || k == max_sub) break;
+    x = Eigen::Map<const Eigen::VectorXd>(msg.data() + 2, Eigen::Index(msg.size() - 2));
+  }
+  if (!out.converged && log && comm_.is_root())
+    *log << "  WARNING: step at t = " << std::setprecision(6) << t + dt << " s reached "
+         << max_sub << " sub-iterations without converging (interface residual "
+         << std::setprecision(3) << out.interface_residual << " > " << tol << ", fluid drop "
+         << out.fluid_drop << " of " << drop << " decades); accepted and marked in the history\n";
+  ale_->accept();
+  if (comm_.is_root()) {
+    beam_->accept();
+    accelerator_->end_step();
+  }
+  x_nm1_ = x_n_;
+  x_n_ = x;
+  ++steps_;
+  set_tip(t + dt, bx, bR);
+  out.tip_z = tip_z_;
+  out.tip_twist = tip_twist_;
+  return out;
+}
+
+void WingCoupling::save(io::Checkpoint& c) const {
+  c.integers["wing_steps"] = {std::int64_t(steps_)};
+  if (!moving_) return;
+  auto ptrs = [](const std::vector<std::vector<double>>& v) {
+    std::vector<const std::vector<double>*> p;
+    for (const auto& x : v) p.push_back(&x);
+    return p;
+  };
+  const auto& zones = setup_.file.grid;
+  c.zone_fields["grid_n"] = mesh::gather_zone_nodes(setup_.part, zones, ptrs(ale_->level_n()), comm_);
+  c.zone_fields["grid_nm1"] =
+      mesh::gather_zone_nodes(setup_.part, zones, ptrs(ale_->level_nm1()), comm_);
+  c.zone_fields["grid_nm2"] =
+      mesh::gather_zone_nodes(setup_.part, zones, ptrs(ale_->level_nm2()), comm_);
+  c.integers["grid_steps"] = {std::int64_t(ale_->steps())};
+  if (!beam_) return;
+  c.global["interface_n"] = std::vector<double>(x_n_.data(), x_n_.data() + x_n_.size());
+  c.global["interface_nm1"] = std::vector<double>(x_nm1_.data(), x_nm1_.data() + x_nm1_.size());
+  std::vector<double> centres;
+  for (int i : grid_->rbf_centres()) centres.push_back(double(i));
+  c.global["rbf_centres"] = centres;
+  if (comm_.is_root()) {
+    c.global["beam"] = beam_->save();
+    c.global["accelerator"] = accelerator_->save();
+  }
+}
+
+void WingCoupling::restore(const io::Checkpoint& c, double dt) {
+  auto need = [&](const auto& map, const std::string& name) -> const auto& {
+    const auto it = map.find(name);
+    if (it == map.end())
+      throw InputError("checkpoint: no '" + name + "' (was it written by a run of another kind "
+                       "of case? a moving or flexible wing needs its grid and beam state)");
+    return it->second;
+  };
+  const auto& ws = need(c.integers, "wing_steps");
+  steps_ = ws.empty() ? 0 : long(ws[0]);
+  if (!moving_) return;
+  const auto& zones = setup_.file.grid;
+  std::vector<std::vector<double>> lv[3];
+  const char* names[3] = {"grid_n", "grid_nm1", "grid_nm2"};
+  for (int q = 0; q < 3; ++q) {
+    const auto& z = need(c.zone_fields, names[q]);
+    for (int p : setup_.part.local) {
+      const mesh::Block& piece = setup_.part.pieces.blocks[p];
+      if (z[piece.zone].size() != std::size_t(3 * zones.blocks[piece.zone].num_nodes()))
+        throw InputError(std::string("checkpoint: '") + names[q] + "' of zone '" +
+                         zones.blocks[piece.zone].name + "' does not match the case grid");
+      lv[q].push_back(mesh::extract_piece_nodes(z[piece.zone], zones.blocks[piece.zone], piece));
+    }
+  }
+  const auto& gs = need(c.integers, "grid_steps");
+  ale_->restore(std::move(lv[0]), std::move(lv[1]), std::move(lv[2]), int(gs.at(0)),
+                dt / (length_ / setup_.settings.real("flow.velocity")));
+  if (!beam_) {
+    set_tip(c.time, {}, {});
+    return;
+  }
+  const auto& xn = need(c.global, "interface_n");
+  const auto& xm = need(c.global, "interface_nm1");
+  if (long(xn.size()) != x_n_.size() || long(xm.size()) != x_n_.size())
+    throw InputError("checkpoint: the beam has " + std::to_string(xn.size() / 6) +
+                     " nodes, the case " + std::to_string(x_n_.size() / 6));
+  x_n_ = Eigen::Map<const Eigen::VectorXd>(xn.data(), Eigen::Index(xn.size()));
+  x_nm1_ = Eigen::Map<const Eigen::VectorXd>(xm.data(), Eigen::Index(xm.size()));
+  std::vector<int> centres;
+  for (double v : need(c.global, "rbf_centres")) centres.push_back(int(v));
+  grid_->set_rbf_centres(centres);
+  if (comm_.is_root()) {
+    beam_->restore(need(c.global, "beam"));
+    accelerator_->restore(need(c.global, "accelerator"));
+  }
+  std::vector<beam::Vec3> x;
+  std::vector<beam::Mat3> R;
+  from_beam_interface_vector(motion_, c.time, length_, beam_->reference(), x_n_, x, R);
+  set_tip(c.time, x, R);
+}
+
+}  // namespace flapwing::coupling

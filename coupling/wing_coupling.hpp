@@ -1,0 +1,93 @@
+#pragma once
+// The moving wing of a run (issue 6; paper Fig. 1): the prescribed rigid motion of the grid and,
+// for a flexible wing, the implicit partitioned coupling with the beam. Per physical step:
+//   fluid pseudo-time iterations (all ranks) -> wall face forces gathered to rank 0 -> beam
+//   HHT-alpha step with those loads (rank 0) -> interface residual and accelerator update ->
+//   beam displacements broadcast -> wall nodes follow their beam sections -> RBF deformation
+//   -> next sub-iteration, until the interface residual and the fluid residual are converged.
+// The interface vector x holds, per beam node, the elastic displacement in the frame of the
+// prescribed motion over the reference length and the elastic rotation vector
+// (coupling/transfer.hpp); the accelerators (coupling/accelerator.hpp) act on it.
+#include <Eigen/Dense>
+#include <map>
+#include <memory>
+#include <optional>
+#include <ostream>
+#include <tuple>
+#include <vector>
+
+#include "coupling/accelerator.hpp"
+#include "coupling/setup.hpp"
+#include "coupling/transfer.hpp"
+#include "coupling/wing_beam.hpp"
+#include "coupling/wing_grid.hpp"
+#include "io/checkpoint.hpp"
+#include "solver/flow_solver.hpp"
+#include "solver/loads.hpp"
+#include "solver/moving_grid.hpp"
+
+namespace flapwing::coupling {
+
+struct CoupledStep {
+  int subiterations = 0;
+  int pseudo_iterations = 0;        // over all sub-iterations
+  double interface_residual = 0.0;  // relative, last sub-iteration (0: rigid wing)
+  double fluid_drop = 0.0;          // decades below the first fluid residual of the step
+  double residual_first = 0.0, residual_last = 0.0;
+  bool converged = false;
+  solver::Loads loads;  // non-dimensional, about the loads.moment_centre
+  double tip_z = 0.0;   // absolute vertical position of the wing tip (beam tip node), m
+  double tip_twist = 0.0;  // elastic twist of the tip section about the beam axis, rad
+};
+
+class WingCoupling {
+ public:
+  WingCoupling(CaseSetup& setup, solver::FlowSolver& flow, const mesh::Comm& comm);
+  WingCoupling(const WingCoupling&) = delete;
+  WingCoupling& operator=(const WingCoupling&) = delete;
+
+  bool moving() const { return moving_; }      // prescribed motion or a flexible wing
+  bool flexible() const { return beam_ != nullptr; }
+  // A fresh start at t0 (s): the grid is placed at t0, the beam moves rigidly with its root.
+  void start(double t0);
+  // One physical step t -> t + dt (s); the flow solver's time step was started by the caller.
+  CoupledStep step(double t, double dt, std::ostream* log);
+  // Tip of the wing at the last accepted (or started) state.
+  double tip_z() const { return tip_z_; }
+  double tip_twist() const { return tip_twist_; }
+
+  // Checkpoints (collective): adds grid levels, beam and accelerator state; restores them.
+  void save(io::Checkpoint& c) const;
+  void restore(const io::Checkpoint& c, double dt);
+
+ private:
+  struct FaceKey {
+    int zone, patch, i, j, k;
+    auto tie() const { return std::tie(zone, patch, i, j, k); }
+    bool operator<(const FaceKey& o) const { return tie() < o.tie(); }
+  };
+  void place(double t, const Eigen::VectorXd* x, bool stage, double dt);
+  Eigen::VectorXd gathered_beam_loads(const std::vector<solver::WallFaceLoad>& faces,
+                                      const std::vector<beam::Vec3>& beam_x) ;
+  beam::Vec3 reference_face_centre(const FaceKey& k) const;
+  void set_tip(double t, const std::vector<beam::Vec3>& x, const std::vector<beam::Mat3>& R);
+  solver::Loads loads_now();
+
+  CaseSetup& setup_;
+  solver::FlowSolver& flow_;
+  mesh::Comm comm_;
+  double length_, force_scale_;
+  bool moving_ = false;
+  mesh::RigidMotion motion_;
+  std::unique_ptr<WingGrid> grid_;
+  std::unique_ptr<solver::MovingGrid> ale_;
+  std::unique_ptr<WingBeam> beam_;         // every rank has the geometry; rank 0 solves
+  std::unique_ptr<Accelerator> accelerator_;  // rank 0
+  std::vector<Station> wall_stations_;     // of grid_->wall_points()
+  std::map<FaceKey, Station> face_stations_;  // rank 0, filled on first use
+  Eigen::VectorXd x_n_, x_nm1_;            // accepted interface vectors
+  long steps_ = 0;                         // accepted steps since the start
+  double tip_z_ = 0.0, tip_twist_ = 0.0;
+};
+
+}  // namespace flapwing::coupling
