@@ -39,22 +39,23 @@ Eigen::VectorXd IqnIls::update(const Eigen::VectorXd& x, const Eigen::VectorXd& 
   r_prev_ = r;
   xt_prev_ = xt;
 
-  // V and W in order: current step, then the reused steps, newest first.
-  std::vector<const Columns*> src;
-  std::vector<int> idx;
-  const Eigen::VectorXd c = least_squares(r, src, idx);
+  const Eigen::VectorXd c = least_squares(r);
   if (c.size() == 0) {
     last_ = omega_;
     return x + omega_ * r;
   }
-  Eigen::VectorXd x_next = xt;  // x_{k+1} = x~_k + W c
-  for (Eigen::Index j = 0; j < c.size(); ++j) x_next += c[j] * src[j]->w[idx[j]];
+  // x_{k+1} = x~_k + W c, W in the order of V: current step, then the reused steps.
+  Eigen::VectorXd x_next = xt;
+  Eigen::Index j = 0;
+  for (const auto& w : current_.w) x_next += c[j++] * w;
+  for (const auto& s : past_)
+    for (const auto& w : s.w) x_next += c[j++] * w;
+  FLAPWING_ASSERT(j == c.size());
   last_ = std::numeric_limits<double>::quiet_NaN();
   return x_next;
 }
 
-Eigen::VectorXd IqnIls::least_squares(const Eigen::VectorXd& r, std::vector<const Columns*>& src,
-                                      std::vector<int>& idx) {
+Eigen::VectorXd IqnIls::least_squares(const Eigen::VectorXd& r) {
   const int m_all = columns();
   Eigen::MatrixXd q(size_, m_all);  // orthonormal columns of the kept part of V
   Eigen::MatrixXd rr = Eigen::MatrixXd::Zero(m_all, m_all);
@@ -89,12 +90,7 @@ Eigen::VectorXd IqnIls::least_squares(const Eigen::VectorXd& r, std::vector<cons
   };
   orthogonalise(current_);
   for (auto& s : past_) orthogonalise(s);
-
-  for (int i = 0; i < static_cast<int>(current_.v.size()); ++i)
-    src.push_back(&current_), idx.push_back(i);
-  for (const auto& s : past_)
-    for (int i = 0; i < static_cast<int>(s.v.size()); ++i) src.push_back(&s), idx.push_back(i);
-  FLAPWING_ASSERT(static_cast<int>(src.size()) == m);
+  FLAPWING_ASSERT(columns() == m);
   if (m == 0) return Eigen::VectorXd();
   // min |V c + r|:  R c = -Q^T r
   const Eigen::VectorXd rhs = -(q.leftCols(m).transpose() * r);

@@ -49,9 +49,9 @@ class IqnIls final : public Accelerator {
   struct Columns {
     std::vector<Eigen::VectorXd> v, w;  // newest first
   };
-  // Orthogonalises all columns, deletes the filtered ones and returns c for r.
-  Eigen::VectorXd least_squares(const Eigen::VectorXd& r, std::vector<const Columns*>& src,
-                                std::vector<int>& idx);
+  // Orthogonalises V (current step, then the reused steps, newest first), deletes the
+  // filtered columns from V and W, and returns c = argmin |V c + r| (empty: no columns).
+  Eigen::VectorXd least_squares(const Eigen::VectorXd& r);
 
   double omega_;
   int reuse_;

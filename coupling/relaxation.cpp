@@ -48,15 +48,16 @@ Eigen::VectorXd Aitken::update(const Eigen::VectorXd& x, const Eigen::VectorXd& 
   check_size(size_, x, xt);
   const Eigen::VectorXd r = xt - x;
   if (r_prev_.size() == 0) {
-    // First sub-iteration of the step: no r_{k-1}.
+    // First sub-iteration of a step: the options' omega in the first step, then the last
+    // omega of the previous step limited in magnitude to it.
     omega_ =
         std::isnan(omega_) ? initial_ : std::copysign(std::min(initial_, std::abs(omega_)), omega_);
   } else {
-    const Eigen::VectorXd dr = r - r_prev_;  // r_k - r_{k-1}
-    const double dr2 = dr.squaredNorm();
-    if (dr2 > 0.0) omega_ = -omega_ * r_prev_.dot(dr) / dr2;
-    omega_ = std::clamp(omega_, -max_, max_);
+    // omega_k = -omega_{k-1} r_{k-1}^T (r_k - r_{k-1}) / |r_k - r_{k-1}|^2
+    const Eigen::VectorXd dr = r - r_prev_;
+    if (dr.squaredNorm() > 0.0) omega_ = -omega_ * r_prev_.dot(dr) / dr.squaredNorm();
   }
+  omega_ = std::clamp(omega_, -max_, max_);  // |omega_k| <= max_relaxation
   r_prev_ = r;
   return x + omega_ * r;
 }

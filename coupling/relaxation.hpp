@@ -23,7 +23,7 @@ class ConstantRelaxation final : public Accelerator {
   double last_ = std::numeric_limits<double>::quiet_NaN();
 };
 
-// Aitken's dynamic relaxation (Küttler & Wall 2008, eq. 44):
+// Aitken's dynamic relaxation (Küttler & Wall 2008, Comput. Mech. 43:61-72):
 //   omega_k = -omega_{k-1} r_{k-1}^T (r_k - r_{k-1}) / |r_k - r_{k-1}|^2
 // limited to |omega_k| <= max_relaxation. For a scalar linear problem this is the secant
 // method: the second update lands on the fixed point.

@@ -178,7 +178,12 @@ TEST_CASE("accelerators: strong added mass, water on a 1 mm steel plate", "[unit
   CHECK(g[0].growth > 1e3);
   CHECK(gs->last_relaxation() == 1.0);
 
-  // Constant under-relaxation converges only with a small omega, and slowly.
+  // Constant under-relaxation converges only with a small omega (below 2 / (1 + rho)), and
+  // slowly.
+  auto half = make("constant", 0.5);
+  const auto h = run(*half, 1, 20, "  constant 0.5");
+  CHECK_FALSE(h[0].converged);
+  CHECK(h[0].growth > 1e3);
   auto slow = make("constant", 0.1);
   const auto c = run(*slow, steps, 1000, "  constant 0.1");
   REQUIRE(c.size() == steps);
@@ -215,7 +220,7 @@ TEST_CASE("accelerators: strong added mass, water on a 1 mm steel plate", "[unit
     CHECK(q8[s].error < 1e-8);
     // Linear problem: exact once V spans R^N.
     CHECK(q0[s].iterations <= n + 2);
-    // The filter keeps V (numerically) independent: never more columns than unknowns.
+    // V never holds more columns than unknowns.
     CHECK(q8[s].max_columns <= n);
     if (s > 0) {
       q0_later += q0[s].iterations;
