@@ -17,6 +17,7 @@ double max_diff(const std::vector<double>& a, const std::vector<double>& b) {
   if (a.size() != b.size()) return INFINITY;
   double d = 0.0;
   for (std::size_t i = 0; i < a.size(); ++i) {
+    if (std::isnan(a[i]) && std::isnan(b[i])) continue;  // e.g. "no relaxation yet": equal
     const double e = std::abs(a[i] - b[i]);
     if (!(e <= d)) d = std::isnan(e) ? INFINITY : e;
   }

@@ -22,3 +22,19 @@ set_tests_properties(example_cavity example_channel PROPERTIES LABELS "regressio
 
 flapwing_add_test(NAME coupling_accelerators SOURCES test_accelerators.cpp
                   LIBS flapwing::coupling LABELS unit)
+
+# The moving wing (issue 6): the three Heathcote examples shortened on the coarse grid, and the
+# flexible wing's restart and rank-count regression.
+foreach(ex heathcote-rigid heathcote-flexible pitch-plunge)
+  add_test(NAME example_${ex}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_example.sh ${PROJECT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR} ${ex} --set time.steps=2 --set pseudo.max_iterations=10
+                   --set coupling.max_subiterations=3)
+  set_tests_properties(example_${ex} PROPERTIES LABELS "regression;mpi" RESOURCE_LOCK mpi
+                       ENVIRONMENT "${FLAPWING_MPIEXEC_ENV}")
+endforeach()
+add_test(NAME coupling_wing_regression
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/wing_regression.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(coupling_wing_regression PROPERTIES LABELS "regression;mpi"
+                     RESOURCE_LOCK mpi ENVIRONMENT "${FLAPWING_MPIEXEC_ENV}")

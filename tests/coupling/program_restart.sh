@@ -42,9 +42,9 @@ grep -q "restarted from" b.log || fail "restart not reported"
 
 # Restart into the same outputs: the history keeps steps 1-2 and gets 3-4 again, identical but
 # for the wall time; the volume series continues.
-cut -d, -f1-12 a.history.csv > a.history.before
+cut -d, -f1-20 a.history.csv > a.history.before  # all but the wall time
 run 2 case.cgns "${steps[@]}" --restart a.checkpoint_00000002.h5 --set output.prefix=a > c.log
-cut -d, -f1-12 a.history.csv | diff - a.history.before || fail "continued history differs"
+cut -d, -f1-20 a.history.csv | diff - a.history.before || fail "continued history differs"
 cgnscheck a.volume.cgns > a.check 2>&1 || { cat a.check; fail "cgnscheck after continuing"; }
 
 # Bad input: every rank stops with one clear message and exit code 1, nothing hangs.

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs an example case shortened (every example is also a test): builds its case file with
-# flapwing-case, runs it on 2 ranks with the given overrides, and checks the run finished with
+# flapwing-case (examples with a case.toml) or flapwing-wing-grid on the coarse wing grid
+# (examples with a settings.toml), runs it on 2 ranks with the given overrides, and checks the run finished with
 # a history and outputs that pass cgnscheck.
 # Arguments: <build dir> <source dir> <example> [--set key=value ...]
 set -euo pipefail
@@ -10,7 +11,12 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/flapwing-example.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 cd "$work"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-"$build/tools/flapwing-case" "$src/examples/$example/case.toml" -o case.cgns
+if [ -f "$src/examples/$example/settings.toml" ]; then
+  "$build/tools/flapwing-wing-grid" --level coarse --settings "$src/examples/$example/settings.toml" \
+    -o case.cgns > grid.log || { cat grid.log; echo "FAILED: grid"; exit 1; }
+else
+  "$build/tools/flapwing-case" "$src/examples/$example/case.toml" -o case.cgns
+fi
 mpirun -np 2 --oversubscribe "$build/coupling/flapwing" case.cgns --set output.prefix=run "$@" |
   tee run.log
 grep -q "done in" run.log || { echo "FAILED: run did not finish"; exit 1; }
