@@ -225,6 +225,7 @@ CoupledStep WingCoupling::step(double t, double dt, std::ostream* log) {
   // Flexible wing: implicit coupling sub-iterations.
   const int max_sub = int(s.integer("coupling.max_subiterations"));
   const double tol = s.real("coupling.tolerance");
+  const double fluid_drop = s.real("coupling.fluid_drop");
   Eigen::VectorXd x = x_n_;
   if (steps_ >= 2 && s.text("coupling.predictor") == "linear") x = 2.0 * x_n_ - x_nm1_;
   double r0 = 0.0;
@@ -246,7 +247,7 @@ CoupledStep WingCoupling::step(double t, double dt, std::ostream* log) {
     out.residual_first = r0;
     out.residual_last = rep.last.total();
     out.fluid_drop = std::log10(r0 / rep.last.total());
-    const bool fluid_ok = out.fluid_drop >= drop;
+    const bool fluid_ok = out.fluid_drop >= fluid_drop;
     from_beam_interface_vector(motion_, t + dt, length_, beam_->reference(), x, bx, bR);
     const Eigen::VectorXd f = gathered_beam_loads(faces, bx);
     // Rank 0: beam step, residual, next interface value; broadcast [status, residual, x].
@@ -282,8 +283,8 @@ CoupledStep WingCoupling::step(double t, double dt, std::ostream* log) {
   if (!out.converged && log && comm_.is_root())
     *log << "  WARNING: step at t = " << std::setprecision(6) << t + dt << " s reached "
          << max_sub << " sub-iterations without converging (interface residual "
-         << std::setprecision(3) << out.interface_residual << " > " << tol << ", fluid drop "
-         << out.fluid_drop << " of " << drop << " decades); accepted and marked in the history\n";
+         << std::setprecision(3) << out.interface_residual << " (" << tol << "), fluid drop "
+         << out.fluid_drop << " (" << fluid_drop << ") decades); accepted and marked in the history\n";
   ale_->accept();
   if (comm_.is_root()) {
     beam_->accept();

@@ -123,6 +123,9 @@ const std::vector<KeySpec>& settings_schema() {
        "sub-iteration cap per step (a step that reaches it is reported as not converged)"},
       {"coupling.tolerance", T::Real, "1.0e-4", 1e-14, 1.0, {},
        "interface residual |x~ - x| / max(|x~|, 1e-6 sqrt(n)) of the beam displacements"},
+      {"coupling.fluid_drop", T::Real, "1.5", 0.0, 20.0, {},
+       "a step has converged when, besides the interface residual, the fluid residual is this "
+       "many decades below the first residual of the step"},
       {"coupling.accelerator", T::String, "\"iqn-ils\"", -kInf, kInf,
        {"constant", "aitken", "iqn-ils"}, "sub-iteration acceleration"},
       {"coupling.relaxation", T::Real, "0.5", 1e-6, 2.0, {},
