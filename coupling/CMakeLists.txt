@@ -4,7 +4,7 @@ add_library(flapwing_coupling setup.cpp flow_setup.cpp outputs.cpp history.cpp r
             wing_coupling.cpp)
 add_library(flapwing::coupling ALIAS flapwing_coupling)
 target_link_libraries(flapwing_coupling PUBLIC flapwing::io flapwing::solver flapwing::mesh
-                      flapwing::beam Eigen3::Eigen flapwing_root)
+                      flapwing::beam flapwing_beam_case Eigen3::Eigen flapwing_root)
 
 add_executable(flapwing main.cpp)
 target_link_libraries(flapwing PRIVATE flapwing::coupling CLI11::CLI11)

@@ -21,6 +21,7 @@ class Outputs {
   // Returns the checkpoint path (root only; empty if none was written).
   std::string write(const CaseSetup& setup, const State& st, bool volume, bool surface,
                     bool checkpoint);
+  std::string base() const { return base_; }  // output.directory / output.prefix
   std::string volume_path() const { return base_ + ".volume.cgns"; }
   std::string surface_path() const { return base_ + ".surface.cgns"; }
   std::string checkpoint_prefix() const { return base_ + ".checkpoint"; }

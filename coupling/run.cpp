@@ -118,6 +118,7 @@ void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) 
   if (st.step == first) {
     flow.residual();  // fills ghosts for the surface output
     out.write(setup, st, true, true, last == first);
+    wing.write_beam(out.base(), st.step, st.time);
   }
   const auto t_loop = Clock::now();
   long cell_iterations = 0, unconverged = 0;
@@ -143,9 +144,10 @@ void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) 
       print_progress(log, row, last, unsteady, wing.flexible(), flow.current_cfl(),
                      seconds_since(t_step), step < last ? per * double(last - step) : 0.0);
     }
-    out.write(setup, st, due(st.step, first, last, s.integer("output.volume_interval")),
-              due(st.step, first, last, s.integer("output.surface_interval")),
+    const bool surface = due(st.step, first, last, s.integer("output.surface_interval"));
+    out.write(setup, st, due(st.step, first, last, s.integer("output.volume_interval")), surface,
               due(st.step, first, last, s.integer("output.checkpoint_interval")));
+    if (surface) wing.write_beam(out.base(), st.step, st.time);
   }
   if (root) {
     const double t_iter = seconds_since(t_loop);

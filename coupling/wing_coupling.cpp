@@ -4,6 +4,9 @@
 #include <iomanip>
 #include <limits>
 
+#include <sstream>
+
+#include "beam/case.hpp"
 #include "coupling/flow_setup.hpp"
 #include "mesh/error.hpp"
 #include "mesh/zone_data.hpp"
@@ -297,6 +300,16 @@ CoupledStep WingCoupling::step(double t, double dt, std::ostream* log) {
   out.tip_z = tip_z_;
   out.tip_twist = tip_twist_;
   return out;
+}
+
+std::string WingCoupling::write_beam(const std::string& base, long step, double t) const {
+  if (!beam_ || !comm_.is_root()) return {};
+  std::ostringstream path;
+  path << base << ".beam_" << std::setw(8) << std::setfill('0') << step << ".vtk";
+  std::ostringstream title;
+  title << "flapwing beam, step " << step << ", t = " << std::setprecision(9) << t << " s";
+  beam::write_vtk(path.str(), beam_->structure(), beam_->accepted(), title.str());
+  return path.str();
 }
 
 void WingCoupling::save(io::Checkpoint& c) const {

@@ -56,6 +56,10 @@ class WingCoupling {
   double tip_z() const { return tip_z_; }
   double tip_twist() const { return tip_twist_; }
 
+  // Beam line output (rank 0, flexible wings): legacy-VTK polyline <base>.beam_<step>.vtk with
+  // displacement, rotation vector and warping, a file series ParaView opens. Returns the path.
+  std::string write_beam(const std::string& base, long step, double t) const;
+
   // Checkpoints (collective): adds grid levels, beam and accelerator state; restores them.
   void save(io::Checkpoint& c) const;
   void restore(const io::Checkpoint& c, double dt);

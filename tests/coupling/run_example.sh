@@ -24,4 +24,8 @@ grep -q "done in" run.log || { echo "FAILED: run did not finish"; exit 1; }
 for f in run.volume.cgns run.surface.cgns; do
   cgnscheck "$f" > check.log 2>&1 || { cat check.log; echo "FAILED: cgnscheck $f"; exit 1; }
 done
+if grep -q '^model = "beam"' "$src/examples/$example/settings.toml" 2>/dev/null; then
+  ls run.beam_*.vtk > /dev/null 2>&1 || { echo "FAILED: no beam line output"; exit 1; }
+  grep -q "^POINTS 11 " run.beam_00000000.vtk || { echo "FAILED: beam VTK has no 11 points"; exit 1; }
+fi
 echo "example $example: OK"
