@@ -1,7 +1,7 @@
 #include "coupling/history.hpp"
 
-#include <filesystem>
 #include <cstdlib>
+#include <filesystem>
 #include <iomanip>
 #include <string>
 #include <vector>

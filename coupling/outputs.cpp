@@ -3,8 +3,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "io/checkpoint.hpp"
 #include "coupling/wing_coupling.hpp"
+#include "io/checkpoint.hpp"
 #include "mesh/error.hpp"
 #include "mesh/zone_data.hpp"
 
@@ -33,7 +33,8 @@ void on_root(const mesh::Comm& comm, Fn&& fn) {
 }
 
 // One field of every local block of the flow solver.
-std::vector<const mesh::CellField*> pointers(const State& st, mesh::CellField solver::BlockFlow::*f) {
+std::vector<const mesh::CellField*> pointers(const State& st,
+                                             mesh::CellField solver::BlockFlow::*f) {
   std::vector<const mesh::CellField*> p;
   for (const auto& b : st.flow->blocks()) p.push_back(&(b.*f));
   return p;
@@ -87,8 +88,10 @@ std::string Outputs::write(const CaseSetup& setup, const State& st, bool volume,
 
 void Outputs::write_volume(const CaseSetup& setup, const State& st, const ZoneNodes& xyz) {
   const auto& zones = setup.file.grid;
-  const auto q = mesh::gather_zone_cells(setup.part, zones, pointers(st, &solver::BlockFlow::q), comm_);
-  const double gm2 = setup.settings.real("flow.gamma") * std::pow(setup.settings.real("flow.mach"), 2);
+  const auto q =
+      mesh::gather_zone_cells(setup.part, zones, pointers(st, &solver::BlockFlow::q), comm_);
+  const double gm2 =
+      setup.settings.real("flow.gamma") * std::pow(setup.settings.real("flow.mach"), 2);
   on_root(comm_, [&] {
     std::vector<io::ZoneSolution> data(zones.blocks.size());
     for (std::size_t z = 0; z < zones.blocks.size(); ++z) {
@@ -138,8 +141,8 @@ void Outputs::write_surface(const CaseSetup& setup, const State& st, const ZoneN
           c[d] = mesh::face_is_max(pt.face) ? b.cells[d] - 1 : 0;
           c[t0] = c0;
           c[t1] = c1;
-          const long face = long(c1 + b.zone_offset[t1] - zr.lo[t1]) * n0 +
-                            (c0 + b.zone_offset[t0] - zr.lo[t0]);
+          const long face =
+              long(c1 + b.zone_offset[t1] - zr.lo[t1]) * n0 + (c0 + b.zone_offset[t0] - zr.lo[t0]);
           // Wall pressure: mean of the interior cell and its ghost (the face value).
           mesh::Ijk g = c;
           g[d] += mesh::face_is_max(pt.face) ? 1 : -1;

@@ -55,8 +55,8 @@ void print_progress(std::ostream& log, const HistoryRow& row, long last, bool un
                     bool flexible, double cfl, double step_seconds, double eta) {
   log << "  step " << row.step << "/" << last;
   if (unsteady) log << "  t " << std::setprecision(5) << row.time << " s";
-  if (row.t_over_T != 0.0) log << "  t/T " << std::fixed << std::setprecision(3) << row.t_over_T
-                               << std::defaultfloat;
+  if (row.t_over_T != 0.0)
+    log << "  t/T " << std::fixed << std::setprecision(3) << row.t_over_T << std::defaultfloat;
   if (flexible)
     log << "  sub " << row.subiterations << "  res " << std::setprecision(2)
         << row.interface_residual;
@@ -103,8 +103,8 @@ void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) 
   }
   if (root && wing.moving())
     log << "  " << (wing.flexible() ? "flexible" : "rigid") << " wing, f = " << f
-        << " Hz, k = " << M_PI * f * s.real("flow.length") / s.real("flow.velocity")
-        << ", " << std::setprecision(4) << 1.0 / (f * s.real("time.dt")) << " steps per period"
+        << " Hz, k = " << M_PI * f * s.real("flow.length") / s.real("flow.velocity") << ", "
+        << std::setprecision(4) << 1.0 / (f * s.real("time.dt")) << " steps per period"
         << (wing.flexible() ? ", accelerator " + s.text("coupling.accelerator") : "") << "\n";
   const bool unsteady = cfg.unsteady;
   const long first = st.step;
@@ -131,12 +131,23 @@ void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) 
     if (unsteady) st.time = s.real("time.dt") * double(step);
     cell_iterations += long(cs.pseudo_iterations) * setup.part.pieces.num_cells();
     const solver::Vec3 cf = coef * cs.loads.total();
-    HistoryRow row{st.step, st.time, st.time * f, cf.dot(e_lift), -cf.dot(e_drag), cf,
+    HistoryRow row{st.step,
+                   st.time,
+                   st.time * f,
+                   cf.dot(e_lift),
+                   -cf.dot(e_drag),
+                   cf,
                    coef * cs.loads.moment,
                    z0 > 0.0 ? cs.tip_z / z0 : cs.tip_z / s.real("flow.length"),
-                   cs.tip_twist * 180.0 / M_PI, cs.subiterations, cs.pseudo_iterations,
-                   cs.interface_residual, cs.fluid_drop, cs.converged, cs.residual_first,
-                   cs.residual_last, seconds_since(t0)};
+                   cs.tip_twist * 180.0 / M_PI,
+                   cs.subiterations,
+                   cs.pseudo_iterations,
+                   cs.interface_residual,
+                   cs.fluid_drop,
+                   cs.converged,
+                   cs.residual_first,
+                   cs.residual_last,
+                   seconds_since(t0)};
     if (wing.flexible() && !cs.converged) ++unconverged;
     history.append(row);
     if (root) {

@@ -7,7 +7,9 @@ namespace flapwing::coupling {
 
 namespace {
 
-beam::Vec3 vec(const std::array<double, 3>& a) { return beam::Vec3(a[0], a[1], a[2]); }
+beam::Vec3 vec(const std::array<double, 3>& a) {
+  return beam::Vec3(a[0], a[1], a[2]);
+}
 
 beam::Section wing_section(const io::Settings& s) {
   const double width = s.real("structure.width"), thickness = s.real("structure.thickness");
@@ -65,6 +67,8 @@ beam::StepReport WingBeam::solve(double dt, const Eigen::VectorXd& loads) {
   return hht_->solve_step(dt);
 }
 
-void WingBeam::accept() { hht_->accept(); }
+void WingBeam::accept() {
+  hht_->accept();
+}
 
 }  // namespace flapwing::coupling

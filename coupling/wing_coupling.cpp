@@ -15,8 +15,12 @@ namespace flapwing::coupling {
 
 namespace {
 
-beam::Vec3 to_eigen(const mesh::Vec3& a) { return beam::Vec3(a[0], a[1], a[2]); }
-mesh::Vec3 to_array(const beam::Vec3& a) { return {a[0], a[1], a[2]}; }
+beam::Vec3 to_eigen(const mesh::Vec3& a) {
+  return beam::Vec3(a[0], a[1], a[2]);
+}
+mesh::Vec3 to_array(const beam::Vec3& a) {
+  return {a[0], a[1], a[2]};
+}
 
 // Runs fn on every rank; a RunError or InputError on any rank stops all of them with the
 // message of the lowest failing rank (no rank waits in a collective that never comes).
@@ -64,13 +68,17 @@ WingCoupling::WingCoupling(CaseSetup& setup, solver::FlowSolver& flow, const mes
   moving_ = flexible || motion_.plunge_amplitude != 0.0 || motion_.pitch_amplitude != 0.0;
   if (!moving_) return;
   if (s.text("time.mode") != "unsteady")
-    throw InputError(setup.file.path + ": a moving or flexible wing needs 'time.mode' = "
-                     "\"unsteady\" (it is \"" + s.text("time.mode") + "\")");
+    throw InputError(setup.file.path +
+                     ": a moving or flexible wing needs 'time.mode' = "
+                     "\"unsteady\" (it is \"" +
+                     s.text("time.mode") + "\")");
   if (flexible && !(motion_.frequency > 0.0))
-    throw InputError("settings: 'structure.model' = \"beam\" needs a prescribed root motion "
-                     "('motion.frequency' > 0)");
+    throw InputError(
+        "settings: 'structure.model' = \"beam\" needs a prescribed root motion "
+        "('motion.frequency' > 0)");
   grid_ = std::make_unique<WingGrid>(
-      setup, motion_, flexible ? std::optional<mesh::DeformOptions>(deform_options(s)) : std::nullopt);
+      setup, motion_,
+      flexible ? std::optional<mesh::DeformOptions>(deform_options(s)) : std::nullopt);
   ale_ = std::make_unique<solver::MovingGrid>(setup.part, setup.metrics, *setup.halo);
   if (flexible) {
     beam_ = std::make_unique<WingBeam>(s, motion_);
@@ -176,9 +184,9 @@ Eigen::VectorXd WingCoupling::gathered_beam_loads(const std::vector<solver::Wall
   // A fixed order of the faces whatever the partition: the sums do not depend on it.
   std::vector<std::pair<FaceKey, std::size_t>> order;
   for (std::size_t e = 0; e < all.size(); e += kPer)
-    order.push_back({FaceKey{int(all[e]), int(all[e + 1]), int(all[e + 2]), int(all[e + 3]),
-                             int(all[e + 4])},
-                     e});
+    order.push_back(
+        {FaceKey{int(all[e]), int(all[e + 1]), int(all[e + 2]), int(all[e + 3]), int(all[e + 4])},
+         e});
   std::sort(order.begin(), order.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<Station> st;
@@ -209,8 +217,8 @@ CoupledStep WingCoupling::step(double t, double dt, std::ostream* log) {
   if (!beam_) {  // a wing at rest or in prescribed rigid motion: one fluid solve
     const solver::PseudoReport rep = flow_.solve(max_iter, drop);
     flow_.residual();
-    out.loads = solver::integrate_loads(
-        solver::wall_face_loads(flow_, setup_.part, setup_.metrics), about, comm_);
+    out.loads = solver::integrate_loads(solver::wall_face_loads(flow_, setup_.part, setup_.metrics),
+                                        about, comm_);
     out.subiterations = 1;
     out.pseudo_iterations = rep.iterations;
     out.residual_first = rep.first.total();
@@ -284,10 +292,10 @@ CoupledStep WingCoupling::step(double t, double dt, std::ostream* log) {
     x = Eigen::Map<const Eigen::VectorXd>(msg.data() + 2, Eigen::Index(msg.size() - 2));
   }
   if (!out.converged && log && comm_.is_root())
-    *log << "  WARNING: step at t = " << std::setprecision(6) << t + dt << " s reached "
-         << max_sub << " sub-iterations without converging (interface residual "
-         << std::setprecision(3) << out.interface_residual << " (" << tol << "), fluid drop "
-         << out.fluid_drop << " (" << fluid_drop << ") decades); accepted and marked in the history\n";
+    *log << "  WARNING: step at t = " << std::setprecision(6) << t + dt << " s reached " << max_sub
+         << " sub-iterations without converging (interface residual " << std::setprecision(3)
+         << out.interface_residual << " (" << tol << "), fluid drop " << out.fluid_drop << " ("
+         << fluid_drop << ") decades); accepted and marked in the history\n";
   ale_->accept();
   if (comm_.is_root()) {
     beam_->accept();
@@ -321,7 +329,8 @@ void WingCoupling::save(io::Checkpoint& c) const {
     return p;
   };
   const auto& zones = setup_.file.grid;
-  c.zone_fields["grid_n"] = mesh::gather_zone_nodes(setup_.part, zones, ptrs(ale_->level_n()), comm_);
+  c.zone_fields["grid_n"] =
+      mesh::gather_zone_nodes(setup_.part, zones, ptrs(ale_->level_n()), comm_);
   c.zone_fields["grid_nm1"] =
       mesh::gather_zone_nodes(setup_.part, zones, ptrs(ale_->level_nm1()), comm_);
   c.zone_fields["grid_nm2"] =
@@ -343,7 +352,8 @@ void WingCoupling::restore(const io::Checkpoint& c, double dt) {
   auto need = [&](const auto& map, const std::string& name) -> const auto& {
     const auto it = map.find(name);
     if (it == map.end())
-      throw InputError("checkpoint: no '" + name + "' (was it written by a run of another kind "
+      throw InputError("checkpoint: no '" + name +
+                       "' (was it written by a run of another kind "
                        "of case? a moving or flexible wing needs its grid and beam state)");
     return it->second;
   };

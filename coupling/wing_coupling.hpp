@@ -35,8 +35,8 @@ struct CoupledStep {
   double fluid_drop = 0.0;          // decades below the first fluid residual of the step
   double residual_first = 0.0, residual_last = 0.0;
   bool converged = false;
-  solver::Loads loads;  // non-dimensional, about the loads.moment_centre
-  double tip_z = 0.0;   // absolute vertical position of the wing tip (beam tip node), m
+  solver::Loads loads;     // non-dimensional, about the loads.moment_centre
+  double tip_z = 0.0;      // absolute vertical position of the wing tip (beam tip node), m
   double tip_twist = 0.0;  // elastic twist of the tip section about the beam axis, rad
 };
 
@@ -46,7 +46,7 @@ class WingCoupling {
   WingCoupling(const WingCoupling&) = delete;
   WingCoupling& operator=(const WingCoupling&) = delete;
 
-  bool moving() const { return moving_; }      // prescribed motion or a flexible wing
+  bool moving() const { return moving_; }  // prescribed motion or a flexible wing
   bool flexible() const { return beam_ != nullptr; }
   // A fresh start at t0 (s): the grid is placed at t0, the beam moves rigidly with its root.
   void start(double t0);
@@ -72,7 +72,7 @@ class WingCoupling {
   };
   void place(double t, const Eigen::VectorXd* x, bool stage, double dt);
   Eigen::VectorXd gathered_beam_loads(const std::vector<solver::WallFaceLoad>& faces,
-                                      const std::vector<beam::Vec3>& beam_x) ;
+                                      const std::vector<beam::Vec3>& beam_x);
   beam::Vec3 reference_face_centre(const FaceKey& k) const;
   void set_tip(double t, const std::vector<beam::Vec3>& x, const std::vector<beam::Mat3>& R);
   solver::Loads loads_now();
@@ -85,12 +85,12 @@ class WingCoupling {
   mesh::RigidMotion motion_;
   std::unique_ptr<WingGrid> grid_;
   std::unique_ptr<solver::MovingGrid> ale_;
-  std::unique_ptr<WingBeam> beam_;         // every rank has the geometry; rank 0 solves
+  std::unique_ptr<WingBeam> beam_;            // every rank has the geometry; rank 0 solves
   std::unique_ptr<Accelerator> accelerator_;  // rank 0
-  std::vector<Station> wall_stations_;     // of grid_->wall_points()
+  std::vector<Station> wall_stations_;        // of grid_->wall_points()
   std::map<FaceKey, Station> face_stations_;  // rank 0, filled on first use
-  Eigen::VectorXd x_n_, x_nm1_;            // accepted interface vectors
-  long steps_ = 0;                         // accepted steps since the start
+  Eigen::VectorXd x_n_, x_nm1_;               // accepted interface vectors
+  long steps_ = 0;                            // accepted steps since the start
   double tip_z_ = 0.0, tip_twist_ = 0.0;
 };
 

@@ -48,11 +48,14 @@ WingGrid::WingGrid(const CaseSetup& setup, const mesh::RigidMotion& motion,
   if (elastic) {
     mesh::DeformOptions o = *elastic;
     mesh::SymmetryPlane plane;
-    if (o.symmetry && mesh::symmetry_plane_of(setup.file.grid, plane)) o.plane = plane;
-    else o.symmetry = false;
+    if (o.symmetry && mesh::symmetry_plane_of(setup.file.grid, plane))
+      o.plane = plane;
+    else
+      o.symmetry = false;
     wall_points_ = mesh::unique_wall_nodes(setup.file.grid);
     if (wall_points_.empty())
-      throw InputError(setup.file.path + ": the flexible wing needs wall patches; the grid has none");
+      throw InputError(setup.file.path +
+                       ": the flexible wing needs wall patches; the grid has none");
     deformer_ = std::make_unique<mesh::GridDeformer>(reference_, wall_points_, o);
   }
 }

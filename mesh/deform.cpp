@@ -40,8 +40,10 @@ RbfOptions rbf_options(const MultiBlock& ref, const DeformOptions& o) {
   r.tolerance = o.tolerance;
   r.max_centres = o.max_centres;
   SymmetryPlane plane;
-  if (o.symmetry && o.plane) r.symmetry = o.plane;
-  else if (o.symmetry && symmetry_plane_of(ref, plane)) r.symmetry = plane;
+  if (o.symmetry && o.plane)
+    r.symmetry = o.plane;
+  else if (o.symmetry && symmetry_plane_of(ref, plane))
+    r.symmetry = plane;
   return r;
 }
 

@@ -49,18 +49,19 @@ std::vector<std::vector<double>> gather_zone_cells(const Partition& part, const 
   std::vector<std::vector<double>> out(zones.blocks.size());
   if (!comm.is_root()) return out;
   for (const Block& z : zones.blocks) out[z.id].assign(std::size_t(z.num_cells()) * nvar, 0.0);
-  unpack(part, all, counts, comm, [nvar](const Block& p) { return p.num_cells() * nvar; },
-         [&](const Block& p, const double* src) {
-           const Block& z = zones.blocks[p.zone];
-           for (int k = 0; k < p.cells[2]; ++k)
-             for (int j = 0; j < p.cells[1]; ++j)
-               for (int i = 0; i < p.cells[0]; ++i, src += nvar) {
-                 double* dst = &out[p.zone][zone_cell(z, i + p.zone_offset[0],
-                                                      j + p.zone_offset[1],
-                                                      k + p.zone_offset[2]) * nvar];
-                 for (int v = 0; v < nvar; ++v) dst[v] = src[v];
-               }
-         });
+  unpack(
+      part, all, counts, comm, [nvar](const Block& p) { return p.num_cells() * nvar; },
+      [&](const Block& p, const double* src) {
+        const Block& z = zones.blocks[p.zone];
+        for (int k = 0; k < p.cells[2]; ++k)
+          for (int j = 0; j < p.cells[1]; ++j)
+            for (int i = 0; i < p.cells[0]; ++i, src += nvar) {
+              double* dst = &out[p.zone][zone_cell(z, i + p.zone_offset[0], j + p.zone_offset[1],
+                                                   k + p.zone_offset[2]) *
+                                         nvar];
+              for (int v = 0; v < nvar; ++v) dst[v] = src[v];
+            }
+      });
   return out;
 }
 
@@ -79,9 +80,9 @@ std::vector<double> extract_piece_nodes(const std::vector<double>& zone_xyz, con
   for (int k = 0; k <= piece.cells[2]; ++k)
     for (int j = 0; j <= piece.cells[1]; ++j)
       for (int i = 0; i <= piece.cells[0]; ++i, dst += 3) {
-        const double* src = &zone_xyz[3 * zone.node_index(i + piece.zone_offset[0],
-                                                          j + piece.zone_offset[1],
-                                                          k + piece.zone_offset[2])];
+        const double* src =
+            &zone_xyz[3 * zone.node_index(i + piece.zone_offset[0], j + piece.zone_offset[1],
+                                          k + piece.zone_offset[2])];
         dst[0] = src[0];
         dst[1] = src[1];
         dst[2] = src[2];
@@ -95,7 +96,8 @@ std::vector<std::vector<double>> gather_zone_nodes(
   FLAPWING_ASSERT(piece_xyz.size() == part.local.size());
   std::vector<double> mine;
   for (std::size_t l = 0; l < part.local.size(); ++l) {
-    FLAPWING_ASSERT(long(piece_xyz[l]->size()) == 3 * part.pieces.blocks[part.local[l]].num_nodes());
+    FLAPWING_ASSERT(long(piece_xyz[l]->size()) ==
+                    3 * part.pieces.blocks[part.local[l]].num_nodes());
     mine.insert(mine.end(), piece_xyz[l]->begin(), piece_xyz[l]->end());
   }
   std::vector<int> counts;
@@ -103,20 +105,21 @@ std::vector<std::vector<double>> gather_zone_nodes(
   std::vector<std::vector<double>> out(zones.blocks.size());
   if (!comm.is_root()) return out;
   for (const Block& z : zones.blocks) out[z.id].assign(std::size_t(3) * z.num_nodes(), 0.0);
-  unpack(part, all, counts, comm, [](const Block& p) { return 3 * p.num_nodes(); },
-         [&](const Block& p, const double* src) {
-           const Block& z = zones.blocks[p.zone];
-           for (int k = 0; k <= p.cells[2]; ++k)
-             for (int j = 0; j <= p.cells[1]; ++j)
-               for (int i = 0; i <= p.cells[0]; ++i, src += 3) {
-                 double* dst = &out[p.zone][3 * z.node_index(i + p.zone_offset[0],
-                                                             j + p.zone_offset[1],
-                                                             k + p.zone_offset[2])];
-                 dst[0] = src[0];
-                 dst[1] = src[1];
-                 dst[2] = src[2];
-               }
-         });
+  unpack(
+      part, all, counts, comm, [](const Block& p) { return 3 * p.num_nodes(); },
+      [&](const Block& p, const double* src) {
+        const Block& z = zones.blocks[p.zone];
+        for (int k = 0; k <= p.cells[2]; ++k)
+          for (int j = 0; j <= p.cells[1]; ++j)
+            for (int i = 0; i <= p.cells[0]; ++i, src += 3) {
+              double* dst =
+                  &out[p.zone][3 * z.node_index(i + p.zone_offset[0], j + p.zone_offset[1],
+                                                k + p.zone_offset[2])];
+              dst[0] = src[0];
+              dst[1] = src[1];
+              dst[2] = src[2];
+            }
+      });
   return out;
 }
 
@@ -127,9 +130,10 @@ void extract_piece_cells(const std::vector<double>& zone_cells, const Block& zon
   for (int k = 0; k < piece.cells[2]; ++k)
     for (int j = 0; j < piece.cells[1]; ++j)
       for (int i = 0; i < piece.cells[0]; ++i) {
-        const double* src = &zone_cells[zone_cell(zone, i + piece.zone_offset[0],
-                                                  j + piece.zone_offset[1],
-                                                  k + piece.zone_offset[2]) * nvar];
+        const double* src =
+            &zone_cells[zone_cell(zone, i + piece.zone_offset[0], j + piece.zone_offset[1],
+                                  k + piece.zone_offset[2]) *
+                        nvar];
         double* dst = field(i, j, k);
         for (int v = 0; v < nvar; ++v) dst[v] = src[v];
       }

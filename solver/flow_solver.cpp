@@ -80,8 +80,7 @@ void FlowSolver::assemble_residual() {
     std::vector<mesh::CellField*> g;
     for (std::size_t l = 0; l < blocks_.size(); ++l) {
       cell_gradients((*metrics_)[l], blocks_[l].q.view(), blocks_[l].grad.view());
-      extrapolate_boundary_gradients(part_.pieces.blocks[part_.local[l]],
-                                     blocks_[l].grad.view());
+      extrapolate_boundary_gradients(part_.pieces.blocks[part_.local[l]], blocks_[l].grad.view());
       g.push_back(&blocks_[l].grad);
     }
     halo_.exchange(g);

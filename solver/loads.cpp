@@ -41,12 +41,13 @@ std::vector<WallFaceLoad> wall_face_loads(const FlowSolver& flow, const mesh::Pa
           for (int c = 0; c < 3; ++c) w.zone_cell[c] = in[c] + b.zone_offset[c];
           w.area = S;
           const double* xc = m.centre.raw().data();
-          w.centre = 0.5 * (Eigen::Map<const Vec3>(xc + 3 * ci) + Eigen::Map<const Vec3>(xc + 3 * cg));
+          w.centre =
+              0.5 * (Eigen::Map<const Vec3>(xc + 3 * ci) + Eigen::Map<const Vec3>(xc + 3 * cg));
           w.pressure = pressure_force(0.5 * (qi[kP] + qg[kP]), p_inf, S);
           w.viscous = Vec3::Zero();
           if (cfg.viscous) {
-            const PrimitiveGradient gr = hi ? face_gradient(m, q, g, ci, cg)
-                                            : face_gradient(m, q, g, cg, ci);
+            const PrimitiveGradient gr =
+                hi ? face_gradient(m, q, g, ci, cg) : face_gradient(m, q, g, cg, ci);
             w.viscous = viscous_force(cfg.gas, 0.5 * (qi + qg), gr, S);
           }
           out.push_back(w);

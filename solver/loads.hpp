@@ -14,14 +14,14 @@ namespace flapwing::solver {
 
 // Force of the fluid on the body through one wall face (non-dimensional: rho U^2 L^2).
 struct WallFaceLoad {
-  int zone = -1;        // input zone of the face
-  int zone_patch = -1;  // patch index in that zone
+  int zone = -1;                 // input zone of the face
+  int zone_patch = -1;           // patch index in that zone
   mesh::Ijk zone_cell{0, 0, 0};  // the wall cell in zone indices (with zone and patch: a
                                  // key of the face independent of the partition)
-  Vec3 centre;          // face centre
-  Vec3 area;            // area vector out of the fluid (into the body)
-  Vec3 pressure;        // (p - p_inf) S
-  Vec3 viscous;         // -tau S
+  Vec3 centre;                   // face centre
+  Vec3 area;                     // area vector out of the fluid (into the body)
+  Vec3 pressure;                 // (p - p_inf) S
+  Vec3 viscous;                  // -tau S
 };
 
 // Every wall face of the local pieces (faces of Wall patches), in a fixed order.

@@ -43,9 +43,9 @@ class MovingGrid {
 
  private:
   void update_metrics();
-  void set_motion(std::size_t l, const std::vector<double>& x_new,
-                  const std::vector<double>& x_old, const std::vector<double>& x_older,
-                  const mesh::FaceField& dv_new, const mesh::FaceField* dv_old, double dt);
+  void set_motion(std::size_t l, const std::vector<double>& x_new, const std::vector<double>& x_old,
+                  const std::vector<double>& x_older, const mesh::FaceField& dv_new,
+                  const mesh::FaceField* dv_old, double dt);
 
   mesh::Partition& part_;
   std::vector<mesh::BlockMetrics>& metrics_;

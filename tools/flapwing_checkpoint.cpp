@@ -25,14 +25,15 @@ double max_diff(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 void info(const Checkpoint& c, const std::string& path) {
-  std::cout << path << ": step " << c.step << ", time " << std::setprecision(17) << c.time
-            << ", " << c.zone_names.size() << " zones\n";
+  std::cout << path << ": step " << c.step << ", time " << std::setprecision(17) << c.time << ", "
+            << c.zone_names.size() << " zones\n";
   for (const auto& [name, zones] : c.zone_fields) {
     std::size_t n = 0;
     for (const auto& z : zones) n += z.size();
     std::cout << "  zone field " << name << ": " << n << " values\n";
   }
-  for (const auto& [name, v] : c.global) std::cout << "  global " << name << ": " << v.size() << "\n";
+  for (const auto& [name, v] : c.global)
+    std::cout << "  global " << name << ": " << v.size() << "\n";
   for (const auto& [name, v] : c.integers)
     std::cout << "  integers " << name << ": " << v.size() << "\n";
 }
