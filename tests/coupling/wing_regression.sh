@@ -26,6 +26,11 @@ grep -q "flexible wing, f = 1.738 Hz, k = 1.82" a.log || fail "motion summary"
 grep -q "step 4/4" a.log || fail "progress lines"
 [ "$(wc -l < a.history.csv)" -eq 5 ] || fail "history has a header and 4 rows"
 head -1 a.history.csv | grep -q "t_over_T,CL,CT" || fail "history header"
+# A step that reached the sub-iteration cap is marked in the history and warned about in the log.
+unconverged=$(awk -F, 'NR > 1 && $18 == 0' a.history.csv | wc -l)
+warned=$(grep -c "WARNING: step at t" a.log || true)
+[ "$unconverged" -eq "$warned" ] || fail "$unconverged unconverged steps but $warned warnings"
+echo "unconverged steps (cap of 4 sub-iterations): $unconverged"
 
 run 2 wing.cgns "${short[@]}" --restart a.checkpoint_00000002.h5 --set output.prefix=b > b.log ||
   { cat b.log; fail "restart"; }
