@@ -15,9 +15,11 @@ using Map5 = Eigen::Map<Vec5>;
 struct AfAdiWork {
   // One line: lower, diagonal, upper blocks and right-hand side / solution.
   std::vector<Mat5> lower, diag, upper;
+  std::vector<Mat5> n;  // N of the line's cells (the diagonal's start, and N x afterwards)
   std::vector<Vec5> rhs;
   void size_line(int len) {
     if (int(diag.size()) >= len) return;
+    n.resize(len);
     lower.resize(len);
     diag.resize(len);
     upper.resize(len);
@@ -157,7 +159,8 @@ void AfAdi::solve(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMet
         c[t1] = c1;
         for (int t = 0; t < len; ++t) {
           c[d] = t;
-          w.diag[t] = n_matrix(c[0], c[1], c[2]);
+          w.n[t] = n_matrix(c[0], c[1], c[2]);
+          w.diag[t] = w.n[t];
           w.lower[t].setZero();
           w.upper[t].setZero();
           w.rhs[t] = CMap5(dq(c[0], c[1], c[2]));
@@ -201,7 +204,7 @@ void AfAdi::solve(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMet
         for (int t = 0; t < len; ++t) {
           c[d] = t;
           Map5 out(dq(c[0], c[1], c[2]));
-          if (d < 2) out = n_matrix(c[0], c[1], c[2]) * w.rhs[t];
+          if (d < 2) out = w.n[t] * w.rhs[t];
           else out = w.rhs[t];
         }
       }

@@ -40,4 +40,13 @@ compare a.history.csv b.history.csv 1e-10 3 || fail "restarted history differs"
 
 run 1 wing.cgns "${short[@]}" --set output.prefix=c > c.log || { cat c.log; fail "np 1"; }
 compare a.history.csv c.history.csv 1e-10 || fail "np 1 and np 2 histories differ"
+# Bad wing settings stop at --check with a message naming the key and value.
+expect_error() {
+  local want=$1; shift
+  if out=$(run 2 wing.cgns --check "$@" 2>&1); then fail "expected failure: $*"; fi
+  echo "$out" | grep -qF -- "$want" || { echo "$out"; fail "message '$want' missing for: $*"; }
+}
+expect_error "'motion.frequency' = 0.000000 but the plunge" --set motion.frequency=0
+expect_error "'structure.thickness' = 0.200000 m exceeds" --set structure.thickness=0.2
+expect_error "needs 'time.mode' = \"unsteady\"" --set time.mode=steady
 echo "wing regression: OK"
