@@ -93,7 +93,16 @@ Eigen::Matrix<double, Rows, 12> times_Et(const Eigen::Matrix<double, Rows, 12>& 
 // E d(G n)/dq for fixed n = m1 + m2: the variation of eta, eta11, eta12, eta21, eta22 with the
 // nodal rotations (Battini & Pacoste keep only the 1/l_n part, in the E G a r^T term; the full
 // variation is needed for an exact tangent when the nodal b-vectors leave the e1-e2 plane).
-Mat12 eta_variation_term(const RigidFrame& fr, const Vec3& n, const Mat3x12& GtEt) {
+using Row12 = Eigen::Matrix<double, 1, 12>;
+
+// Derivatives of the frame scalars eta, eta11, eta12, eta21, eta22 (the entries of G) with
+// respect to the 12 translational/rotational element DOFs (internal order, global components,
+// R_i <- exp(w_i) R_i): from d(R_r^T q) = skew(R_r^T q) G^T E^T dq + R_r^T dq.
+struct FrameScalarVariations {
+  Row12 deta, d11, d12, d21, d22;
+};
+
+FrameScalarVariations frame_scalar_variations(const RigidFrame& fr, const Mat3x12& GtEt) {
   const Mat3& Rr = fr.Rr;
   Mat3x12 Dq = skew(fr.ql).lazyProduct(GtEt), Dq1 = skew(fr.q1l).lazyProduct(GtEt),
           Dq2 = skew(fr.q2l).lazyProduct(GtEt);
@@ -102,11 +111,19 @@ Mat12 eta_variation_term(const RigidFrame& fr, const Vec3& n, const Mat3x12& GtE
   Dq1.middleCols<3>(3) -= skew(fr.q1l) * Rr.transpose();
   Dq2.middleCols<3>(9) -= skew(fr.q2l) * Rr.transpose();
   const double qy = fr.ql[1];
-  const Eigen::Matrix<double, 1, 12> deta = (Dq.row(0) - fr.eta * Dq.row(1)) / qy;
-  const Eigen::Matrix<double, 1, 12> d11 = (Dq1.row(0) - fr.e11 * Dq.row(1)) / qy;
-  const Eigen::Matrix<double, 1, 12> d12 = (Dq1.row(1) - fr.e12 * Dq.row(1)) / qy;
-  const Eigen::Matrix<double, 1, 12> d21 = (Dq2.row(0) - fr.e21 * Dq.row(1)) / qy;
-  const Eigen::Matrix<double, 1, 12> d22 = (Dq2.row(1) - fr.e22 * Dq.row(1)) / qy;
+  FrameScalarVariations d;
+  d.deta = (Dq.row(0) - fr.eta * Dq.row(1)) / qy;
+  d.d11 = (Dq1.row(0) - fr.e11 * Dq.row(1)) / qy;
+  d.d12 = (Dq1.row(1) - fr.e12 * Dq.row(1)) / qy;
+  d.d21 = (Dq2.row(0) - fr.e21 * Dq.row(1)) / qy;
+  d.d22 = (Dq2.row(1) - fr.e22 * Dq.row(1)) / qy;
+  return d;
+}
+
+Mat12 eta_variation_term(const RigidFrame& fr, const Vec3& n, const Mat3x12& GtEt) {
+  const Mat3& Rr = fr.Rr;
+  const FrameScalarVariations v = frame_scalar_variations(fr, GtEt);
+  const Row12 &deta = v.deta, &d11 = v.d11, &d12 = v.d12, &d21 = v.d21, &d22 = v.d22;
   Mat12 dGn = Mat12::Zero();  // local components of d(G n)
   const double l = fr.ln;
   dGn.row(2) = n[0] / l * deta;
@@ -336,9 +353,10 @@ Vec14 CorotationalBeam::inertia(const ElementConfig& c, const Vec14& ve, const V
   g -= M * cvec;             // E M_L dE^T/dt v
   g -= W.transpose() * sum;  // - dT/dq through the frame rotation
   if (Mout) *Mout = to_element(M);
-  if (Cout) {
+  Mat14 C;
+  if (Cout || Kout) {
     // C = dg/dv term by term; dc_j = d(omega_r x v_j)/dv = -skew(v_j) W + skew(omega_r) S_j.
-    Mat14 C = Mat14::Zero();
+    C.setZero();
     Mat3x14 dsum = Mat3x14::Zero();
     Eigen::Matrix<double, 14, 3> Y = Eigen::Matrix<double, 14, 3>::Zero();
     const Mat3 Sw = skew(wr);
@@ -359,10 +377,14 @@ Vec14 CorotationalBeam::inertia(const ElementConfig& c, const Vec14& ve, const V
           M.middleCols<3>(3 * j).lazyProduct(Sw);  // - M skew(wr) S_j
     C.noalias() += Y.lazyProduct(W);
     C.noalias() -= W.transpose().lazyProduct(dsum);
-    *Cout = to_element(C);
+    if (Cout) *Cout = to_element(C);
   }
   if (Kout) {
-    // d(E M_L E^T a) = [dw_r x (M a)_j] - E M_L [Rr^T (dw_r x a_j)], dw_r = W dq.
+    // d f_k / dq at fixed (v, a) along R_i <- exp(w_i) R_i, f_k = M(q) a + g(q, v): the
+    // consistent linearisation of the co-rotated inertia (Le, Battini & Hjiaj 2014, with the
+    // frame variation of Battini & Pacoste 2002). M depends on q through R_r only, g through
+    // R_r (in M and W = R_r G^T E^T) and the frame scalars l_n, eta, eta_ij (in G).
+    // (i) d(E M_L E^T a) = [dw_r x (M a)_j] - E M_L [Rr^T (dw_r x a_j)], dw_r = W dq.
     const Vec14 Ma = M * a;
     Mat14 K = Mat14::Zero(), Z = Mat14::Zero();
     for (int j = 0; j < 4; ++j) {
@@ -370,6 +392,46 @@ Vec14 CorotationalBeam::inertia(const ElementConfig& c, const Vec14& ve, const V
       Z.middleRows<3>(3 * j).noalias() = skew(a.segment<3>(3 * j)).lazyProduct(W);
     }
     K.noalias() += M.lazyProduct(Z);
+    // (ii) Rotation of the frame at fixed frame scalars: every term of g is built from M, W and
+    // v by products and cross products, so g(Q M Q^T, Q W Q^T, v) = Q g(M, W, Q^T v) blockwise;
+    // hence dg = (-[g_j]x + C [v_j]x) dw_r.
+    Eigen::Matrix<double, 14, 3> Gs = Eigen::Matrix<double, 14, 3>::Zero(), Vs = Gs, Ps = Gs;
+    for (int j = 0; j < 4; ++j) {
+      Gs.middleRows<3>(3 * j) = -skew(g.segment<3>(3 * j));
+      Vs.middleRows<3>(3 * j) = skew(v.segment<3>(3 * j));
+      Ps.middleRows<3>(3 * j) = -skew(p.segment<3>(3 * j));
+    }
+    Gs.noalias() += C.lazyProduct(Vs);
+    K.noalias() += Gs.lazyProduct(W);
+    // (iii) Frame scalars at fixed R_r: W = R_r G^T E^T changes by R_r dG^T E^T, which enters
+    // g through omega_r = W v, dg = (-[p_j]x + M [v_j]x) d(omega_r), and through -W^T sum.
+    const Mat3x12 GtEt = times_Et<3>(fr.Gt, Rr);
+    const FrameScalarVariations d = frame_scalar_variations(fr, GtEt);
+    const double l = fr.ln;
+    Row12 dinvl = Row12::Zero();  // d(1/l_n) = -r^T dq / l_n^2
+    dinvl.segment<3>(0) = Rr.col(0).transpose() / (l * l);
+    dinvl.segment<3>(6) = -Rr.col(0).transpose() / (l * l);
+    const Row12 deta_l = d.deta / l + fr.eta * dinvl;  // d(eta / l_n)
+    Vec12 vl;                                          // local components of the nodal velocities
+    for (int b = 0; b < 4; ++b) vl.segment<3>(3 * b) = Rr.transpose() * v.segment<3>(3 * b);
+    Mat3x12 dwl;  // local components of d(omega_r) = d(G^T) E^T v
+    dwl.row(0) = (vl[2] - vl[8]) * deta_l + 0.5 * vl[3] * d.d12 - 0.5 * vl[4] * d.d11 +
+                 0.5 * vl[9] * d.d22 - 0.5 * vl[10] * d.d21;
+    dwl.row(1) = (vl[2] - vl[8]) * dinvl;
+    dwl.row(2) = (vl[7] - vl[1]) * dinvl;
+    Ps.noalias() += M.lazyProduct(Vs);
+    K.leftCols<12>().noalias() += Ps.lazyProduct(Rr * dwl);
+    const Vec3 sl = Rr.transpose() * sum;
+    Mat12 Y = Mat12::Zero();  // d(G) R_r^T sum, local components; enters as -E Y
+    Y.row(2) = sl[0] * deta_l + sl[1] * dinvl;
+    Y.row(8) = -Y.row(2);
+    Y.row(3) = 0.5 * sl[0] * d.d12;
+    Y.row(4) = -0.5 * sl[0] * d.d11;
+    Y.row(9) = 0.5 * sl[0] * d.d22;
+    Y.row(10) = -0.5 * sl[0] * d.d21;
+    Y.row(1) = -sl[2] * dinvl;
+    Y.row(7) = sl[2] * dinvl;
+    for (int b = 0; b < 4; ++b) K.block<3, 12>(3 * b, 0).noalias() -= Rr * Y.middleRows<3>(3 * b);
     *Kout = to_element(K);
   }
   const Vec14 fk = M * a + g;

@@ -51,8 +51,9 @@ class CorotationalBeam {
   // Inertia force f_k = M_G a + g(v) from Lagrange's equations for T = v^T M_G v / 2 with
   // spatial angular velocities (eq. 25); C = dg/dv is the gyroscopic matrix (eq. 27).
   // v and a are element velocities/accelerations {u1', w1, alpha1', u2', w2, alpha2'}.
-  // Kq (optional) = d(M_G a)/dq along R_i <- exp(w_i) R_i: the part of the inertia stiffness
-  // from the rotation of the co-rotated frame (the q-dependence of g(v) is neglected).
+  // Kq (optional) = d f_k/dq at fixed (v, a) along R_i <- exp(w_i) R_i: the exact inertia
+  // stiffness from the configuration dependence of M_G a and of g(v) (through the rotation of
+  // the co-rotated frame and the frame scalars l_n, eta, eta_ij of G; Le, Battini & Hjiaj 2014).
   Vec14 inertia(const ElementConfig& c, const Vec14& v, const Vec14& a, Mat14* M, Mat14* C,
                 Mat14* Kq = nullptr) const;
   double kinetic_energy(const ElementConfig& c, const Vec14& v) const;

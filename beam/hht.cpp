@@ -50,6 +50,7 @@ HhtAlpha::HhtAlpha(const Structure& st, const HhtOptions& opt) : st_(st), opt_(o
   f_ext_ = Eigen::VectorXd::Zero(st.dofs());
   S_ = st.make_band();
   rate_jacobian_.assign(st.nodes(), Mat3::Identity());
+  dq_ = Eigen::VectorXd::Zero(st.dofs());
   initialize(st.initial_state());
 }
 
@@ -80,17 +81,6 @@ Vec3 HhtAlpha::frame_offset() const {
   Eigen::Matrix<double, 7, 1> v, a;
   motion_.evaluate(trial_.t, motion_.pivot, x, R, v, a);  // no pitch: x = pivot + z_m d
   return x - motion_.pivot;
-}
-
-Eigen::VectorXd HhtAlpha::frame_inertia(const BeamState& s) const {
-  // M A_frame: the inertia force of the uniform frame acceleration (g(0) = 0).
-  Eigen::VectorXd A = Eigen::VectorXd::Zero(st_.dofs()), zero = A;
-  Vec3 x;
-  Mat3 R;
-  Eigen::Matrix<double, 7, 1> v, a;
-  motion_.evaluate(s.t, Vec3::Zero(), x, R, v, a);
-  for (int n = 0; n < st_.nodes(); ++n) A.segment<3>(kNodeDofs * n) = a.head<3>();
-  return st_.inertia(s, zero, A, nullptr, 0.0, 0.0);
 }
 
 void HhtAlpha::prescribe(BeamState& s, double t) const {
@@ -142,8 +132,9 @@ void HhtAlpha::initialize(const BeamState& s) {
   for (int i = 0; i < st_.dofs(); ++i)
     if (!constrained(i)) a[i] = 0.0;
   S_.set_zero();
-  Eigen::VectorXd fk = st_.inertia(state_, state_.v, a, &S_, 1.0, 0.0);
-  if (opt_.floating_frame) fk += frame_inertia(state_);
+  BeamState s0 = state_;
+  s0.a = a;
+  Eigen::VectorXd fk = st_.inertia(state_, state_.v, total_acceleration(s0), &S_, 1.0, 0.0);
   Eigen::VectorXd r = f_ext_ - f_int_n_ - fk;
   bool any_mass = false;
   for (int i = 0; i < st_.dofs(); ++i) {
@@ -164,9 +155,86 @@ void HhtAlpha::initialize(const BeamState& s) {
   f_int_trial_ = f_int_n_;
 }
 
+void HhtAlpha::update_rates(BeamState& s, double h) const {
+  const BeamState& s0 = state_;
+  const double b = beta_, g = gamma_;
+  for (int node = 0; node < s.nodes(); ++node) {
+    const int k = kNodeDofs * node;
+    // Total increment over the step, the rotation as the spatial incremental rotation vector
+    // (R = exp(dtheta) R_n).
+    dq_.segment<3>(k) = s.x[node] - s0.x[node];
+    dq_.segment<3>(k + 3) = log_so3(s.R[node] * s0.R[node].transpose());
+    dq_[k + 6] = s.alpha[node] - s0.alpha[node];
+  }
+  for (int i = 0; i < st_.dofs(); ++i) {
+    if (driven_dof_[i]) continue;  // exact rates set by prescribe()
+    // Eqs. (30)-(31).
+    s.a[i] = (dq_[i] - h * s0.v[i] - h * h * (0.5 - b) * s0.a[i]) / (b * h * h);
+    s.v[i] = s0.v[i] + h * ((1.0 - g) * s0.a[i] + g * s.a[i]);
+  }
+}
+
+Eigen::VectorXd HhtAlpha::total_acceleration(const BeamState& s) const {
+  if (!opt_.floating_frame) return s.a;
+  // Floating frame, eq. (34): f_Km = M (a + A_frame) + g(v), A_frame uniform (plunge).
+  Vec3 x;
+  Mat3 R;
+  Eigen::Matrix<double, 7, 1> v, a;
+  motion_.evaluate(s.t, Vec3::Zero(), x, R, v, a);
+  Eigen::VectorXd at = s.a;
+  for (int n = 0; n < st_.nodes(); ++n) at.segment<3>(kNodeDofs * n) += a.head<3>();
+  return at;
+}
+
+bool HhtAlpha::evaluate(BeamState& s, double h, bool matrices, Eigen::VectorXd& r,
+                        double& relative) {
+  const double al = opt_.alpha, b = beta_, g = gamma_;
+  const int n = st_.dofs();
+  update_rates(s, h);
+  if (matrices) {
+    S_.set_zero();
+    st_.internal(s, &f_int_trial_, &S_);
+    // Scale K by (1 + alpha), then add K_Dyn of eq. (32).
+    for (int j = 0; j < n; ++j)
+      for (int i = std::max(0, j - S_.upper()); i <= std::min(n - 1, j + S_.lower()); ++i)
+        S_(i, j) *= (1.0 + al);
+    // d(dtheta)/d(correction) = T_s^{-1}(dtheta) for the rotations (R <- exp(d) R), so that
+    // d a / d(correction) = T / (beta h^2) and d v / d(correction) = gamma T / (beta h) by
+    // eqs. (30)-(31); plus d f_k / dq at fixed rates (CorotationalBeam::inertia): the
+    // iteration matrix is the exact derivative of the residual of eq. (35).
+    for (int node = 0; node < s.nodes(); ++node)
+      rate_jacobian_[node] = ts_inv(dq_.segment<3>(kNodeDofs * node + 3));
+    fk_ = st_.inertia(s, s.v, total_acceleration(s), &S_, 1.0 / (b * h * h), g / (b * h), 1.0,
+                      &rate_jacobian_);
+    floor_ = roundoff_floor(S_, s);  // kept for the evaluations without matrices
+  } else {
+    st_.internal(s, &f_int_trial_, nullptr);
+    fk_ = st_.inertia(s, s.v, total_acceleration(s), nullptr, 0.0, 0.0);
+  }
+  r = (1.0 + al) * (f_ext_ - f_int_trial_) - fk_ - al * (f_ext_n_ - f_int_n_);
+  const double scale =
+      std::max({free_norm(fk_), free_norm(f_int_trial_), free_norm(f_ext_), 1e-30});
+  relative = free_norm(r) / scale;
+  return free_norm(r) <= std::max(opt_.tolerance * scale, floor_);
+}
+
+Eigen::VectorXd HhtAlpha::step_residual(const BeamState& s, double dt, Eigen::MatrixXd* S) {
+  FLAPWING_ASSERT(dt > 0.0 && s.nodes() == st_.nodes());
+  BeamState t = s;
+  t.t = state_.t + dt;
+  Eigen::VectorXd r;
+  double relative;
+  const Eigen::VectorXd f_int_saved = f_int_trial_;
+  const double floor_saved = floor_;
+  evaluate(t, dt, S != nullptr, r, relative);
+  f_int_trial_ = f_int_saved;
+  floor_ = floor_saved;
+  if (S) *S = S_.to_dense();
+  return r;
+}
+
 StepReport HhtAlpha::solve_step(double h) {
   FLAPWING_ASSERT(h > 0.0);
-  const double al = opt_.alpha, b = beta_, g = gamma_;
   const int n = st_.dofs();
   const BeamState& s0 = state_;
   BeamState& s = trial_;
@@ -174,62 +242,23 @@ StepReport HhtAlpha::solve_step(double h) {
   s.t = s0.t + h;
   prescribe(s, s.t);
   rigid_predictor(s0, s);
-  Eigen::VectorXd dq = Eigen::VectorXd::Zero(n);  // total increment (rotation vectors)
-  auto update_rates = [&]() {
-    for (int node = 0; node < s.nodes(); ++node) {
-      const int k = kNodeDofs * node;
-      dq.segment<3>(k) = s.x[node] - s0.x[node];
-      dq.segment<3>(k + 3) = log_so3(s.R[node] * s0.R[node].transpose());
-      dq[k + 6] = s.alpha[node] - s0.alpha[node];
-    }
-    for (int i = 0; i < n; ++i) {
-      if (driven_dof_[i]) continue;  // exact rates set by prescribe()
-      // Eqs. (30)-(31).
-      s.a[i] = (dq[i] - h * s0.v[i] - h * h * (0.5 - b) * s0.a[i]) / (b * h * h);
-      s.v[i] = s0.v[i] + h * ((1.0 - g) * s0.a[i] + g * s.a[i]);
-    }
-  };
   StepReport rep;
-  Eigen::VectorXd f_int(n), fk(n), r(n);
-  double floor = 0.0, scale = 1.0;
-  // Residual of eq. (35) at the current trial state; matrices into S_ if requested.
-  auto residual = [&](bool matrices) {
-    update_rates();
-    if (matrices) {
-      S_.set_zero();
-      st_.internal(s, &f_int, &S_);
-      // Scale K by (1 + alpha), then add K_Dyn of eq. (32).
-      for (int j = 0; j < n; ++j)
-        for (int i = std::max(0, j - S_.upper()); i <= std::min(n - 1, j + S_.lower()); ++i)
-          S_(i, j) *= (1.0 + al);
-      // d(dtheta)/d(correction) = T_s^{-1}(dtheta) for the rotations (R <- exp(d) R).
-      for (int node = 0; node < s.nodes(); ++node)
-        rate_jacobian_[node] = ts_inv(dq.segment<3>(kNodeDofs * node + 3));
-      fk = st_.inertia(s, s.v, s.a, &S_, 1.0 / (b * h * h), g / (b * h), 1.0, &rate_jacobian_);
-      floor = roundoff_floor(S_, s);
-      if (opt_.floating_frame) fk += frame_inertia(s);  // eq. (34)
-    } else {
-      st_.internal(s, &f_int, nullptr);
-      fk = st_.inertia(s, s.v, s.a, nullptr, 0.0, 0.0);
-      if (opt_.floating_frame) fk += frame_inertia(s);  // eq. (34)
-    }
-    r = (1.0 + al) * (f_ext_ - f_int) - fk - al * (f_ext_n_ - f_int_n_);
-    scale = std::max({free_norm(fk), free_norm(f_int), free_norm(f_ext_), 1e-30});
-    rep.residuals.push_back(free_norm(r) / scale);
-
-    return free_norm(r) <= std::max(opt_.tolerance * scale, floor);
-  };
+  Eigen::VectorXd r(n);
+  double relative = 0.0;
+  floor_ = 0.0;
   bool expect_convergence = false;
   for (int it = 0; it <= opt_.max_iterations; ++it) {
     // When the last contraction predicts convergence, check it before assembling matrices.
     if (expect_convergence) {
-      if (residual(false)) {
+      if (evaluate(s, h, false, r, relative)) {
+        rep.residuals.push_back(relative);
         rep.converged = true;
         break;
       }
-      rep.residuals.pop_back();
     }
-    if (residual(true)) {
+    const bool done = evaluate(s, h, true, r, relative);
+    rep.residuals.push_back(relative);
+    if (done) {
       rep.converged = true;
       break;
     }
@@ -245,10 +274,10 @@ StepReport HhtAlpha::solve_step(double h) {
       }
     if (!S_.factorize()) throw RunError("hht: singular iteration matrix");
     S_.solve(r);
+    rep.corrections.push_back(free_norm(r));
     s.increment(r);
     rep.iterations = it + 1;
   }
-  f_int_trial_ = f_int;
   return rep;
 }
 

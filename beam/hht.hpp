@@ -48,7 +48,8 @@ BeamState rigid_frame_state(const Structure& st, const RootMotion& m, double t);
 struct StepReport {
   bool converged = false;
   int iterations = 0;
-  std::vector<double> residuals;
+  std::vector<double> residuals;    // |r| / scale at each evaluation
+  std::vector<double> corrections;  // |correction| (free DOFs) of each Newton iteration
 };
 
 class HhtAlpha {
@@ -75,6 +76,13 @@ class HhtAlpha {
   double strain_energy() const { return st_.internal(trial_, nullptr, nullptr); }
   double kinetic_energy() const { return st_.kinetic_energy(trial_); }
 
+  // Diagnostic (tests): the residual r of eq. (35) for the step of length dt from accepted()
+  // at the configuration of `s` (positions, rotations, warping; the free rates follow from
+  // eqs. 30-31, driven DOFs keep the rates of s), and if S is non-null the dense iteration
+  // matrix Newton uses, S = -dr/d(correction) with R <- exp(correction) R. Rows and columns of
+  // constrained DOFs are not meaningful.
+  Eigen::VectorXd step_residual(const BeamState& s, double dt, Eigen::MatrixXd* S = nullptr);
+
   // Checkpoint of the full accepted state as a flat vector; restore continues bit for bit.
   std::vector<double> save() const;
   void restore(const std::vector<double>& data);
@@ -83,7 +91,14 @@ class HhtAlpha {
   bool constrained(int dof) const { return constrained_[dof] != 0; }
   void prescribe(BeamState& s, double t) const;
   void rigid_predictor(const BeamState& s0, BeamState& s) const;
-  Eigen::VectorXd frame_inertia(const BeamState& s) const;
+  // Rates of s from eqs. (30)-(31) for the step of length h from the accepted state; the
+  // total increments into dq_.
+  void update_rates(BeamState& s, double h) const;
+  // Acceleration entering f_k: a, plus the frame acceleration with the floating frame (eq. 34).
+  Eigen::VectorXd total_acceleration(const BeamState& s) const;
+  // Residual r of eq. (35) at s (rates updated), |r| / scale in relative; the iteration matrix
+  // into S_ if `matrices`. Returns whether the convergence test passes.
+  bool evaluate(BeamState& s, double h, bool matrices, Eigen::VectorXd& r, double& relative);
   double free_norm(const Eigen::VectorXd& r) const;
 
   const Structure& st_;
@@ -96,6 +111,9 @@ class HhtAlpha {
   Eigen::VectorXd f_ext_n_, f_int_n_, f_ext_, f_int_trial_;
   BandMatrix S_;
   std::vector<Mat3> rate_jacobian_;
+  mutable Eigen::VectorXd dq_;  // total increment of the step (rotation vectors)
+  Eigen::VectorXd fk_;
+  double floor_ = 0.0;  // round-off floor of the last evaluation with matrices
 };
 
 }  // namespace flapwing::beam

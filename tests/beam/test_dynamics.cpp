@@ -1,7 +1,9 @@
 // HHT-alpha: energy conservation, second-order accuracy, numerical damping of high modes,
 // checkpoint/restart and re-solving a step with new loads.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <sstream>
 
 #include "beam/hht.hpp"
 #include "beam/modal.hpp"
@@ -179,41 +181,173 @@ TEST_CASE("checkpoint restore continues bit for bit; steps can be re-solved", "[
                     Catch::Contains("checkpoint of size 3"));
 }
 
-TEST_CASE("dynamic Newton contracts fast near the solution", "[beam][verification]") {
-  // Large-rotation dynamics (tip velocity 20 m/s, 5 kN tip load, alpha = -0.1). The iteration
-  // matrix (1 + alpha) K + (M / (beta h^2) + gamma C / (beta h)) T_s^{-1} + d(M a)/dq omits only
-  // the position dependence of the gyroscopic force g(v), so once r < 1e-3 each correction
-  // must reduce the residual at least 100-fold (a mass-only iteration matrix without these
-  // terms contracts by ~0.1 here), and every step converges to 1e-10 in at most 6 corrections.
-  const Section s = steel_bar();
-  Structure st = chain(s, 1.0, 6);
-  st.fix_all(0);
-  BeamState s0 = st.initial_state();
-  for (int i = 0; i <= 6; ++i) {
-    const double x = i / 6.0;
-    s0.v[kNodeDofs * i + 2] = 20.0 * x * x;
-    s0.v[kNodeDofs * i + 1] = 10.0 * x * x;
+namespace {
+// The large-rotation dynamic case of the Newton tests: a 1 m steel bar cantilever (6 elements)
+// started with a tip velocity of 20 m/s out of plane and 10 m/s in plane, under a 5 kN tip
+// load (alpha = -0.1).
+struct WhippingCantilever {
+  Structure st = chain(steel_bar(), 1.0, 6);
+  Eigen::VectorXd f;
+  BeamState s0;
+  WhippingCantilever() {
+    st.fix_all(0);
+    s0 = st.initial_state();
+    for (int i = 0; i <= 6; ++i) {
+      const double x = i / 6.0;
+      s0.v[kNodeDofs * i + 2] = 20.0 * x * x;
+      s0.v[kNodeDofs * i + 1] = 10.0 * x * x;
+    }
+    f = Eigen::VectorXd::Zero(st.dofs());
+    f[kNodeDofs * 6 + 2] = 5000.0;
   }
+};
+}  // namespace
+
+TEST_CASE("HHT iteration matrix is the derivative of the residual", "[beam][unit]") {
+  // S = (1 + alpha) K_G + (M / (beta h^2) + gamma C / (beta h)) T_s^{-1}(dtheta) + d f_k/dq
+  // must equal -dr/d(correction) of eq. (35) (central differences, R <- exp(e) R), here at a
+  // converged trial state and at a state off equilibrium, after 10 steps of large rotation.
+  // Tolerance 1e-6 relative (Frobenius, free DOFs); the configuration dependence of g(v) alone
+  // is checked to be far above that, so that omitting it would fail.
+  WhippingCantilever c;
   HhtOptions opt;
   opt.alpha = -0.1;
   opt.tolerance = 1e-10;
-  HhtAlpha hht(st, opt);
-  Eigen::VectorXd f = Eigen::VectorXd::Zero(st.dofs());
-  f[kNodeDofs * 6 + 2] = 5000.0;
-  hht.set_loads(f);
-  hht.initialize(s0);
-  int pairs = 0;
+  HhtAlpha hht(c.st, opt);
+  hht.set_loads(c.f);
+  hht.initialize(c.s0);
+  const double h = 5e-3;
+  for (int k = 0; k < 10; ++k) hht.step(h);
+  REQUIRE(hht.solve_step(h).converged);
+  const BeamState solved = hht.current();
+  std::vector<int> free;
+  for (int i = kNodeDofs; i < c.st.dofs(); ++i) free.push_back(i);
+  for (int variant = 0; variant < 2; ++variant) {
+    BeamState s = solved;
+    if (variant == 1) {  // away from equilibrium: a smooth perturbation of the trial state
+      Eigen::VectorXd d = Eigen::VectorXd::Zero(c.st.dofs());
+      for (int n = 1; n <= 6; ++n) {
+        d.segment<3>(kNodeDofs * n) = Vec3(0.01, -0.02, 0.03) * n / 6.0;
+        d.segment<3>(kNodeDofs * n + 3) = Vec3(0.1, 0.05, -0.08) * n / 6.0;
+      }
+      s.increment(d);
+    }
+    Eigen::MatrixXd S;
+    const Eigen::VectorXd r0 = hht.step_residual(s, h, &S);
+    Eigen::MatrixXd Sfd(free.size(), free.size()), Sf(free.size(), free.size());
+    for (size_t j = 0; j < free.size(); ++j) {
+      const double e = (free[j] % kNodeDofs) < 3 ? 1e-7 : 1e-6;
+      Eigen::VectorXd d = Eigen::VectorXd::Zero(c.st.dofs());
+      d[free[j]] = e;
+      BeamState sp = s, sm = s;
+      sp.increment(d);
+      sm.increment(-d);
+      const Eigen::VectorXd col = -(hht.step_residual(sp, h) - hht.step_residual(sm, h)) / (2 * e);
+      for (size_t i = 0; i < free.size(); ++i) {
+        Sfd(i, j) = col[free[i]];
+        Sf(i, j) = S(free[i], free[j]);
+      }
+    }
+    // The configuration dependence of the gyroscopic force at the rates of the trial state.
+    BeamState rates = s;
+    rates.t = hht.accepted().t + h;
+    Eigen::MatrixXd Kg;
+    {
+      BandMatrix Kv = c.st.make_band(), K0 = c.st.make_band();
+      // step_residual recomputes the rates; reproduce them through eqs. (30)-(31).
+      const BeamState& s0 = hht.accepted();
+      const double b = 0.25 * 1.1 * 1.1, g = 0.6;
+      for (int n = 0; n < s.nodes(); ++n)
+        for (int k = 0; k < kNodeDofs; ++k) {
+          const int i = kNodeDofs * n + k;
+          const double dq = k < 3   ? s.x[n][k] - s0.x[n][k]
+                            : k < 6 ? log_so3(s.R[n] * s0.R[n].transpose())[k - 3]
+                                    : s.alpha[n] - s0.alpha[n];
+          rates.a[i] = (dq - h * s0.v[i] - h * h * (0.5 - b) * s0.a[i]) / (b * h * h);
+          rates.v[i] = s0.v[i] + h * ((1.0 - g) * s0.a[i] + g * rates.a[i]);
+        }
+      for (int i = 0; i < kNodeDofs; ++i) rates.v[i] = rates.a[i] = 0.0;
+      Kv.set_zero();
+      K0.set_zero();
+      c.st.inertia(rates, rates.v, rates.a, &Kv, 0.0, 0.0, 1.0);
+      c.st.inertia(rates, Eigen::VectorXd::Zero(c.st.dofs()), rates.a, &K0, 0.0, 0.0, 1.0);
+      const Eigen::MatrixXd D = Kv.to_dense() - K0.to_dense();
+      Kg.resize(free.size(), free.size());
+      for (size_t j = 0; j < free.size(); ++j)
+        for (size_t i = 0; i < free.size(); ++i) Kg(i, j) = D(free[i], free[j]);
+    }
+    // Symmetric diagonal scaling D^{-1/2} S D^{-1/2}, D = |diag S_fd|, so that the axial
+    // stiffness does not hide the smaller inertia terms in the norm.
+    const Eigen::VectorXd w = Sfd.diagonal().cwiseAbs().cwiseSqrt().cwiseInverse();
+    auto scaled = [&](const Eigen::MatrixXd& A) { return w.asDiagonal() * A * w.asDiagonal(); };
+    const double err = scaled(Sf - Sfd).norm() / scaled(Sfd).norm(),
+                 part = scaled(Kg).norm() / scaled(Sfd).norm();
+    INFO((variant ? "off equilibrium" : "converged")
+         << ": |S - S_fd| / |S_fd| = " << err << ", |d g/dq| / |S_fd| = " << part
+         << ", |r| = " << r0.norm());
+    CHECK(err < 1e-6);
+    CHECK(part > 1e-5);
+    WARN((variant ? "off equilibrium" : "converged")
+         << ": |S - S_fd| / |S_fd| = " << err << ", |d g/dq| / |S_fd| = " << part);
+  }
+}
+
+TEST_CASE("dynamic Newton converges quadratically", "[beam][verification]") {
+  // Large-rotation dynamics (WhippingCantilever, 20 steps of 5 ms: the tip swings through
+  // ~1 rad; Newton starts from q_n, first correction ~0.7). With the exact iteration matrix:
+  //  * corrections d_k (free DOFs, m and rad): d_{k+1} <= C d_k^2 with C = 50 once d_k < 1e-3
+  //    (observed C <= 37, ~1 in the last pair); the observed order
+  //    p = log(d_{k+1}/d_k) / log(d_k/d_{k-1}) of the last triple above round-off (1e-13) is
+  //    >= 1.4 in every step and its median over the steps >= 1.8 (observed 1.45-4.8, median
+  //    ~2.1; the first corrections are pre-asymptotic);
+  //  * relative residuals: r_{k+1} <= C r_k^2 with C = 300 once r_k < 1e-2 and r_{k+1} above
+  //    the round-off floor (1e-10; observed C <= 160).
+  // A linearly convergent Newton (the former matrix without the configuration dependence of
+  // g, contraction ~1e-2 per correction) gives C ~ 1e-2 / d_k and p -> 1 and fails these.
+  WhippingCantilever c;
+  HhtOptions opt;
+  opt.alpha = -0.1;
+  opt.tolerance = 1e-13;
+  HhtAlpha hht(c.st, opt);
+  hht.set_loads(c.f);
+  hht.initialize(c.s0);
+  int pairs = 0, correction_pairs = 0;
+  std::vector<double> orders;
   for (int k = 0; k < 20; ++k) {
-    const StepReport r = hht.step(1e-3);
-    CHECK(r.iterations <= 6);
-    for (size_t i = 0; i + 1 < r.residuals.size(); ++i)
-      if (r.residuals[i] < 1e-3 && r.residuals[i + 1] > 1e-10) {  // above the round-off floor
-        INFO("step " << k << ": " << r.residuals[i] << " -> " << r.residuals[i + 1]);
-        CHECK(r.residuals[i + 1] < 1e-2 * r.residuals[i]);
+    const StepReport r = hht.step(5e-3);
+    std::ostringstream seq;
+    for (double x : r.residuals) seq << " " << x;
+    seq << "; corrections";
+    for (double x : r.corrections) seq << " " << x;
+    INFO("step " << k << ": residuals" << seq.str());
+    const auto& q = r.residuals;
+    for (size_t i = 0; i + 1 < q.size(); ++i)
+      if (q[i] < 1e-2 && q[i + 1] > 1e-10) {
+        CHECK(q[i + 1] <= 300.0 * q[i] * q[i]);
         ++pairs;
       }
+    const auto& d = r.corrections;
+    for (size_t i = 0; i + 1 < d.size(); ++i)
+      if (d[i] < 1e-3 && d[i + 1] > 1e-13) {
+        CHECK(d[i + 1] <= 50.0 * d[i] * d[i]);
+        ++correction_pairs;
+      }
+    size_t last = d.size();
+    while (last > 0 && d[last - 1] <= 1e-13) --last;
+    REQUIRE(last >= 3);
+    const double p = std::log(d[last - 1] / d[last - 2]) / std::log(d[last - 2] / d[last - 3]);
+    INFO("observed order " << p);
+    CHECK(p >= 1.4);
+    orders.push_back(p);
   }
-  CHECK(pairs >= 8);
+  std::sort(orders.begin(), orders.end());
+  const double median = 0.5 * (orders[9] + orders[10]);
+  WARN("observed orders of the corrections: "
+       << orders.front() << " to " << orders.back() << ", median " << median << "; " << pairs
+       << " residual pairs, " << correction_pairs << " correction pairs");
+  CHECK(median >= 1.8);
+  CHECK(pairs >= 10);
+  CHECK(correction_pairs >= 15);
 }
 
 TEST_CASE("constant (Timoshenko) mass option: same at small rotation, wrong when spinning",

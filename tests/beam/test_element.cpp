@@ -159,6 +159,21 @@ TEST_CASE("inertia force linearisation matches finite differences", "[beam][unit
                     2e-6;
     INFO("inertia stiffness error " << (Kqfd - Kq).norm() / Kq.norm());
     CHECK((Kqfd - Kq).norm() / Kq.norm() < 1e-6);
+    // Full position derivative of f_k = M_G(q) a + g(q, v) at v != 0: the configuration
+    // dependence of the gyroscopic force (frame rotation and frame scalars) included. It must
+    // differ clearly from the v = 0 part alone, so that this check can fail.
+    Mat14 Kv;
+    el.inertia(c, v, a, nullptr, nullptr, &Kv);
+    Mat14 Kvfd;
+    for (int k = 0; k < 14; ++k)
+      Kvfd.col(k) = (el.inertia(perturb(c, k, 1e-6), v, a, nullptr, nullptr) -
+                     el.inertia(perturb(c, k, -1e-6), v, a, nullptr, nullptr)) /
+                    2e-6;
+    INFO("inertia stiffness with velocities: error " << (Kvfd - Kv).norm() / Kvfd.norm()
+                                                     << ", velocity part "
+                                                     << (Kvfd - Kq).norm() / Kvfd.norm());
+    CHECK((Kvfd - Kv).norm() / Kvfd.norm() < 1e-6);
+    CHECK((Kvfd - Kq).norm() > 0.1 * Kvfd.norm());
     // The inertia force derives from T = v^T M v / 2: power of g(v) = dT/dt - dT/dq... checked in
     // the energy-conservation test of the integrator; here M must be symmetric positive.
     CHECK((M - M.transpose()).norm() < 1e-12 * M.norm());
