@@ -384,27 +384,26 @@ Vec14 CorotationalBeam::inertia(const ElementConfig& c, const Vec14& ve, const V
     // consistent linearisation of the co-rotated inertia (Le, Battini & Hjiaj 2014, with the
     // frame variation of Battini & Pacoste 2002). M depends on q through R_r only, g through
     // R_r (in M and W = R_r G^T E^T) and the frame scalars l_n, eta, eta_ij (in G).
-    // (i) d(E M_L E^T a) = [dw_r x (M a)_j] - E M_L [Rr^T (dw_r x a_j)], dw_r = W dq.
-    const Vec14 Ma = M * a;
-    Mat14 K = Mat14::Zero(), Z = Mat14::Zero();
-    for (int j = 0; j < 4; ++j) {
-      K.middleRows<3>(3 * j).noalias() = -skew(Ma.segment<3>(3 * j)).lazyProduct(W);
-      Z.middleRows<3>(3 * j).noalias() = skew(a.segment<3>(3 * j)).lazyProduct(W);
-    }
-    K.noalias() += M.lazyProduct(Z);
+    // (i) d(E M_L E^T a) = [dw_r x (M a)_j] - E M_L [Rr^T (dw_r x a_j)], dw_r = W dq, i.e.
+    // (-[(M a)_j]x + M [a_j]x) dw_r.
     // (ii) Rotation of the frame at fixed frame scalars: every term of g is built from M, W and
     // v by products and cross products, so g(Q M Q^T, Q W Q^T, v) = Q g(M, W, Q^T v) blockwise;
     // hence dg = (-[g_j]x + C [v_j]x) dw_r.
-    Eigen::Matrix<double, 14, 3> Gs = Eigen::Matrix<double, 14, 3>::Zero(), Vs = Gs, Ps = Gs;
+    // (i) + (ii) = A_w W and (iii) = A_s d(omega_r)/dq below are one 14 x 6 x 14 product.
+    const Vec14 Ma = M * a;
+    Eigen::Matrix<double, 14, 6> A = Eigen::Matrix<double, 14, 6>::Zero();
+    Eigen::Matrix<double, 6, 14> B = Eigen::Matrix<double, 6, 14>::Zero();
     for (int j = 0; j < 4; ++j) {
-      Gs.middleRows<3>(3 * j) = -skew(g.segment<3>(3 * j));
-      Vs.middleRows<3>(3 * j) = skew(v.segment<3>(3 * j));
-      Ps.middleRows<3>(3 * j) = -skew(p.segment<3>(3 * j));
+      const Mat3 Sv = skew(v.segment<3>(3 * j)), Sa = skew(a.segment<3>(3 * j));
+      A.leftCols<3>().noalias() += C.middleCols<3>(3 * j).lazyProduct(Sv);
+      A.leftCols<3>().noalias() += M.middleCols<3>(3 * j).lazyProduct(Sa);
+      A.rightCols<3>().noalias() += M.middleCols<3>(3 * j).lazyProduct(Sv);
+      A.block<3, 3>(3 * j, 0) -= skew(g.segment<3>(3 * j) + Ma.segment<3>(3 * j));
+      A.block<3, 3>(3 * j, 3) -= skew(p.segment<3>(3 * j));
     }
-    Gs.noalias() += C.lazyProduct(Vs);
-    K.noalias() += Gs.lazyProduct(W);
+    B.topRows<3>() = W;
     // (iii) Frame scalars at fixed R_r: W = R_r G^T E^T changes by R_r dG^T E^T, which enters
-    // g through omega_r = W v, dg = (-[p_j]x + M [v_j]x) d(omega_r), and through -W^T sum.
+    // g through omega_r = W v, dg = (-[p_j]x + M [v_j]x) d(omega_r) (A_s), and through -W^T sum.
     const Mat3x12 GtEt = times_Et<3>(fr.Gt, Rr);
     const FrameScalarVariations d = frame_scalar_variations(fr, GtEt);
     const double l = fr.ln;
@@ -419,8 +418,8 @@ Vec14 CorotationalBeam::inertia(const ElementConfig& c, const Vec14& ve, const V
                  0.5 * vl[9] * d.d22 - 0.5 * vl[10] * d.d21;
     dwl.row(1) = (vl[2] - vl[8]) * dinvl;
     dwl.row(2) = (vl[7] - vl[1]) * dinvl;
-    Ps.noalias() += M.lazyProduct(Vs);
-    K.leftCols<12>().noalias() += Ps.lazyProduct(Rr * dwl);
+    B.bottomLeftCorner<3, 12>().noalias() = Rr * dwl;
+    Mat14 K = A.lazyProduct(B);
     const Vec3 sl = Rr.transpose() * sum;
     Mat12 Y = Mat12::Zero();  // d(G) R_r^T sum, local components; enters as -E Y
     Y.row(2) = sl[0] * deta_l + sl[1] * dinvl;

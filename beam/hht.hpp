@@ -3,9 +3,10 @@
 // section 3.4, eqs. (28)-(37): Newmark kinematics (28)-(31) on the spatial incremental
 // rotation, the HHT equilibrium (35) solved by Newton-Raphson with the iteration matrix
 // (1 + alpha) K_G + K_Dyn (eqs. 32, 36), here with the rotation-rate Jacobian T_s^{-1}(dtheta)
-// and the frame-rotation part of the inertia stiffness d(M a)/dq. Newton starts from q_n carried
-// rigidly with the increment of the root frame (without root motion: from q_n, where the first
-// iteration is the predictor of eqs. 36-37). Prescribed root motion (plunge z_m(t), pitch
+// and the full inertia stiffness d f_k/dq (co-rotated mass and gyroscopic force; Le, Battini &
+// Hjiaj 2014): the exact derivative of the residual, so Newton is quadratic. Newton starts from q_n
+// carried rigidly with the increment of the root frame (without root motion: from q_n, where the
+// first iteration is the predictor of eqs. 36-37). Prescribed root motion (plunge z_m(t), pitch
 // theta_m(t)) is imposed on driven nodes as exact rigid-body kinematics, with loads supplied from
 // outside each step (the coupling may re-solve a step with new loads before accepting it).
 #include <Eigen/Dense>

@@ -207,8 +207,9 @@ TEST_CASE("HHT iteration matrix is the derivative of the residual", "[beam][unit
   // S = (1 + alpha) K_G + (M / (beta h^2) + gamma C / (beta h)) T_s^{-1}(dtheta) + d f_k/dq
   // must equal -dr/d(correction) of eq. (35) (central differences, R <- exp(e) R), here at a
   // converged trial state and at a state off equilibrium, after 10 steps of large rotation.
-  // Tolerance 1e-6 relative (Frobenius, free DOFs); the configuration dependence of g(v) alone
-  // is checked to be far above that, so that omitting it would fail.
+  // Tolerance 1e-6 relative (Frobenius norm of the diagonally scaled matrix, free DOFs; observed
+  // ~4e-10); the configuration dependence of g(v) alone is checked to be > 1e-5 (observed
+  // ~1e-4), so that omitting it fails (the former matrix gives 1e-4).
   WhippingCantilever c;
   HhtOptions opt;
   opt.alpha = -0.1;
