@@ -296,8 +296,6 @@ CaseSpec parse_case_text(const std::string& text, const std::string& src) {
     if (frame != "absolute" && frame != "floating")
       fail(src, "'root_motion.frame' = '" + frame + "' is not one of absolute, floating");
     c.floating_frame = frame == "floating";
-    if (c.floating_frame && c.motion.theta0 != 0.0)
-      fail(src, "'root_motion.frame' = 'floating' supports plunge only (pitch_amplitude_deg = 0)");
     if (!(c.motion.frequency > 0.0)) fail(src, "'root_motion.frequency' must be positive");
     c.motion.direction = get_vec3(*r, "plunge_direction", "root_motion", src, &c.motion.direction);
     c.motion.axis = get_vec3(*r, "pitch_axis", "root_motion", src, &c.motion.axis);

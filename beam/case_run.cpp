@@ -70,8 +70,7 @@ void run_dynamic(const CaseSpec& c, std::ostream& log) {
   h << "t,root_x,root_y,root_z,tip_x,tip_y,tip_z,tip_twist,kinetic,strain,iterations\n";
   const int tip = st.nodes() - 1;
   auto record = [&](int iterations) {
-    BeamState s = hht.current();  // absolute positions (floating frame: add the frame offset)
-    for (Vec3& x : s.x) x += hht.frame_offset();
+    const BeamState s = hht.absolute(hht.current());  // floating frame: mapped to absolute
     // Elastic twist of the tip relative to the root frame, about the tip axis.
     const Vec3 rel = log_so3(s.R[0].transpose() * s.R[tip]);
     const Vec3 axis = (c.end - c.start).normalized();
@@ -88,9 +87,8 @@ void run_dynamic(const CaseSpec& c, std::ostream& log) {
     if (k % c.output_every == 0 || k == steps) record(r.iterations);
   }
   log << steps << " steps, " << double(total) / steps << " Newton iterations per step, tip at "
-      << (hht.current().x[tip] + hht.frame_offset()).transpose() << '\n';
-  BeamState final_state = hht.current();
-  for (Vec3& x : final_state.x) x += hht.frame_offset();
+      << hht.absolute(hht.current()).x[tip].transpose() << '\n';
+  const BeamState final_state = hht.absolute(hht.current());
   write_nodes_csv(c.output + "_nodes.csv", st, final_state);
   write_vtk(c.output + ".vtk", st, final_state, "flapwing-beam dynamic, t = final");
 }

@@ -55,9 +55,6 @@ HhtAlpha::HhtAlpha(const Structure& st, const HhtOptions& opt) : st_(st), opt_(o
 }
 
 void HhtAlpha::set_root_motion(const RootMotion& m, const std::vector<int>& driven_nodes) {
-  if (opt_.floating_frame && m.theta0 != 0.0)
-    throw InputError("hht: the floating frame (eq. 34) supports plunge only, not theta0 = " +
-                     std::to_string(m.theta0));
   motion_ = m;
   driven_ = driven_nodes;
   constrained_ = st_.fixed_mask();
@@ -74,13 +71,73 @@ void HhtAlpha::set_loads(const Eigen::VectorXd& f) {
   f_ext_ = f;
 }
 
-Vec3 HhtAlpha::frame_offset() const {
-  if (!opt_.floating_frame) return Vec3::Zero();
+HhtAlpha::Frame HhtAlpha::frame(double t) const {
+  // The root frame of eq. (34): the rigid motion of RootMotion evaluated at the pivot, where
+  // x = pivot + z_m d, R = Q = exp(theta_m axis), v = (z_m' d, w), a = (z_m'' d, w').
   Vec3 x;
   Mat3 R;
   Eigen::Matrix<double, 7, 1> v, a;
-  motion_.evaluate(trial_.t, motion_.pivot, x, R, v, a);  // no pitch: x = pivot + z_m d
-  return x - motion_.pivot;
+  motion_.evaluate(t, motion_.pivot, x, R, v, a);
+  Frame F;
+  F.c = x;
+  F.Q = R;
+  F.cd = v.head<3>();
+  F.w = v.segment<3>(3);
+  F.cdd = a.head<3>();
+  F.wd = a.segment<3>(3);
+  return F;
+}
+
+BeamState HhtAlpha::to_absolute(const BeamState& s, const Frame& F) const {
+  // x = c + Q r, R = Q R_rel, r = x_rel - pivot; rates by differentiating in time with
+  // Q' = skew(w) Q (relative angular rates are spatial in the frame: R_rel' = skew(w_rel) R_rel).
+  BeamState b = s;
+  const Mat3& Q = F.Q;
+  for (int n = 0; n < s.nodes(); ++n) {
+    const int k = kNodeDofs * n;
+    const Vec3 r = Q * (s.x[n] - motion_.pivot);
+    b.x[n] = F.c + r;
+    b.R[n] = Q * s.R[n];
+    const Vec3 vr = Q * s.v.segment<3>(k), wr = Q * s.v.segment<3>(k + 3);
+    b.v.segment<3>(k) = F.cd + F.w.cross(r) + vr;
+    b.v.segment<3>(k + 3) = F.w + wr;
+    b.a.segment<3>(k) = F.cdd + F.wd.cross(r) + F.w.cross(F.w.cross(r)) + 2.0 * F.w.cross(vr) +
+                        Q * s.a.segment<3>(k);
+    b.a.segment<3>(k + 3) = F.wd + F.w.cross(wr) + Q * s.a.segment<3>(k + 3);
+  }
+  return b;
+}
+
+BeamState HhtAlpha::absolute(const BeamState& s) const {
+  if (!opt_.floating_frame) return s;
+  return to_absolute(s, frame(s.t));
+}
+
+Vec3 HhtAlpha::frame_offset() const {
+  if (!opt_.floating_frame) return Vec3::Zero();
+  const Frame F = frame(trial_.t);
+  return F.c - F.Q * motion_.pivot;
+}
+
+Mat3 HhtAlpha::frame_rotation() const {
+  if (!opt_.floating_frame) return Mat3::Identity();
+  return frame(trial_.t).Q;
+}
+
+double HhtAlpha::kinetic_energy() const {
+  return st_.kinetic_energy(opt_.floating_frame ? absolute(trial_) : trial_);
+}
+
+Eigen::VectorXd HhtAlpha::loads_at(const Eigen::VectorXd& f, double t) const {
+  if (!opt_.floating_frame) return f;
+  // Global loads into the frame: force and moment by Q^T, bimoment unchanged.
+  const Mat3 Qt = frame(t).Q.transpose();
+  Eigen::VectorXd g = f;
+  for (int n = 0; n < st_.nodes(); ++n) {
+    g.segment<3>(kNodeDofs * n) = Qt * f.segment<3>(kNodeDofs * n);
+    g.segment<3>(kNodeDofs * n + 3) = Qt * f.segment<3>(kNodeDofs * n + 3);
+  }
+  return g;
 }
 
 void HhtAlpha::prescribe(BeamState& s, double t) const {
@@ -134,8 +191,20 @@ void HhtAlpha::initialize(const BeamState& s) {
   S_.set_zero();
   BeamState s0 = state_;
   s0.a = a;
-  Eigen::VectorXd fk = st_.inertia(state_, state_.v, total_acceleration(s0), &S_, 1.0, 0.0);
-  Eigen::VectorXd r = f_ext_ - f_int_n_ - fk;
+  Eigen::VectorXd fk;
+  if (opt_.floating_frame) {
+    // d f_k / d a_rel = P M Q (the absolute acceleration carries Q a_rel).
+    const Frame F = frame(state_.t);
+    const BeamState sa = to_absolute(s0, F);
+    Mat7 T = Mat7::Identity();
+    T.block<3, 3>(0, 0) = F.Q;
+    T.block<3, 3>(3, 3) = F.Q;
+    frame_ta_.assign(st_.nodes(), T);
+    fk = st_.inertia_in_frame(sa, sa.v, sa.a, F.Q, &S_, &frame_ta_, nullptr, nullptr);
+  } else {
+    fk = st_.inertia(state_, state_.v, s0.a, &S_, 1.0, 0.0);
+  }
+  Eigen::VectorXd r = loads_at(f_ext_, state_.t) - f_int_n_ - fk;
   bool any_mass = false;
   for (int i = 0; i < st_.dofs(); ++i) {
     if (constrained(i)) {
@@ -150,7 +219,7 @@ void HhtAlpha::initialize(const BeamState& s) {
     for (int i = 0; i < st_.dofs(); ++i)
       if (!constrained(i)) state_.a[i] = r[i];
   }
-  f_ext_n_ = f_ext_;
+  f_ext_n_ = loads_at(f_ext_, state_.t);
   trial_ = state_;
   f_int_trial_ = f_int_n_;
 }
@@ -174,46 +243,81 @@ void HhtAlpha::update_rates(BeamState& s, double h) const {
   }
 }
 
-Eigen::VectorXd HhtAlpha::total_acceleration(const BeamState& s) const {
-  if (!opt_.floating_frame) return s.a;
-  // Floating frame, eq. (34): f_Km = M (a + A_frame) + g(v), A_frame uniform (plunge).
-  Vec3 x;
-  Mat3 R;
-  Eigen::Matrix<double, 7, 1> v, a;
-  motion_.evaluate(s.t, Vec3::Zero(), x, R, v, a);
-  Eigen::VectorXd at = s.a;
-  for (int n = 0; n < st_.nodes(); ++n) at.segment<3>(kNodeDofs * n) += a.head<3>();
-  return at;
+Eigen::VectorXd HhtAlpha::inertia_force(const BeamState& s, double h, bool matrices) {
+  const double ca = 1.0 / (beta_ * h * h), cv = gamma_ / (beta_ * h);
+  if (matrices)  // d(dtheta)/d(correction) = T_s^{-1}(dtheta) (R <- exp(d) R)
+    for (int node = 0; node < s.nodes(); ++node)
+      rate_jacobian_[node] = ts_inv(dq_.segment<3>(kNodeDofs * node + 3));
+  if (!opt_.floating_frame) {
+    // d a / d(correction) = T / (beta h^2) and d v / d(correction) = gamma T / (beta h) by
+    // eqs. (30)-(31); plus d f_k / dq at fixed rates (CorotationalBeam::inertia): the
+    // iteration matrix is the exact derivative of the residual of eq. (35).
+    if (!matrices) return st_.inertia(s, s.v, s.a, nullptr, 0.0, 0.0);
+    return st_.inertia(s, s.v, s.a, &S_, ca, cv, 1.0, &rate_jacobian_);
+  }
+  // Floating frame (eq. 34): the absolute inertia force of the relative motion carried by the
+  // frame, rotated into the frame, P f_k(q_abs, v_abs, a_abs) (see HhtOptions).
+  const Frame F = frame(s.t);
+  const BeamState sa = to_absolute(s, F);
+  if (!matrices)
+    return st_.inertia_in_frame(sa, sa.v, sa.a, F.Q, nullptr, nullptr, nullptr, nullptr);
+  // Chain rule, per node, for the correction d in the frame (x_rel += d_u, R_rel <- exp(d_w)
+  // R_rel): the absolute correction is (Q d_u, Q d_w, d_alpha); with dv_rel = cv T d and
+  // da_rel = ca T d (eqs. 30-31), v_abs and a_abs vary as
+  //   dv_u = (skew(w) + cv) Q d_u,   da_u = (skew(w') + skew(w)^2 + 2 cv skew(w) + ca) Q d_u
+  //   dv_w = cv Q T d_w,             da_w = (cv skew(w) + ca) Q T d_w
+  // (the w' x r, centripetal and Coriolis terms through r = x_rel - pivot and v_rel, the Euler
+  // term w x Q omega_rel through omega_rel); warping as without the frame.
+  const Mat3 W = skew(F.w), Wd = skew(F.wd), I = Mat3::Identity();
+  const Mat3 Tv_u = (W + cv * I) * F.Q, Ta_u = (Wd + W * W + 2.0 * cv * W + ca * I) * F.Q;
+  const Mat3 Tv_w = cv * F.Q, Ta_w = (cv * W + ca * I) * F.Q;
+  frame_ta_.resize(s.nodes());
+  frame_tv_.resize(s.nodes());
+  frame_tq_.resize(s.nodes());
+  for (int node = 0; node < s.nodes(); ++node) {
+    const Mat3& T = rate_jacobian_[node];
+    Mat7& ta = frame_ta_[node];
+    Mat7& tv = frame_tv_[node];
+    Mat7& tq = frame_tq_[node];
+    ta.setZero();
+    tv.setZero();
+    tq.setZero();
+    tq.block<3, 3>(0, 0) = F.Q;
+    tq.block<3, 3>(3, 3) = F.Q;
+    tq(6, 6) = 1.0;
+    tv.block<3, 3>(0, 0) = Tv_u;
+    tv.block<3, 3>(3, 3) = Tv_w * T;
+    tv(6, 6) = cv;
+    ta.block<3, 3>(0, 0) = Ta_u;
+    ta.block<3, 3>(3, 3) = Ta_w * T;
+    ta(6, 6) = ca;
+  }
+  return st_.inertia_in_frame(sa, sa.v, sa.a, F.Q, &S_, &frame_ta_, &frame_tv_, &frame_tq_);
 }
 
 bool HhtAlpha::evaluate(BeamState& s, double h, bool matrices, Eigen::VectorXd& r,
                         double& relative) {
-  const double al = opt_.alpha, b = beta_, g = gamma_;
+  const double al = opt_.alpha;
   const int n = st_.dofs();
   update_rates(s, h);
   if (matrices) {
     S_.set_zero();
     st_.internal(s, &f_int_trial_, &S_);
-    // Scale K by (1 + alpha), then add K_Dyn of eq. (32).
+    // Scale K by (1 + alpha), then add K_Dyn of eq. (32). With the floating frame the
+    // internal force and tangent are those of the relative configuration: the co-rotational
+    // element is objective, f_int(Q q) = P^T f_int(q).
     for (int j = 0; j < n; ++j)
       for (int i = std::max(0, j - S_.upper()); i <= std::min(n - 1, j + S_.lower()); ++i)
         S_(i, j) *= (1.0 + al);
-    // d(dtheta)/d(correction) = T_s^{-1}(dtheta) for the rotations (R <- exp(d) R), so that
-    // d a / d(correction) = T / (beta h^2) and d v / d(correction) = gamma T / (beta h) by
-    // eqs. (30)-(31); plus d f_k / dq at fixed rates (CorotationalBeam::inertia): the
-    // iteration matrix is the exact derivative of the residual of eq. (35).
-    for (int node = 0; node < s.nodes(); ++node)
-      rate_jacobian_[node] = ts_inv(dq_.segment<3>(kNodeDofs * node + 3));
-    fk_ = st_.inertia(s, s.v, total_acceleration(s), &S_, 1.0 / (b * h * h), g / (b * h), 1.0,
-                      &rate_jacobian_);
+    fk_ = inertia_force(s, h, true);
     floor_ = roundoff_floor(S_, s);  // kept for the evaluations without matrices
   } else {
     st_.internal(s, &f_int_trial_, nullptr);
-    fk_ = st_.inertia(s, s.v, total_acceleration(s), nullptr, 0.0, 0.0);
+    fk_ = inertia_force(s, h, false);
   }
-  r = (1.0 + al) * (f_ext_ - f_int_trial_) - fk_ - al * (f_ext_n_ - f_int_n_);
-  const double scale =
-      std::max({free_norm(fk_), free_norm(f_int_trial_), free_norm(f_ext_), 1e-30});
+  const Eigen::VectorXd fe = loads_at(f_ext_, s.t);
+  r = (1.0 + al) * (fe - f_int_trial_) - fk_ - al * (f_ext_n_ - f_int_n_);
+  const double scale = std::max({free_norm(fk_), free_norm(f_int_trial_), free_norm(fe), 1e-30});
   relative = free_norm(r) / scale;
   return free_norm(r) <= std::max(opt_.tolerance * scale, floor_);
 }
@@ -284,7 +388,7 @@ StepReport HhtAlpha::solve_step(double h) {
 void HhtAlpha::accept() {
   state_ = trial_;
   f_int_n_ = f_int_trial_;  // internal force of the final residual evaluation
-  f_ext_n_ = f_ext_;
+  f_ext_n_ = loads_at(f_ext_, trial_.t);
 }
 
 StepReport HhtAlpha::step(double dt) {

@@ -7,8 +7,9 @@
 // Hjiaj 2014): the exact derivative of the residual, so Newton is quadratic. Newton starts from q_n
 // carried rigidly with the increment of the root frame (without root motion: from q_n, where the
 // first iteration is the predictor of eqs. 36-37). Prescribed root motion (plunge z_m(t), pitch
-// theta_m(t)) is imposed on driven nodes as exact rigid-body kinematics, with loads supplied from
-// outside each step (the coupling may re-solve a step with new loads before accepting it).
+// theta_m(t)) is imposed on driven nodes as exact rigid-body kinematics, or (floating_frame)
+// through the moving root frame of eq. (34), with loads supplied from outside each step (the
+// coupling may re-solve a step with new loads before accepting it).
 #include <Eigen/Dense>
 #include <vector>
 
@@ -21,9 +22,17 @@ struct HhtOptions {
   int max_iterations = 30;
   double tolerance = 1e-8;  // on |residual| / max(|f_k|, |f_int|, |f_ext|)
   // false: driven nodes follow the root motion exactly in the inertial frame. true: the paper's
-  // floating frame, eq. (34): the structure is solved relative to the plunging root frame
-  // (driven nodes held at their initial place) with the inertial load f_Km = f_K + M A_frame,
-  // i.e. a_fm = -A_frame; plunge only (a pitching frame would need Coriolis terms).
+  // floating frame, eq. (34), for plunge and pitch: the structure is solved in the moving root
+  // frame, x_abs = c(t) + Q(t) (x_rel - pivot), R_abs = Q(t) R_rel (c = pivot + z_m d,
+  // Q = exp(theta_m axis)), driven nodes held at their initial place in the frame. The inertia
+  // force is the absolute one, f_k(q_abs, v_abs, a_abs), with the rates of the relative motion
+  // carried by the frame (translations: v = c' + w x Q r + Q v_rel, a = c'' + w' x Q r +
+  // w x (w x Q r) + 2 w x Q v_rel + Q a_rel; rotations: omega = w + Q omega_rel, its rate
+  // w' + w x Q omega_rel + Q omega_rel'), rotated into the frame by Q^T; for plunge only this is
+  // the paper's f_Km = f_K + M A_frame. The internal force is evaluated on the relative state
+  // (objectivity of the co-rotational element), and the external loads, given in the global
+  // frame (set_loads, as the coupling passes them), are rotated into the frame by Q(t)^T. The
+  // iteration matrix is the exact derivative of this residual (chain rule through the frame).
   bool floating_frame = false;
 };
 
@@ -68,18 +77,30 @@ class HhtAlpha {
   void accept();
   StepReport step(double dt);
 
+  // The trial (after accept(): accepted) state. Without floating_frame it is absolute; with
+  // floating_frame it is relative to the root frame at its time (positions, rotations, rates
+  // and accelerations as seen in the frame; driven nodes at rest at their initial place):
+  // absolute(current()) maps it to the inertial frame.
   const BeamState& current() const { return trial_; }
-  // Translation of the root frame at the current time (zero unless floating_frame): absolute
-  // positions are current().x[i] + frame_offset().
+  // Rigid map of the root frame at the current time (identity unless floating_frame):
+  // absolute positions are frame_offset() + frame_rotation() * current().x[i] and absolute
+  // rotations frame_rotation() * current().R[i]; with plunge only frame_offset() = z_m d.
   Vec3 frame_offset() const;
+  Mat3 frame_rotation() const;
+  // A state of this integrator (current(), accepted()) in the inertial frame at its time s.t:
+  // positions, rotations, warping, velocities and accelerations (s itself unless
+  // floating_frame).
+  BeamState absolute(const BeamState& s) const;
   const BeamState& accepted() const { return state_; }
   double time() const { return state_.t; }
   double strain_energy() const { return st_.internal(trial_, nullptr, nullptr); }
-  double kinetic_energy() const { return st_.kinetic_energy(trial_); }
+  // Kinetic energy of the absolute motion (with floating_frame, of absolute(current())).
+  double kinetic_energy() const;
 
   // Diagnostic (tests): the residual r of eq. (35) for the step of length dt from accepted()
   // at the configuration of `s` (positions, rotations, warping; the free rates follow from
-  // eqs. 30-31, driven DOFs keep the rates of s), and if S is non-null the dense iteration
+  // eqs. 30-31, driven DOFs keep the rates of s; with floating_frame all of it relative to the
+  // frame and r in the frame), and if S is non-null the dense iteration
   // matrix Newton uses, S = -dr/d(correction) with R <- exp(correction) R. Rows and columns of
   // constrained DOFs are not meaningful.
   Eigen::VectorXd step_residual(const BeamState& s, double dt, Eigen::MatrixXd* S = nullptr);
@@ -95,8 +116,19 @@ class HhtAlpha {
   // Rates of s from eqs. (30)-(31) for the step of length h from the accepted state; the
   // total increments into dq_.
   void update_rates(BeamState& s, double h) const;
-  // Acceleration entering f_k: a, plus the frame acceleration with the floating frame (eq. 34).
-  Eigen::VectorXd total_acceleration(const BeamState& s) const;
+  // The root frame at time t (floating frame, eq. 34): x_abs = c + Q (x_rel - pivot), the
+  // frame's velocity c', acceleration c'', spatial angular velocity w and its rate wd.
+  struct Frame {
+    Vec3 c, cd, cdd, w, wd;
+    Mat3 Q;
+  };
+  Frame frame(double t) const;
+  BeamState to_absolute(const BeamState& s, const Frame& F) const;
+  // External loads as they enter eq. (35) at time t: global, or rotated into the frame.
+  Eigen::VectorXd loads_at(const Eigen::VectorXd& f, double t) const;
+  // Inertia force f_k entering eq. (35) at s (rates updated); with matrices its derivative
+  // (1 / (beta h^2), gamma / (beta h) the Newmark factors) is added into S_.
+  Eigen::VectorXd inertia_force(const BeamState& s, double h, bool matrices);
   // Residual r of eq. (35) at s (rates updated), |r| / scale in relative; the iteration matrix
   // into S_ if `matrices`. Returns whether the convergence test passes.
   bool evaluate(BeamState& s, double h, bool matrices, Eigen::VectorXd& r, double& relative);
@@ -109,9 +141,11 @@ class HhtAlpha {
   std::vector<int> driven_;
   std::vector<char> constrained_, driven_dof_;
   BeamState state_, trial_;
+  // f_ext_n_: the loads of t_n as they enter eq. (35) (in the frame with floating_frame).
   Eigen::VectorXd f_ext_n_, f_int_n_, f_ext_, f_int_trial_;
   BandMatrix S_;
   std::vector<Mat3> rate_jacobian_;
+  std::vector<Mat7> frame_ta_, frame_tv_, frame_tq_;  // floating frame: chain-rule blocks
   mutable Eigen::VectorXd dq_;  // total increment of the step (rotation vectors)
   Eigen::VectorXd fk_;
   double floor_ = 0.0;  // round-off floor of the last evaluation with matrices

@@ -142,6 +142,56 @@ Eigen::VectorXd Structure::inertia(const BeamState& s, const Eigen::VectorXd& v,
   return f;
 }
 
+Eigen::VectorXd Structure::inertia_in_frame(const BeamState& s, const Eigen::VectorXd& v,
+                                            const Eigen::VectorXd& a, const Mat3& Q, BandMatrix* K,
+                                            const std::vector<Mat7>* Ta,
+                                            const std::vector<Mat7>* Tv,
+                                            const std::vector<Mat7>* Tq) const {
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(dofs());
+  Vec14 ve, ae;
+  Mat14 Me, Ce, Ke;
+  int idx[14];
+  const bool kq = K && Tq;
+  for (int e = 0; e < elements(); ++e) {
+    for_element_dofs(conn_[e], [&](int k, int g) {
+      idx[k] = g;
+      ve[k] = v[g];
+      ae[k] = a[g];
+    });
+    Vec14 fe;
+    if (constant_mass_) {
+      Me = beams_[e].mass(element_config(initial_state_cache(), e));
+      Ce.setZero();
+      Ke.setZero();
+      fe = Me * ae;
+    } else {
+      fe = beams_[e].inertia(element_config(s, e), ve, ae, K ? &Me : nullptr, K ? &Ce : nullptr,
+                             kq ? &Ke : nullptr);
+    }
+    // Rows into the frame: P = diag(Q^T, Q^T, 1) per node.
+    for (int node = 0; node < 2; ++node) {
+      fe.segment<3>(7 * node) = (Q.transpose() * fe.segment<3>(7 * node)).eval();
+      fe.segment<3>(7 * node + 3) = (Q.transpose() * fe.segment<3>(7 * node + 3)).eval();
+    }
+    for (int k = 0; k < 14; ++k) f[idx[k]] += fe[k];
+    if (!K) continue;
+    Mat14 D = Mat14::Zero();
+    for (int node = 0; node < 2; ++node) {
+      const int n = conn_[e][node];
+      if (Ta) D.middleCols<7>(7 * node) += Me.middleCols<7>(7 * node) * (*Ta)[n];
+      if (Tv) D.middleCols<7>(7 * node) += Ce.middleCols<7>(7 * node) * (*Tv)[n];
+      if (kq) D.middleCols<7>(7 * node) += Ke.middleCols<7>(7 * node) * (*Tq)[n];
+    }
+    for (int node = 0; node < 2; ++node) {
+      D.middleRows<3>(7 * node) = (Q.transpose() * D.middleRows<3>(7 * node)).eval();
+      D.middleRows<3>(7 * node + 3) = (Q.transpose() * D.middleRows<3>(7 * node + 3)).eval();
+    }
+    for (int j = 0; j < 14; ++j)
+      for (int i = 0; i < 14; ++i) K->add(idx[i], idx[j], D(i, j));
+  }
+  return f;
+}
+
 double Structure::kinetic_energy(const BeamState& s) const {
   double T = 0.0;
   Vec14 ve;

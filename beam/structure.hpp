@@ -13,6 +13,7 @@
 namespace flapwing::beam {
 
 constexpr int kNodeDofs = 7;
+using Mat7 = Eigen::Matrix<double, 7, 7>;
 
 // Configuration and rates of every node: positions, rotations (kept as matrices and updated
 // multiplicatively), warping; velocities and accelerations with spatial angular parts.
@@ -62,6 +63,17 @@ class Structure {
   Eigen::VectorXd inertia(const BeamState& s, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
                           BandMatrix* K, double cm, double cc, double ck = 0.0,
                           const std::vector<Mat3>* rate_jacobian = nullptr) const;
+  // Inertia force in a moving frame (HhtAlpha with the floating frame of eq. 34): for the
+  // absolute configuration s and absolute rates (v, a), returns P f_k(s, v, a) with
+  // P = diag(Q^T, Q^T, 1) per node (force and moment rotated into the frame, bimoment
+  // unchanged), and if K is non-null adds P (M Ta + C Tv + Kq Tq), where M, C are the mass and
+  // gyroscopic matrices, Kq = d f_k/dq at fixed rates (as in inertia()), and Ta, Tv, Tq the
+  // per-node 7x7 derivatives of a, v and of the absolute correction with respect to the
+  // correction in the frame (null: zero). The chain rule of the frame map x_abs = c + Q x_rel.
+  Eigen::VectorXd inertia_in_frame(const BeamState& s, const Eigen::VectorXd& v,
+                                   const Eigen::VectorXd& a, const Mat3& Q, BandMatrix* K,
+                                   const std::vector<Mat7>* Ta, const std::vector<Mat7>* Tv,
+                                   const std::vector<Mat7>* Tq) const;
   double kinetic_energy(const BeamState& s) const;
   // Dense consistent mass and (symmetrised) tangent stiffness, for modal analysis.
   Eigen::MatrixXd dense_mass(const BeamState& s) const;

@@ -11,3 +11,5 @@ flapwing_add_test(NAME beam_plate_verification SOURCES test_plate.cpp LIBS flapw
                   LABELS verification)
 flapwing_add_test(NAME beam_case_unit SOURCES test_case.cpp LIBS flapwing_beam_case LABELS unit)
 flapwing_add_test(NAME beam_section_unit SOURCES test_section.cpp LIBS flapwing::beam LABELS unit)
+flapwing_add_test(NAME beam_frame_verification SOURCES test_frame.cpp LIBS flapwing::beam
+                  LABELS verification)

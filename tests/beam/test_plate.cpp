@@ -141,10 +141,5 @@ TEST_CASE("floating frame (eq. 34) and absolute root motion agree", "[beam][veri
   CHECK(d1 < 1e-5 * m.z0);
   CHECK(d1 / d2 > 3.0);
   CHECK(peak > 0.05 * m.z0);  // the plate does bend relative to the frame
-  HhtOptions fo;
-  fo.floating_frame = true;
-  HhtAlpha floating(st, fo);
-  RootMotion pitch = m;
-  pitch.theta0 = 0.1;
-  CHECK_THROWS_WITH(floating.set_root_motion(pitch, {0}), Catch::Contains("plunge only"));
+  // Plunge and pitch in the floating frame: tests/beam/test_frame.cpp.
 }
