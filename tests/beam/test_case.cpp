@@ -106,3 +106,60 @@ TEST_CASE("a static case runs and writes CSV and VTK", "[beam][unit]") {
   }
   CHECK(v[6] == Approx(100.0 * 1000.0 / (3.0 * 1e7 / 12.0)).epsilon(5e-3));
 }
+
+TEST_CASE("root_motion.frame = floating with pitch runs and writes absolute positions",
+          "[beam][unit]") {
+  // The plate of examples/plate-plunge with plunge and 20 degrees of pitch about the
+  // quarter-chord axis for 0.1 s (alpha = 0, dt = 1 ms): the floating-frame run (eq. 34) writes
+  // absolute final positions, which agree with the absolute-frame run to 1e-5 m (observed
+  // 2.4e-8 m; the tip has moved ~0.015 m).
+  const std::string text = R"(
+[analysis]
+type = "dynamic"
+dt = 1.0e-3
+end_time = 0.1
+alpha = 0.0
+output_every = 10
+[section]
+shape = "rectangle"
+b = 0.1
+t = 0.001
+E = 210e9
+nu = 0.3
+rho = 7800.0
+[mesh]
+start = [0.0, 0.0, 0.0]
+end = [0.3, 0.0, 0.0]
+elements = 10
+[root_motion]
+plunge_amplitude = 0.0175
+pitch_amplitude_deg = 20.0
+frequency = 1.78
+pitch_axis = [1.0, 0.0, 0.0]
+pivot = [0.0, -0.025, 0.0]
+frame = "FRAME"
+)";
+  auto tip = [&](const std::string& frame) {
+    CaseSpec c = parse_case_text(replace(text, "FRAME", frame), "case.toml");
+    CHECK(c.floating_frame == (frame == "floating"));
+    c.output = std::string(FLAPWING_BINARY_DIR) + "/beam_case_frame_" + frame;
+    std::ostringstream log;
+    run_case(c, log);
+    std::ifstream nodes(c.output + "_nodes.csv");
+    std::string line, last;
+    while (std::getline(nodes, line)) last = line;
+    double v[11];
+    std::stringstream ss(last);
+    for (double& x : v) {
+      std::string tok;
+      std::getline(ss, tok, ',');
+      x = std::stod(tok);
+    }
+    return Eigen::Vector3d(v[4], v[5], v[6]);
+  };
+  const Eigen::Vector3d a = tip("absolute"), f = tip("floating");
+  INFO("absolute tip " << a.transpose() << ", floating tip " << f.transpose() << ", difference "
+                       << (a - f).norm());
+  CHECK((a - f).norm() < 1e-5);
+  CHECK((a - Eigen::Vector3d(0.3, 0.0, 0.0)).norm() > 0.01);
+}
