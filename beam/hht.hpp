@@ -21,18 +21,23 @@ struct HhtOptions {
   double alpha = -0.05;  // in [-1/3, 0]; gamma = 1/2 - alpha, beta = (1 - alpha)^2 / 4
   int max_iterations = 30;
   double tolerance = 1e-8;  // on |residual| / max(|f_k|, |f_int|, |f_ext|)
-  // false: driven nodes follow the root motion exactly in the inertial frame. true: the paper's
-  // floating frame, eq. (34), for plunge and pitch: the structure is solved in the moving root
-  // frame, x_abs = c(t) + Q(t) (x_rel - pivot), R_abs = Q(t) R_rel (c = pivot + z_m d,
-  // Q = exp(theta_m axis)), driven nodes held at their initial place in the frame. The inertia
-  // force is the absolute one, f_k(q_abs, v_abs, a_abs), with the rates of the relative motion
-  // carried by the frame (translations: v = c' + w x Q r + Q v_rel, a = c'' + w' x Q r +
-  // w x (w x Q r) + 2 w x Q v_rel + Q a_rel; rotations: omega = w + Q omega_rel, its rate
-  // w' + w x Q omega_rel + Q omega_rel'), rotated into the frame by Q^T; for plunge only this is
-  // the paper's f_Km = f_K + M A_frame. The internal force is evaluated on the relative state
-  // (objectivity of the co-rotational element), and the external loads, given in the global
-  // frame (set_loads, as the coupling passes them), are rotated into the frame by Q(t)^T. The
-  // iteration matrix is the exact derivative of this residual (chain rule through the frame).
+  // false: driven nodes follow the root motion exactly in the inertial frame. true: the
+  // floating frame of Cho et al. (2016), eq. (34), for plunge and pitch (relative kinematics
+  // of a moving frame as in Geradin & Cardona 2001, Flexible Multibody Dynamics): the
+  // structure is solved in the moving root frame,
+  //   x_abs = c(t) + Q(t) (x_rel - pivot),  R_abs = Q(t) R_rel,
+  // c = pivot + z_m d, Q = exp(theta_m axis), driven nodes held at their initial place in the
+  // frame. The inertia force is the absolute one, f_k(q_abs, v_abs, a_abs), at the rates of
+  // the relative motion carried by the frame (w, w' its angular velocity and acceleration,
+  // r = x_rel - pivot):
+  //   v = c' + w x Q r + Q v_rel,
+  //   a = c'' + w' x Q r + w x (w x Q r) + 2 w x Q v_rel + Q a_rel,
+  //   omega = w + Q omega_rel,  omega' = w' + w x Q omega_rel + Q omega_rel',
+  // rotated into the frame by Q^T (for plunge only the paper's f_Km = f_K + M A_frame). The
+  // internal force is that of the relative state (objectivity of the co-rotational element),
+  // and the external loads, given in the global frame (set_loads, as the coupling passes
+  // them), are rotated into the frame by Q(t)^T. The iteration matrix is the exact derivative
+  // of this residual (chain rule through the frame).
   bool floating_frame = false;
 };
 
