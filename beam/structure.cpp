@@ -104,6 +104,19 @@ double Structure::internal(const BeamState& s, Eigen::VectorXd* f, BandMatrix* K
   return energy;
 }
 
+Vec14 Structure::element_inertia(int e, const BeamState& s, const Vec14& ve, const Vec14& ae,
+                                 bool matrices, bool stiffness, Mat14& Me, Mat14& Ce,
+                                 Mat14& Ke) const {
+  if (constant_mass_) {  // f_k = M_0 a, no gyroscopic terms
+    Me = beams_[e].mass(element_config(initial_state_cache(), e));
+    Ce.setZero();
+    Ke.setZero();
+    return Me * ae;
+  }
+  return beams_[e].inertia(element_config(s, e), ve, ae, matrices ? &Me : nullptr,
+                           matrices ? &Ce : nullptr, stiffness ? &Ke : nullptr);
+}
+
 Eigen::VectorXd Structure::inertia(const BeamState& s, const Eigen::VectorXd& v,
                                    const Eigen::VectorXd& a, BandMatrix* K, double cm, double cc,
                                    double ck, const std::vector<Mat3>* rate_jacobian) const {
@@ -117,16 +130,7 @@ Eigen::VectorXd Structure::inertia(const BeamState& s, const Eigen::VectorXd& v,
       ve[k] = v[g];
       ae[k] = a[g];
     });
-    Vec14 fe;
-    if (constant_mass_) {
-      Me = beams_[e].mass(element_config(initial_state_cache(), e));
-      Ce.setZero();
-      Ke.setZero();
-      fe = Me * ae;
-    } else {
-      fe = beams_[e].inertia(element_config(s, e), ve, ae, K ? &Me : nullptr, K ? &Ce : nullptr,
-                             K && ck != 0.0 ? &Ke : nullptr);
-    }
+    const Vec14 fe = element_inertia(e, s, ve, ae, K != nullptr, K && ck != 0.0, Me, Ce, Ke);
     for (int k = 0; k < 14; ++k) f[idx[k]] += fe[k];
     if (!K) continue;
     Mat14 D = cm * Me + cc * Ce;
@@ -158,16 +162,7 @@ Eigen::VectorXd Structure::inertia_in_frame(const BeamState& s, const Eigen::Vec
       ve[k] = v[g];
       ae[k] = a[g];
     });
-    Vec14 fe;
-    if (constant_mass_) {
-      Me = beams_[e].mass(element_config(initial_state_cache(), e));
-      Ce.setZero();
-      Ke.setZero();
-      fe = Me * ae;
-    } else {
-      fe = beams_[e].inertia(element_config(s, e), ve, ae, K ? &Me : nullptr, K ? &Ce : nullptr,
-                             kq ? &Ke : nullptr);
-    }
+    Vec14 fe = element_inertia(e, s, ve, ae, K != nullptr, kq, Me, Ce, Ke);
     // Rows into the frame: P = diag(Q^T, Q^T, 1) per node.
     for (int node = 0; node < 2; ++node) {
       fe.segment<3>(7 * node) = (Q.transpose() * fe.segment<3>(7 * node)).eval();

@@ -84,6 +84,11 @@ class Structure {
   BandMatrix make_band() const;
 
  private:
+  // Inertia force of element e (constant or consistent mass), with its mass, gyroscopic and (if
+  // `stiffness`) inertia-stiffness matrices when `matrices`.
+  Vec14 element_inertia(int e, const BeamState& s, const Vec14& ve, const Vec14& ae, bool matrices,
+                        bool stiffness, Mat14& Me, Mat14& Ce, Mat14& Ke) const;
+
   std::vector<Vec3> X_;
   std::vector<CorotationalBeam> beams_;
   std::vector<std::array<int, 2>> conn_;
