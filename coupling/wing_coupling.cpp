@@ -63,6 +63,7 @@ WingCoupling::WingCoupling(CaseSetup& setup, solver::FlowSolver& flow, const mes
   const Scales sc = scales(s);
   length_ = sc.length;
   force_scale_ = sc.force();
+  time_scale_ = sc.time();
   motion_ = rigid_motion(s);
   const bool flexible = s.text("structure.model") == "beam";
   moving_ = flexible || motion_.plunge_amplitude != 0.0 || motion_.pitch_amplitude != 0.0;
@@ -82,9 +83,8 @@ WingCoupling::WingCoupling(CaseSetup& setup, solver::FlowSolver& flow, const mes
   ale_ = std::make_unique<solver::MovingGrid>(setup.part, setup.metrics, *setup.halo);
   if (flexible) {
     beam_ = std::make_unique<WingBeam>(s, motion_);
-    std::vector<beam::Vec3> pts;
-    for (const auto& p : grid_->wall_points()) pts.push_back(to_eigen(p));
-    wall_stations_ = stations_of(beam_->reference(), pts);
+    for (const auto& p : grid_->wall_points()) wall_reference_.push_back(to_eigen(p));
+    wall_stations_ = stations_of(beam_->reference(), wall_reference_);
     if (comm.is_root()) accelerator_ = make_accelerator(accelerator_options(s));
     x_n_ = x_nm1_ = Eigen::VectorXd::Zero(6 * beam_->nodes());
   }
@@ -101,53 +101,42 @@ void WingCoupling::start(double t0) {
     if (comm_.is_root()) beam_->start(t0);
     x_n_.setZero();
     x_nm1_.setZero();
-    std::vector<beam::Vec3> x;
-    std::vector<beam::Mat3> R;
-    from_beam_interface_vector(motion_, t0, length_, beam_->reference(), x_n_, x, R);
-    set_tip(t0, x, R);
-  } else {
-    set_tip(t0, {}, {});
   }
+  set_tip(t0, beam_ ? &x_n_ : nullptr);
 }
 
-void WingCoupling::set_tip(double t, const std::vector<beam::Vec3>& x,
-                           const std::vector<beam::Mat3>& R) {
-  if (beam_) {
-    tip_z_ = x.back()[2];
-    const beam::Vec3 axis = (beam_->reference().back() - beam_->reference().front()).normalized();
-    const beam::Mat3 Rm = [&] {
-      const auto r = motion_.rotation(t);
-      beam::Mat3 m;
-      m << r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8];
-      return m;
-    }();
-    tip_twist_ = beam::log_so3(Rm.transpose() * R.back()).dot(axis);
+void WingCoupling::set_tip(double t, const Eigen::VectorXd* x) {
+  if (!x) {
+    tip_z_ = motion_.position(setup_.settings.vec3("structure.tip"), t)[2];
+    tip_twist_ = 0.0;
     return;
   }
-  const auto tip = setup_.settings.vec3("structure.tip");
-  tip_z_ = motion_.position(tip, t)[2];
-  tip_twist_ = 0.0;
+  std::vector<beam::Vec3> bx;
+  std::vector<beam::Mat3> bR;
+  from_beam_interface_vector(motion_, t, length_, beam_->reference(), *x, bx, bR);
+  tip_z_ = bx.back()[2];
+  // The interface vector holds the elastic rotation vector log(R_m^T R) of every node.
+  const auto& X = beam_->reference();
+  tip_twist_ = x->tail<3>().dot((X.back() - X.front()).normalized());
 }
 
-void WingCoupling::place(double t, const Eigen::VectorXd* x, bool stage, double dt) {
+void WingCoupling::stage_grid(double t_new, double dt, const Eigen::VectorXd* x,
+                              std::vector<beam::Vec3>* beam_x, std::vector<beam::Mat3>* beam_R) {
   std::vector<std::vector<double>> xyz;
   together(comm_, [&] {
     if (!x) {
-      xyz = grid_->place(t, nullptr);
+      xyz = grid_->place(t_new, nullptr);
       return;
     }
-    std::vector<beam::Vec3> bx;
-    std::vector<beam::Mat3> bR;
-    from_beam_interface_vector(motion_, t, length_, beam_->reference(), *x, bx, bR);
-    std::vector<beam::Vec3> ref;
-    for (const auto& p : grid_->wall_points()) ref.push_back(to_eigen(p));
-    const auto cur = follow_sections(beam_->reference(), bx, bR, wall_stations_, ref);
-    const auto d = body_frame_displacements(motion_, t, cur, ref);
+    from_beam_interface_vector(motion_, t_new, length_, beam_->reference(), *x, *beam_x, *beam_R);
+    const auto cur =
+        follow_sections(beam_->reference(), *beam_x, *beam_R, wall_stations_, wall_reference_);
+    const auto d = body_frame_displacements(motion_, t_new, cur, wall_reference_);
     std::vector<mesh::Vec3> disp;
     for (const auto& v : d) disp.push_back(to_array(v));
-    xyz = grid_->place(t, &disp);
+    xyz = grid_->place(t_new, &disp);
   });
-  if (stage) ale_->stage(xyz, dt / (length_ / setup_.settings.real("flow.velocity")));
+  ale_->stage(xyz, dt / time_scale_);
 }
 
 beam::Vec3 WingCoupling::reference_face_centre(const FaceKey& key) const {
@@ -213,7 +202,7 @@ CoupledStep WingCoupling::step(double t, double dt, std::ostream* log) {
     return solver::Vec3(c[0], c[1], c[2]) / length_;
   }();
   CoupledStep out;
-  if (moving_ && !beam_) place(t + dt, nullptr, true, dt);
+  if (moving_ && !beam_) stage_grid(t + dt, dt, nullptr);
   if (!beam_) {  // a wing at rest or in prescribed rigid motion: one fluid solve
     const solver::PseudoReport rep = flow_.solve(max_iter, drop);
     flow_.residual();
@@ -227,7 +216,7 @@ CoupledStep WingCoupling::step(double t, double dt, std::ostream* log) {
     out.converged = out.fluid_drop >= drop;
     if (moving_) {
       ale_->accept();
-      set_tip(t + dt, {}, {});
+      set_tip(t + dt, nullptr);
     }
     ++steps_;
     out.tip_z = tip_z_;
@@ -242,8 +231,9 @@ CoupledStep WingCoupling::step(double t, double dt, std::ostream* log) {
   double r0 = 0.0;
   std::vector<beam::Vec3> bx;
   std::vector<beam::Mat3> bR;
+  std::vector<solver::WallFaceLoad> faces;
   for (int k = 1; k <= max_sub; ++k) {
-    place(t + dt, &x, true, dt);
+    stage_grid(t + dt, dt, &x, &bx, &bR);
     // Each sub-iteration converges the fluid on its grid by pseudo.drop decades (or to that
     // level below the first residual of the step): fluid loads that are not converged would
     // keep the interface residual from falling.
@@ -251,15 +241,13 @@ CoupledStep WingCoupling::step(double t, double dt, std::ostream* log) {
         flow_.solve(max_iter, drop, k == 1 ? 0.0 : r0 * std::pow(10.0, -2.0 * drop));
     if (k == 1) r0 = rep.first.total();
     flow_.residual();
-    const auto faces = solver::wall_face_loads(flow_, setup_.part, setup_.metrics);
-    out.loads = solver::integrate_loads(faces, about, comm_);
+    faces = solver::wall_face_loads(flow_, setup_.part, setup_.metrics);
     out.subiterations = k;
     out.pseudo_iterations += rep.iterations;
     out.residual_first = r0;
     out.residual_last = rep.last.total();
     out.fluid_drop = std::log10(r0 / rep.last.total());
     const bool fluid_ok = out.fluid_drop >= fluid_drop;
-    from_beam_interface_vector(motion_, t + dt, length_, beam_->reference(), x, bx, bR);
     const Eigen::VectorXd f = gathered_beam_loads(faces, bx);
     // Rank 0: beam step, residual, next interface value; broadcast [status, residual, x].
     std::vector<double> msg;
@@ -296,6 +284,7 @@ CoupledStep WingCoupling::step(double t, double dt, std::ostream* log) {
          << " sub-iterations without converging (interface residual " << std::setprecision(3)
          << out.interface_residual << " (" << tol << "), fluid drop " << out.fluid_drop << " ("
          << fluid_drop << ") decades); accepted and marked in the history\n";
+  out.loads = solver::integrate_loads(faces, about, comm_);
   ale_->accept();
   if (comm_.is_root()) {
     beam_->accept();
@@ -304,7 +293,7 @@ CoupledStep WingCoupling::step(double t, double dt, std::ostream* log) {
   x_nm1_ = x_n_;
   x_n_ = x;
   ++steps_;
-  set_tip(t + dt, bx, bR);
+  set_tip(t + dt, &x_n_);
   out.tip_z = tip_z_;
   out.tip_twist = tip_twist_;
   return out;
@@ -375,9 +364,9 @@ void WingCoupling::restore(const io::Checkpoint& c, double dt) {
   }
   const auto& gs = need(c.integers, "grid_steps");
   ale_->restore(std::move(lv[0]), std::move(lv[1]), std::move(lv[2]), int(gs.at(0)),
-                dt / (length_ / setup_.settings.real("flow.velocity")));
+                dt / time_scale_);
   if (!beam_) {
-    set_tip(c.time, {}, {});
+    set_tip(c.time, nullptr);
     return;
   }
   const auto& xn = need(c.global, "interface_n");
@@ -394,10 +383,7 @@ void WingCoupling::restore(const io::Checkpoint& c, double dt) {
     beam_->restore(need(c.global, "beam"));
     accelerator_->restore(need(c.global, "accelerator"));
   }
-  std::vector<beam::Vec3> x;
-  std::vector<beam::Mat3> R;
-  from_beam_interface_vector(motion_, c.time, length_, beam_->reference(), x_n_, x, R);
-  set_tip(c.time, x, R);
+  set_tip(c.time, &x_n_);
 }
 
 }  // namespace flapwing::coupling

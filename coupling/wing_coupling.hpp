@@ -52,9 +52,6 @@ class WingCoupling {
   void start(double t0);
   // One physical step t -> t + dt (s); the flow solver's time step was started by the caller.
   CoupledStep step(double t, double dt, std::ostream* log);
-  // Tip of the wing at the last accepted (or started) state.
-  double tip_z() const { return tip_z_; }
-  double tip_twist() const { return tip_twist_; }
 
   // Beam line output (rank 0, flexible wings): legacy-VTK polyline <base>.beam_<step>.vtk with
   // displacement, rotation vector and warping, a file series ParaView opens. Returns the path.
@@ -70,24 +67,29 @@ class WingCoupling {
     auto tie() const { return std::tie(zone, patch, i, j, k); }
     bool operator<(const FaceKey& o) const { return tie() < o.tie(); }
   };
-  void place(double t, const Eigen::VectorXd* x, bool stage, double dt);
+  // Stages the ALE grid at t + dt: rigid placement, or with the wall following the beam state
+  // of interface vector x, whose configuration goes into beam_x, beam_R.
+  void stage_grid(double t_new, double dt, const Eigen::VectorXd* x,
+                  std::vector<beam::Vec3>* beam_x = nullptr,
+                  std::vector<beam::Mat3>* beam_R = nullptr);
   Eigen::VectorXd gathered_beam_loads(const std::vector<solver::WallFaceLoad>& faces,
                                       const std::vector<beam::Vec3>& beam_x);
   beam::Vec3 reference_face_centre(const FaceKey& k) const;
-  void set_tip(double t, const std::vector<beam::Vec3>& x, const std::vector<beam::Mat3>& R);
-  solver::Loads loads_now();
+  // Tip position and elastic twist at time t (flexible: of the interface vector x).
+  void set_tip(double t, const Eigen::VectorXd* x);
 
   CaseSetup& setup_;
   solver::FlowSolver& flow_;
   mesh::Comm comm_;
-  double length_, force_scale_;
+  double length_, force_scale_, time_scale_;  // reference length m, force N, time s
   bool moving_ = false;
   mesh::RigidMotion motion_;
   std::unique_ptr<WingGrid> grid_;
   std::unique_ptr<solver::MovingGrid> ale_;
   std::unique_ptr<WingBeam> beam_;            // every rank has the geometry; rank 0 solves
   std::unique_ptr<Accelerator> accelerator_;  // rank 0
-  std::vector<Station> wall_stations_;        // of grid_->wall_points()
+  std::vector<beam::Vec3> wall_reference_;    // grid_->wall_points() as beam vectors
+  std::vector<Station> wall_stations_;        // of the wall points
   std::map<FaceKey, Station> face_stations_;  // rank 0, filled on first use
   Eigen::VectorXd x_n_, x_nm1_;               // accepted interface vectors
   long steps_ = 0;                            // accepted steps since the start

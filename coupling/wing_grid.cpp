@@ -64,7 +64,7 @@ std::vector<std::vector<double>> WingGrid::place(double t, const std::vector<mes
   const mesh::MultiBlock* body = &reference_;
   if (d) {
     FLAPWING_ASSERT(deformer_ != nullptr);
-    stats_ = deformer_->deform(*d, body_, "at t = " + std::to_string(t) + " s");
+    deformer_->deform(*d, body_, "at t = " + std::to_string(t) + " s");
     body = &body_;
   }
   mesh::move_grid(*body, motion_, t, placed_);

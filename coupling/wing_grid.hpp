@@ -31,7 +31,6 @@ class WingGrid {
   // with the elastic body-frame wall displacements d (SI, one per wall point) or rigid.
   // RunError (on this rank) if the deformation folds a cell.
   std::vector<std::vector<double>> place(double t, const std::vector<mesh::Vec3>* d);
-  const mesh::DeformStats& last_deformation() const { return stats_; }
 
   // RBF centres (checkpoints: the next fit starts from the same set as the uninterrupted run).
   std::vector<int> rbf_centres() const;
@@ -44,7 +43,6 @@ class WingGrid {
   mesh::MultiBlock reference_, body_, placed_;  // pieces: SI coordinates of the local ones
   std::vector<mesh::Vec3> wall_points_;
   std::unique_ptr<mesh::GridDeformer> deformer_;
-  mesh::DeformStats stats_;
 };
 
 // The prescribed motion of the [motion] settings (SI, angles converted to radians).
