@@ -92,7 +92,6 @@ WingCoupling::WingCoupling(CaseSetup& setup, solver::FlowSolver& flow, const mes
 }
 
 void WingCoupling::start(double t0) {
-  steps_ = 0;
   if (!moving_) return;
   std::vector<std::vector<double>> x0;
   together(comm_, [&] { x0 = grid_->place(t0, nullptr); });
@@ -218,7 +217,6 @@ CoupledStep WingCoupling::step(double t, double dt, std::ostream* log) {
       ale_->accept();
       set_tip(t + dt, nullptr);
     }
-    ++steps_;
     out.tip_z = tip_z_;
     return out;
   }
@@ -227,7 +225,7 @@ CoupledStep WingCoupling::step(double t, double dt, std::ostream* log) {
   const double tol = s.real("coupling.tolerance");
   const double fluid_drop = s.real("coupling.fluid_drop");
   Eigen::VectorXd x = x_n_;
-  if (steps_ >= 2 && s.text("coupling.predictor") == "linear") x = 2.0 * x_n_ - x_nm1_;
+  if (ale_->steps() >= 2 && s.text("coupling.predictor") == "linear") x = 2.0 * x_n_ - x_nm1_;
   double r0 = 0.0;
   std::vector<beam::Vec3> bx;
   std::vector<beam::Mat3> bR;
@@ -292,7 +290,6 @@ CoupledStep WingCoupling::step(double t, double dt, std::ostream* log) {
   }
   x_nm1_ = x_n_;
   x_n_ = x;
-  ++steps_;
   set_tip(t + dt, &x_n_);
   out.tip_z = tip_z_;
   out.tip_twist = tip_twist_;
@@ -310,7 +307,6 @@ std::string WingCoupling::write_beam(const std::string& base, long step, double 
 }
 
 void WingCoupling::save(io::Checkpoint& c) const {
-  c.integers["wing_steps"] = {std::int64_t(steps_)};
   if (!moving_) return;
   auto ptrs = [](const std::vector<std::vector<double>>& v) {
     std::vector<const std::vector<double>*> p;
@@ -346,8 +342,6 @@ void WingCoupling::restore(const io::Checkpoint& c, double dt) {
                        "of case? a moving or flexible wing needs its grid and beam state)");
     return it->second;
   };
-  const auto& ws = need(c.integers, "wing_steps");
-  steps_ = ws.empty() ? 0 : long(ws[0]);
   if (!moving_) return;
   const auto& zones = setup_.file.grid;
   std::vector<std::vector<double>> lv[3];

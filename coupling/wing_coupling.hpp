@@ -92,7 +92,6 @@ class WingCoupling {
   std::vector<Station> wall_stations_;        // of the wall points
   std::map<FaceKey, Station> face_stations_;  // rank 0, filled on first use
   Eigen::VectorXd x_n_, x_nm1_;               // accepted interface vectors
-  long steps_ = 0;                            // accepted steps since the start
   double tip_z_ = 0.0, tip_twist_ = 0.0;
 };
 
