@@ -43,14 +43,6 @@ bool due(long step, long first, long last, long every) {
   return every > 0 && step % every == 0;
 }
 
-// Free-stream direction and the lift direction normal to it in its x-z plane.
-void wind_axes(const io::Settings& s, solver::Vec3& drag, solver::Vec3& lift) {
-  const double a = s.real("flow.angle_of_attack") * M_PI / 180.0;
-  const double b = s.real("flow.sideslip") * M_PI / 180.0;
-  drag = solver::Vec3(std::cos(a) * std::cos(b), std::sin(b), std::sin(a) * std::cos(b));
-  lift = solver::Vec3(-std::sin(a), 0.0, std::cos(a));
-}
-
 void print_progress(std::ostream& log, const HistoryRow& row, long last, bool unsteady,
                     bool flexible, double cfl, double step_seconds, double eta) {
   log << "  step " << row.step << "/" << last;
@@ -113,8 +105,9 @@ void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) 
   History history(out.history_path(), opt.restart.empty() ? -1 : st.step, comm);
   const double coef = 1.0 / (0.5 * s.real("loads.reference_area") /
                              (s.real("flow.length") * s.real("flow.length")));
-  solver::Vec3 e_drag, e_lift;
-  wind_axes(s, e_drag, e_lift);
+  // Thrust against the free stream; lift normal to it and to the span (+y).
+  const solver::Vec3 e_drag = solver::velocity(cfg.q_inf).normalized();
+  const solver::Vec3 e_lift = e_drag.cross(solver::Vec3::UnitY()).normalized();
   if (st.step == first) {
     flow.residual();  // fills ghosts for the surface output
     out.write(setup, st, true, true, last == first);

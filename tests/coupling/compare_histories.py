@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Compares two flapwing history CSVs row by row (by step) on every column but the wall time:
-relative difference max |a - b| / max(|a|, |b|, floor) <= tol. Usage: A B TOL [STEP_MIN]."""
+relative difference max |a - b| / max(|a|, |b|) <= tol. Usage: A B TOL [STEP_MIN]."""
 import csv
 import sys
 
@@ -22,8 +22,7 @@ for s in steps:
         if key == "wall_time_s":
             continue
         x, y = float(va), float(b[s][key])
-        scale = max(abs(x), abs(y), 1e-300)
-        d = abs(x - y) / scale if key not in ("interface_residual",) else abs(x - y) / max(scale, 1e-12)
+        d = abs(x - y) / max(abs(x), abs(y), 1e-300)
         if d > worst[0]:
             worst = (d, s, key)
 print(f"compared steps {steps[0]}..{steps[-1]}: max relative difference {worst[0]:.3e}"
