@@ -31,6 +31,10 @@ solver::FlowConfig flow_config(const io::Settings& s) {
                                     : solver::Limiter::VanAlbada;
   c.muscl.kappa = s.real("numerics.kappa");
   c.ur_epsilon = s.real("numerics.ur_epsilon");
+  const std::string diss = s.text("numerics.dissipation_ur");
+  c.dissipation_floors = diss == "preconditioner" ? solver::DissipationFloors::Preconditioner
+                         : diss == "inviscid"     ? solver::DissipationFloors::Inviscid
+                                                  : solver::DissipationFloors::Steady;
   c.implicit_viscous = s.flag("numerics.implicit_viscous");
   c.unsteady = s.text("time.mode") == "unsteady";
   c.dt = s.real("time.dt") / scales(s).time();

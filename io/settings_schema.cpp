@@ -115,6 +115,16 @@ const std::vector<KeySpec>& settings_schema() {
        {},
        "floor of the preconditioning reference velocity Ur >= eps U_inf; 1 is robust in "
        "stagnation regions and slow flow, smaller values (1e-3) can stall or diverge"},
+      {"numerics.dissipation_ur",
+       T::String,
+       "\"steady\"",
+       -kInf,
+       kInf,
+       {"steady", "inviscid", "preconditioner"},
+       "floors of Ur in the Roe dissipation: steady = eps U_inf, pressure jump and viscous nu/dx "
+       "(the unsteady L/(pi dt) floor only in the pseudo-time preconditioner); inviscid = eps "
+       "U_inf and pressure jump (slower pseudo convergence in viscous cells); preconditioner = "
+       "all floors (more dissipative in unsteady runs)"},
       {"numerics.implicit_viscous",
        T::Boolean,
        "true",

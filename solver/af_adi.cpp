@@ -100,7 +100,7 @@ FaceJacobians face_jacobians(const FlowConfig& cfg, const Vec5& ql, const Vec5& 
   const Vec5 qf = 0.5 * (ql + qr);
   const double u_rel = velocity(qf).dot(S) / area - vgn / area;
   const double ur = face_reference_velocity(
-      cfg.gas, qf, u_rel, face_ur_floor(cfg, qf, area, vol, qr[kP] - ql[kP]),
+      cfg.gas, qf, u_rel, dissipation_ur_floor(cfg, qf, area, vol, qr[kP] - ql[kP]),
       cfg.roe.precondition);
   const Mat5 d = preconditioned_dissipation_matrix(cfg.gas, qf, S, vgn, ur, cfg.roe.entropy_fix,
                                                    cfg.roe.entropy_fix_convective);

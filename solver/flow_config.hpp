@@ -10,6 +10,11 @@
 
 namespace flapwing::solver {
 
+// Which floors of the Weiss-Smith Ur enter the Roe dissipation (solver/residual.hpp,
+// dissipation_ur_floor): Steady = eps U_inf, pressure jump and nu/dx (no unsteady floor);
+// Inviscid = eps U_inf and pressure jump; Preconditioner = all floors of face_ur_floor.
+enum class DissipationFloors { Inviscid, Steady, Preconditioner };
+
 struct FlowConfig {
   GasModel gas;
   RoeSettings roe;
@@ -21,7 +26,9 @@ struct FlowConfig {
   // (an impulsive start on stretched wall grids needs small steps; 0: no ramp).
   double cfl_start = 0.0;
   long cfl_ramp = 0;
-  double ur_epsilon = 1e-3;  // Weiss-Smith floor Ur >= eps U_inf (U_inf = 1)
+  // Weiss-Smith floor Ur >= eps U_inf (U_inf = 1); the program's default (numerics.ur_epsilon).
+  double ur_epsilon = 1.0;
+  DissipationFloors dissipation_floors = DissipationFloors::Steady;
   // Dual time stepping: BDF2 in physical time (BDF1 on the first step), dt non-dimensional.
   bool unsteady = false;
   double dt = 0.0;

@@ -44,13 +44,34 @@ double cell_pressure_jump(const mesh::CellView& q, int i, int j, int k) {
   return jump;
 }
 
-double face_ur_floor(const FlowConfig& cfg, const Vec5& q, double area, double volume,
-                     double dp) {
-  double floor = std::max(cfg.ur_epsilon, std::sqrt(std::abs(dp) / density(cfg.gas, q)));
+namespace {
+double inviscid_ur_floor(const FlowConfig& cfg, const Vec5& q, double dp) {
+  return std::max(cfg.ur_epsilon, std::sqrt(std::abs(dp) / density(cfg.gas, q)));
+}
+double steady_ur_floor(const FlowConfig& cfg, const Vec5& q, double area, double volume,
+                       double dp) {
+  double floor = inviscid_ur_floor(cfg, q, dp);
   if (cfg.viscous) {
     const double nu = viscosity(cfg.gas, q[kT]) / density(cfg.gas, q);
     floor = std::max(floor, nu * area / volume);  // nu / dx with dx = V / |S|
   }
+  return floor;
+}
+}  // namespace
+
+double dissipation_ur_floor(const FlowConfig& cfg, const Vec5& q, double area, double volume,
+                            double dp) {
+  switch (cfg.dissipation_floors) {
+    case DissipationFloors::Inviscid: return inviscid_ur_floor(cfg, q, dp);
+    case DissipationFloors::Steady: return steady_ur_floor(cfg, q, area, volume, dp);
+    case DissipationFloors::Preconditioner: break;
+  }
+  return face_ur_floor(cfg, q, area, volume, dp);
+}
+
+double face_ur_floor(const FlowConfig& cfg, const Vec5& q, double area, double volume,
+                     double dp) {
+  double floor = steady_ur_floor(cfg, q, area, volume, dp);
   if (cfg.unsteady && cfg.dt > 0.0) floor = std::max(floor, 1.0 / (M_PI * cfg.dt));
   return floor;
 }
@@ -80,7 +101,8 @@ void inviscid_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m, const
       const Eigen::Map<const Vec3> S(m.face(d, i, j, k));
       const double area = S.norm();
       const double vol = 0.5 * (m.volume.raw()[cl] + m.volume.raw()[cr]);
-      const double floor = face_ur_floor(cfg, 0.5 * (q0 + q1), area, vol, q1[kP] - q0[kP]);
+      const double floor =
+          dissipation_ur_floor(cfg, 0.5 * (q0 + q1), area, vol, q1[kP] - q0[kP]);
       const Vec5 f = roe.flux(qL, qR, S, face_vgn(gm, m, d, i, j, k), floor);
       const int t = (d == 0 ? i : (d == 1 ? j : k));
       if (t > 0) Map5(res(i - e[0], j - e[1], k - e[2])) += f;

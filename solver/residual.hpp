@@ -17,13 +17,29 @@ inline double face_vgn(const GridMotion& gm, const mesh::BlockMetrics& m, int d,
   return gm.moving() ? gm.vgn[d][m.face_index(d, i, j, k)] : 0.0;
 }
 
-// Lower bound of the Weiss-Smith reference velocity at a face:
-//   max(eps U_inf, nu/dx, L/(pi dt), sqrt(|dp|/rho))
-// (Weiss & Smith 1995 sec. "Choice of Ur"; the pressure-difference term keeps stagnation regions
-// robust, where |u| -> 0 but the pressure varies by O(rho U^2)). dp: the pressure difference
-// across the face (or the largest to a cell's neighbours).
+// Lower bound of the Weiss-Smith reference velocity of the pseudo-time preconditioner (N, local
+// time steps, far-field characteristics) at a face:
+//   max(eps U_inf, sqrt(|dp|/rho), nu/dx, L/(pi dt))
+// (Weiss & Smith 1995 sec. "Choice of Ur": the pressure-difference term keeps stagnation regions
+// robust, where |u| -> 0 but the pressure varies by O(rho U^2), nu/dx conditions cells where
+// diffusion dominates; Venkateswaran & Merkle 1995: L/(pi dt) conditions the dual-time system
+// when the physical time step is small). dp: the pressure difference across the face (or the
+// largest to a cell's neighbours).
 double face_ur_floor(const FlowConfig& cfg, const Vec5& q, double area, double volume,
                      double dp = 0.0);
+// Lower bound of Ur in the Roe dissipation Gamma |Gamma^-1 A| (and in its Jacobian), by
+// FlowConfig::dissipation_floors:
+//  - Steady (default): max(eps U_inf, sqrt(|dp|/rho), nu/dx), the Weiss-Smith Ur of the issue;
+//    the unsteady floor L/(pi dt) stays in the pseudo-time preconditioner only. In the
+//    dissipation it is 7.4 U_inf on the Heathcote case at 40 steps per period (|u| ~ U_inf) and
+//    multiplies the velocity dissipation (coarse wing, first period: mean CT 0.174 -> 0.203).
+//  - Inviscid: max(eps U_inf, sqrt(|dp|/rho)); nu/dx grows like 1/h and makes the pressure
+//    dissipation of O(h^2) MUSCL jumps O(h) (MMS, Re 20, 16/32: pressure order 1.38 -> 1.70),
+//    but the pseudo-time convergence of viscous-dominated cells slows (cavity Re 100: 4.4
+//    instead of 5 decades in 2000 iterations) and the Stokes plate diverges.
+//  - Preconditioner: face_ur_floor (one Ur for both; the behaviour before session 3).
+double dissipation_ur_floor(const FlowConfig& cfg, const Vec5& q, double area, double volume,
+                            double dp);
 
 // Largest |p_neighbour - p| over the six face neighbours of cell (i, j, k) (ghosts filled).
 double cell_pressure_jump(const mesh::CellView& q, int i, int j, int k);

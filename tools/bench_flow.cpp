@@ -83,6 +83,7 @@ int main(int argc, char** argv) {
   cfg.gas.mach = 0.02;
   cfg.gas.reynolds = 1e5;
   cfg.cfl = cfl;
+  cfg.ur_epsilon = 1e-3;  // as in every figure recorded since session 1
   cfg.unsteady = true;
   cfg.dt = 0.01;
   cfg.q_inf = solver::free_stream(cfg.gas, solver::Vec3(1, 0, 0));

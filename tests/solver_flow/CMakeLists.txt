@@ -22,3 +22,5 @@ flapwing_add_test(NAME flow_cylinder_mach SOURCES test_cylinder_mach.cpp LIBS fl
                   LABELS verification)
 flapwing_add_test(NAME flow_wing_free_stream SOURCES test_wing_free_stream.cpp
                   LIBS flapwing::solver LABELS verification)
+flapwing_add_test(NAME flow_ur_floors SOURCES test_ur_floors.cpp LIBS flapwing::solver
+                  LABELS unit)

@@ -40,6 +40,7 @@ inline solver::FlowConfig basic_config(double mach, double reynolds, bool viscou
   c.gas.mach = mach;
   c.gas.reynolds = reynolds;
   c.viscous = viscous;
+  c.ur_epsilon = 1e-3;  // the verification cases' figures were measured with eps = 1e-3
   c.q_inf = solver::free_stream(c.gas, solver::Vec3(1, 0, 0));
   c.outlet_pressure = c.gas.free_stream_pressure();
   return c;

@@ -271,8 +271,10 @@ TEST_CASE("flow: MMS three grids 8-16-32 per block - Navier-Stokes", "[.long][fl
 // it the preconditioned pressure dissipation |S| Gamma |Gamma^-1 A|) grows like 1/h: the pressure
 // dissipation of the O(h^2) MUSCL jumps becomes O(h) -> pressure order 1.38 on 16/32 (8/16: 1.76;
 // u 1.87, v 1.96, w 2.07, T 1.98), the same with the boundary-orthogonal bump^3 grid. FAILS
-// today (issue-4 report: viscous Ur floor in the dissipation, not only in the pseudo-time
-// preconditioner). ~6 min.
+// today (issue 4: the viscous Ur floor in the dissipation). With numerics.dissipation_ur =
+// "inviscid" (no nu/dx in the dissipation) measured: p 1.70, u 1.92, v 1.82, w 2.03, T 1.98
+// on 16/32 — better, still outside 0.2 for p, and that mode slows the cavity and makes the Stokes
+// plate diverge, so it is not the default. ~6 min.
 TEST_CASE("flow: MMS three grids 8-16-32 per block - Navier-Stokes Re 20",
           "[.solver-bug][flow][mms]") {
   check_orders(true, {8, 16, 32}, -1.0, 0.2, 20.0);

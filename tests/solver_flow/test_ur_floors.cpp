@@ -1,0 +1,62 @@
+// Unit: the floors of the Weiss-Smith reference velocity (solver/residual.hpp). The pseudo-time
+// preconditioner takes max(eps U_inf, sqrt(|dp|/rho), nu |S|/V, 1/(pi dt)) (Weiss & Smith 1995;
+// Venkateswaran & Merkle 1995 for the unsteady term); the Roe dissipation by default the same
+// without 1/(pi dt) ("steady"), without nu |S|/V too ("inviscid"), or all ("preconditioner").
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "solver/flow_config.hpp"
+#include "solver/residual.hpp"
+
+using namespace flapwing::solver;
+
+namespace {
+
+FlowConfig unsteady_viscous(double reynolds, double dt) {
+  FlowConfig c;
+  c.gas.mach = 0.05;
+  c.gas.reynolds = reynolds;
+  c.viscous = true;
+  c.unsteady = true;
+  c.dt = dt;
+  c.ur_epsilon = 1e-3;
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("Ur floors: each term dominates in turn; the dissipation modes drop theirs",
+          "[unit][flow]") {
+  const double area = 1e-2, volume = 1e-4;  // dx = V / |S| = 1e-2
+  // Unsteady term dominant: 1/(pi dt) = 7.4 against nu/dx = 1/(3e4 * 1e-2) = 3.3e-3.
+  FlowConfig c = unsteady_viscous(3e4, 0.043);
+  const Vec5 q = free_stream(c.gas, Vec3(1, 0, 0));
+  const double rho = density(c.gas, q);
+  const double nu_dx = viscosity(c.gas, q[kT]) / rho / 1e-2;
+  REQUIRE(face_ur_floor(c, q, area, volume, 0.0) == Approx(1.0 / (M_PI * 0.043)).epsilon(1e-14));
+  c.dissipation_floors = DissipationFloors::Steady;
+  CHECK(dissipation_ur_floor(c, q, area, volume, 0.0) == Approx(nu_dx).epsilon(1e-14));
+  c.dissipation_floors = DissipationFloors::Inviscid;
+  CHECK(dissipation_ur_floor(c, q, area, volume, 0.0) == Approx(1e-3).epsilon(1e-14));
+  c.dissipation_floors = DissipationFloors::Preconditioner;
+  CHECK(dissipation_ur_floor(c, q, area, volume, 0.0) ==
+        Approx(1.0 / (M_PI * 0.043)).epsilon(1e-14));
+  // Viscous term dominant (Re 20: nu/dx = 5), long time step: both floors are nu/dx, except
+  // the inviscid dissipation floor.
+  c = unsteady_viscous(20.0, 10.0);
+  const double nu_dx20 = viscosity(c.gas, q[kT]) / rho / 1e-2;
+  REQUIRE(nu_dx20 == Approx(5.0).epsilon(1e-12));
+  CHECK(face_ur_floor(c, q, area, volume, 0.0) == Approx(nu_dx20).epsilon(1e-14));
+  CHECK(dissipation_ur_floor(c, q, area, volume, 0.0) == Approx(nu_dx20).epsilon(1e-14));
+  c.dissipation_floors = DissipationFloors::Inviscid;
+  CHECK(dissipation_ur_floor(c, q, area, volume, 0.0) == Approx(1e-3).epsilon(1e-14));
+  // Pressure-jump term dominant: sqrt(|dp| / rho) = 10 for dp = 100 rho, in every floor.
+  for (auto mode : {DissipationFloors::Steady, DissipationFloors::Inviscid,
+                    DissipationFloors::Preconditioner}) {
+    c.dissipation_floors = mode;
+    CHECK(dissipation_ur_floor(c, q, area, volume, -100.0 * rho) == Approx(10.0).epsilon(1e-14));
+    CHECK(face_ur_floor(c, q, area, volume, 100.0 * rho) == Approx(10.0).epsilon(1e-14));
+  }
+  // The default is the steady set.
+  CHECK(FlowConfig{}.dissipation_floors == DissipationFloors::Steady);
+}
