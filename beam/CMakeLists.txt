@@ -4,6 +4,7 @@ add_library(flapwing_beam
   section.cpp
   local_beam.cpp
   corotational_beam.cpp
+  consistent_inertia.cpp
   banded.cpp
   structure.cpp
   statics.cpp

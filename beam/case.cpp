@@ -195,9 +195,9 @@ void parse_analysis(const toml::table& root, CaseSpec& c, const std::string& src
     check_keys(a, "analysis", {"type", "output", "dt", "end_time", "alpha", "output_every", "mass"},
                src);
     const std::string mass = a["mass"].value_or(std::string("consistent"));
-    if (mass != "consistent" && mass != "constant")
-      fail(src, "'analysis.mass' = '" + mass + "' is not one of consistent, constant");
-    c.constant_mass = mass == "constant";
+    if (mass != "consistent" && mass != "corotated" && mass != "constant")
+      fail(src, "'analysis.mass' = '" + mass + "' is not one of consistent, corotated, constant");
+    c.mass = parse_mass_model(mass, "analysis.mass");
     c.dt = get_double(a, "dt", "analysis", src);
     c.end_time = get_double(a, "end_time", "analysis", src);
     c.alpha = get_double(a, "alpha", "analysis", src, &c.alpha);

@@ -35,7 +35,7 @@ struct CaseSpec {
   // dynamic
   double dt = 0.0, end_time = 0.0, alpha = -0.05;
   int output_every = 1;
-  bool constant_mass = false;  // analysis.mass = "constant" (default "consistent")
+  MassModel mass = MassModel::consistent;  // analysis.mass (default "consistent")
   bool root_motion = false;
   bool floating_frame = false;  // root_motion.frame = "floating" (eq. 34) or "absolute"
   RootMotion motion;

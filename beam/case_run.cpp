@@ -54,7 +54,7 @@ void run_static(const CaseSpec& c, std::ostream& log) {
 
 void run_dynamic(const CaseSpec& c, std::ostream& log) {
   Structure st = build_structure(c);
-  st.set_constant_mass(c.constant_mass);
+  st.set_mass_model(c.mass);
   HhtOptions opt;
   opt.alpha = c.alpha;
   opt.floating_frame = c.floating_frame;

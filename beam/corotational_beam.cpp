@@ -203,6 +203,7 @@ CorotationalBeam::CorotationalBeam(const Section& s, const Vec3& X1, const Vec3&
   R0_.col(2) = e3;
   local_ = LocalBeam(s, l0_);
   ML_ = local_mass(s, l0_);
+  consistent_ = ConsistentInertia(s, l0_, R0_);
 }
 
 Vec9 CorotationalBeam::local_displacements(const ElementConfig& c, Mat3* Rr) const {

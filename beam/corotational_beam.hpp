@@ -1,27 +1,21 @@
 #pragma once
 // Two-node co-rotational beam with 7 DOF per node (paper section 3.2-3.3): frame per eqs.
 // (7)-(11), local displacements (12)-(14), B matrix (17), global force (19) and tangent (20)
-// after Battini & Pacoste (2002); inertia in the co-rotated frame, M_G = E M_L E^T (eq. 26).
+// after Battini & Pacoste (2002). Two inertia formulations: the consistent one of Le, Battini &
+// Hjiaj (2014) with the deformation-dependent interpolation (consistent(), eqs. 22-27,
+// ConsistentInertia), and a constant local consistent mass co-rotated with the frame,
+// M_G = E M_L E^T (mass(), inertia(): the "corotated" option).
 //
 // Element DOF order (node-wise, as in the model): {u1, w1, alpha1, u2, w2, alpha2}, where w_i
 // are spatial rotation increments (R_i <- exp(w_i) R_i) and alpha_i the warping amplitudes.
 #include <Eigen/Dense>
 
+#include "beam/consistent_inertia.hpp"
+#include "beam/element_config.hpp"
 #include "beam/local_beam.hpp"
 #include "beam/rotation.hpp"
 
 namespace flapwing::beam {
-
-using Vec14 = Eigen::Matrix<double, 14, 1>;
-using Mat14 = Eigen::Matrix<double, 14, 14>;
-
-// Current configuration of the two nodes of an element.
-struct ElementConfig {
-  Vec3 x1, x2;      // nodal centroid positions
-  Mat3 R1, R2;      // nodal rotations from the initial configuration, R_G^i
-  double a1 = 0.0;  // warping amplitudes
-  double a2 = 0.0;
-};
 
 class CorotationalBeam {
  public:
@@ -46,7 +40,10 @@ class CorotationalBeam {
   // Local force f_L (eq. 21) in configuration c.
   Vec9 local_force(const ElementConfig& c) const;
 
-  // Consistent mass of the co-rotated element, M_G = E M_L E^T (eq. 26).
+  // The consistent inertia of Le, Battini & Hjiaj (2014), eqs. (22)-(27).
+  const ConsistentInertia& consistent() const { return consistent_; }
+
+  // "corotated": constant local consistent mass co-rotated with the element, M_G = E M_L E^T.
   Mat14 mass(const ElementConfig& c) const;
   // Inertia force f_k = M_G a + g(v) from Lagrange's equations for T = v^T M_G v / 2 with
   // spatial angular velocities (eq. 25); C = dg/dv is the gyroscopic matrix (eq. 27).
@@ -64,6 +61,7 @@ class CorotationalBeam {
   Mat3 R0_ = Mat3::Identity();
   LocalBeam local_;
   Mat14 ML_ = Mat14::Zero();  // local consistent mass in internal order {u1 w1 u2 w2 a1 a2}
+  ConsistentInertia consistent_;
 };
 
 }  // namespace flapwing::beam

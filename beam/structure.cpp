@@ -52,9 +52,33 @@ BandMatrix Structure::make_band() const {
   return BandMatrix(dofs(), b, b);
 }
 
-const BeamState& Structure::initial_state_cache() const {
-  if (initial_cache_.nodes() != nodes()) initial_cache_ = initial_state();
-  return initial_cache_;
+MassModel parse_mass_model(const std::string& name, const std::string& key) {
+  if (name == "consistent") return MassModel::consistent;
+  if (name == "corotated") return MassModel::corotated;
+  if (name == "constant") return MassModel::constant;
+  throw InputError("'" + key + "' = '" + name + "' is not one of consistent, corotated, constant");
+}
+
+const Mat14& Structure::initial_mass(int e) const {
+  if (initial_mass_.size() != beams_.size()) {
+    const BeamState s0 = initial_state();
+    initial_mass_.resize(beams_.size());
+    for (int k = 0; k < elements(); ++k)
+      initial_mass_[k] = beams_[k].consistent().mass(element_config(s0, k));
+  }
+  return initial_mass_[e];
+}
+
+Mat14 Structure::element_mass(int e, const BeamState& s) const {
+  switch (mass_model_) {
+    case MassModel::constant:
+      return initial_mass(e);
+    case MassModel::corotated:
+      return beams_[e].mass(element_config(s, e));
+    case MassModel::consistent:
+    default:
+      return beams_[e].consistent().mass(element_config(s, e));
+  }
 }
 
 BeamState Structure::initial_state() const {
@@ -107,14 +131,17 @@ double Structure::internal(const BeamState& s, Eigen::VectorXd* f, BandMatrix* K
 Vec14 Structure::element_inertia(int e, const BeamState& s, const Vec14& ve, const Vec14& ae,
                                  bool matrices, bool stiffness, Mat14& Me, Mat14& Ce,
                                  Mat14& Ke) const {
-  if (constant_mass_) {  // f_k = M_0 a, no gyroscopic terms
-    Me = beams_[e].mass(element_config(initial_state_cache(), e));
+  if (mass_model_ == MassModel::constant) {  // f_k = M_0 a, no gyroscopic terms
+    Me = initial_mass(e);
     Ce.setZero();
     Ke.setZero();
     return Me * ae;
   }
-  return beams_[e].inertia(element_config(s, e), ve, ae, matrices ? &Me : nullptr,
-                           matrices ? &Ce : nullptr, stiffness ? &Ke : nullptr);
+  const ElementConfig c = element_config(s, e);
+  Mat14 *M = matrices ? &Me : nullptr, *C = matrices ? &Ce : nullptr,
+        *K = stiffness ? &Ke : nullptr;
+  if (mass_model_ == MassModel::corotated) return beams_[e].inertia(c, ve, ae, M, C, K);
+  return beams_[e].consistent().evaluate(c, ve, ae, M, C, K);
 }
 
 Eigen::VectorXd Structure::inertia(const BeamState& s, const Eigen::VectorXd& v,
@@ -192,8 +219,7 @@ double Structure::kinetic_energy(const BeamState& s) const {
   Vec14 ve;
   for (int e = 0; e < elements(); ++e) {
     for_element_dofs(conn_[e], [&](int k, int g) { ve[k] = s.v[g]; });
-    T +=
-        beams_[e].kinetic_energy(element_config(constant_mass_ ? initial_state_cache() : s, e), ve);
+    T += 0.5 * ve.dot(element_mass(e, s) * ve);
   }
   return T;
 }
@@ -203,7 +229,7 @@ Eigen::MatrixXd Structure::dense_mass(const BeamState& s) const {
   int idx[14];
   for (int e = 0; e < elements(); ++e) {
     for_element_dofs(conn_[e], [&](int k, int g) { idx[k] = g; });
-    const Mat14 Me = beams_[e].mass(element_config(s, e));
+    const Mat14 Me = element_mass(e, s);
     for (int j = 0; j < 14; ++j)
       for (int i = 0; i < 14; ++i) M(idx[i], idx[j]) += Me(i, j);
   }

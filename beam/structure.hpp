@@ -4,6 +4,7 @@
 // (eqs. 19-20) and the inertia force / mass / gyroscopic matrices (eqs. 25-27) in band form.
 #include <Eigen/Dense>
 #include <array>
+#include <string>
 #include <vector>
 
 #include "beam/banded.hpp"
@@ -13,6 +14,18 @@
 namespace flapwing::beam {
 
 constexpr int kNodeDofs = 7;
+
+// Inertia of the elements ([structure]/[analysis] mass = ...):
+//  consistent: Le, Battini & Hjiaj (2014), deformation-dependent interpolation, eqs. (22)-(27)
+//              (ConsistentInertia); the default.
+//  corotated:  constant local consistent mass co-rotated with the element frame,
+//              M_G = E M_L E^T, with its exact gyroscopic and inertia-stiffness terms; about
+//              an order of magnitude cheaper, the same for small local deformation.
+//  constant:   the consistent mass of the initial configuration throughout, f_k = M_0 a, no
+//              gyroscopic terms (the Timoshenko comparison of Le et al. 2012).
+enum class MassModel { consistent, corotated, constant };
+// "consistent", "corotated" or "constant"; InputError naming `key` otherwise.
+MassModel parse_mass_model(const std::string& name, const std::string& key);
 using Mat7 = Eigen::Matrix<double, 7, 7>;
 
 // Configuration and rates of every node: positions, rotations (kept as matrices and updated
@@ -37,10 +50,8 @@ class Structure {
   // Constrains DOF d (0-6) of a node; the solver keeps it at its prescribed value.
   void fix(int node, int dof);
   void fix_all(int node);
-  // Constant (Timoshenko) mass for comparison: the consistent mass of the initial
-  // configuration used throughout, f_k = M_0 a, no gyroscopic terms (cf. Le et al. 2012).
-  void set_constant_mass(bool on) { constant_mass_ = on; }
-  bool constant_mass() const { return constant_mass_; }
+  void set_mass_model(MassModel m) { mass_model_ = m; }
+  MassModel mass_model() const { return mass_model_; }
 
   int nodes() const { return static_cast<int>(X_.size()); }
   int dofs() const { return kNodeDofs * nodes(); }
@@ -75,7 +86,7 @@ class Structure {
                                    const std::vector<Mat7>* Ta, const std::vector<Mat7>* Tv,
                                    const std::vector<Mat7>* Tq) const;
   double kinetic_energy(const BeamState& s) const;
-  // Dense consistent mass and (symmetrised) tangent stiffness, for modal analysis.
+  // Dense mass (per mass_model()) and (symmetrised) tangent stiffness, for modal analysis.
   Eigen::MatrixXd dense_mass(const BeamState& s) const;
   Eigen::MatrixXd dense_stiffness(const BeamState& s) const;
   // Consistent nodal loads of a uniform load q (force per initial length, global frame) on
@@ -84,7 +95,7 @@ class Structure {
   BandMatrix make_band() const;
 
  private:
-  // Inertia force of element e (constant or consistent mass), with its mass, gyroscopic and (if
+  // Inertia force of element e (per mass_model()), with its mass, gyroscopic and (if
   // `stiffness`) inertia-stiffness matrices when `matrices`.
   Vec14 element_inertia(int e, const BeamState& s, const Vec14& ve, const Vec14& ae, bool matrices,
                         bool stiffness, Mat14& Me, Mat14& Ce, Mat14& Ke) const;
@@ -93,9 +104,11 @@ class Structure {
   std::vector<CorotationalBeam> beams_;
   std::vector<std::array<int, 2>> conn_;
   std::vector<char> fixed_;
-  bool constant_mass_ = false;
-  const BeamState& initial_state_cache() const;
-  mutable BeamState initial_cache_;
+  MassModel mass_model_ = MassModel::consistent;
+  // Mass of element e in configuration s (per mass_model()).
+  Mat14 element_mass(int e, const BeamState& s) const;
+  const Mat14& initial_mass(int e) const;  // M_0 of element e, computed once
+  mutable std::vector<Mat14> initial_mass_;
 };
 
 }  // namespace flapwing::beam

@@ -42,7 +42,7 @@ WingBeam::WingBeam(const io::Settings& s, const mesh::RigidMotion& motion) {
     st_.add_node(X_.back());
   }
   for (int e = 0; e < elements; ++e) st_.add_element(e, e + 1, sec, chord);
-  st_.set_constant_mass(s.text("structure.mass") == "constant");
+  st_.set_mass_model(beam::parse_mass_model(s.text("structure.mass"), "structure.mass"));
   root_.z0 = motion.plunge_amplitude;
   root_.theta0 = motion.pitch_amplitude;
   root_.frequency = motion.frequency;

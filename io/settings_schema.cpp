@@ -269,8 +269,9 @@ const std::vector<KeySpec>& settings_schema() {
        "\"consistent\"",
        -kInf,
        kInf,
-       {"consistent", "constant"},
-       "inertia: consistent co-rotational (Le et al.) or constant (Timoshenko) mass"},
+       {"consistent", "corotated", "constant"},
+       "inertia: consistent co-rotational (Le, Battini & Hjiaj 2014), corotated (constant local "
+       "mass co-rotated) or constant (Timoshenko) mass"},
       {"structure.hht_alpha",
        T::Real,
        "-0.05",

@@ -13,3 +13,5 @@ flapwing_add_test(NAME beam_case_unit SOURCES test_case.cpp LIBS flapwing_beam_c
 flapwing_add_test(NAME beam_section_unit SOURCES test_section.cpp LIBS flapwing::beam LABELS unit)
 flapwing_add_test(NAME beam_frame_verification SOURCES test_frame.cpp LIBS flapwing::beam
                   LABELS verification)
+flapwing_add_test(NAME beam_consistent_inertia_unit SOURCES test_consistent_inertia.cpp
+                  LIBS flapwing::beam LABELS unit)
