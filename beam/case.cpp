@@ -194,7 +194,7 @@ void parse_analysis(const toml::table& root, CaseSpec& c, const std::string& src
   } else if (c.type == "dynamic") {
     check_keys(a, "analysis", {"type", "output", "dt", "end_time", "alpha", "output_every", "mass"},
                src);
-    const std::string mass = a["mass"].value_or(std::string("consistent"));
+    const std::string mass = a["mass"].value_or(std::string("corotated"));
     if (mass != "consistent" && mass != "corotated" && mass != "constant")
       fail(src, "'analysis.mass' = '" + mass + "' is not one of consistent, corotated, constant");
     c.mass = parse_mass_model(mass, "analysis.mass");

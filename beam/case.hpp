@@ -35,7 +35,7 @@ struct CaseSpec {
   // dynamic
   double dt = 0.0, end_time = 0.0, alpha = -0.05;
   int output_every = 1;
-  MassModel mass = MassModel::consistent;  // analysis.mass (default "consistent")
+  MassModel mass = MassModel::corotated;  // analysis.mass (default "corotated")
   bool root_motion = false;
   bool floating_frame = false;  // root_motion.frame = "floating" (eq. 34) or "absolute"
   RootMotion motion;

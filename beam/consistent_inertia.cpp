@@ -37,33 +37,41 @@ M3<S> identity_plus(const S& c, const S& a, const S& b, const V3<S>& t) {
 }
 
 // Rodrigues' formula (eq. 3), R = I + a skew(t) + b skew(t)^2 = (1 - b t^2) I + a skew(t)
-// + b t t^T, with the series of a = sin t / t and b = (1 - cos t) / t^2 near t = 0 (exact to
-// the orders the nested derivatives need).
+// + b t t^T, a = sin t / t, b = (1 - cos t) / t^2 = 2 sin^2(t/2) / t^2 (no cancellation). For
+// t < 0.1 the series (to t^10, truncation < 1e-22): the closed forms lose ~eps / t^(k+1) in
+// their k-th derivatives, which the nested derivatives (up to 3) would see.
 template <class S>
 M3<S> exp_rotation(const V3<S>& t) {
   const S t2 = dot(t, t);
   S a, b;
-  if (value(t2) < 1e-8) {
-    a = 1.0 - t2 * (1.0 / 6.0 - t2 * (1.0 / 120.0 - t2 / 5040.0));
-    b = 0.5 - t2 * (1.0 / 24.0 - t2 * (1.0 / 720.0 - t2 / 40320.0));
+  if (value(t2) < 1e-2) {
+    a = 1.0 - t2 * (1.0 / 6 -
+                    t2 * (1.0 / 120 - t2 * (1.0 / 5040 - t2 * (1.0 / 362880 - t2 / 39916800.0))));
+    b = 0.5 - t2 * (1.0 / 24 - t2 * (1.0 / 720 -
+                                     t2 * (1.0 / 40320 - t2 * (1.0 / 3628800 - t2 / 479001600.0))));
   } else {
     const S n = sqrt(t2);
-    a = sin(n) / n;
-    b = (1.0 - cos(n)) / t2;
+    const S h = sin(0.5 * n) * inverse(n);
+    a = sin(n) * inverse(n);
+    b = 2.0 * h * h;
   }
   return identity_plus(1.0 - b * t2, a, b, t);
 }
 
 // Rotation vector of R (|theta| < pi / 2 branch near 0): theta = (theta / sin theta) vee(R),
-// theta = atan2(sin, cos); the ratio asin(s)/s as a series in s^2 near s = 0.
+// theta = atan2(sin, cos); for sin theta < 0.1 the ratio asin(s)/s as its series in s^2 (to
+// s^12, truncation < 1e-16), for the same reason as in exp_rotation.
 template <class S>
 V3<S> log_rotation(const M3<S>& R) {
   const V3<S> sv = vee(R);
   const S s2 = dot(sv, sv);
   const S c = 0.5 * (R[0][0] + R[1][1] + R[2][2] - 1.0);
   S f;
-  if (value(s2) < 1e-6 && value(c) > 0.0) {
-    f = 1.0 + s2 * (1.0 / 6.0 + s2 * (3.0 / 40.0 + s2 * (5.0 / 112.0 + s2 * 35.0 / 1152.0)));
+  if (value(s2) < 1e-2 && value(c) > 0.0) {
+    f = 1.0 +
+        s2 * (1.0 / 6 +
+              s2 * (3.0 / 40 + s2 * (5.0 / 112 + s2 * (35.0 / 1152 +
+                                                       s2 * (63.0 / 2816 + s2 * 231.0 / 13312)))));
   } else {
     const S s = sqrt(s2);
     f = atan2(s, c) / s;

@@ -15,7 +15,7 @@ struct Fwd {
   T v;
   std::array<T, N> d;
 
-  Fwd() : v(0.0) { d.fill(T(0.0)); }
+  Fwd() = default;  // uninitialised (every use assigns all parts); Fwd(0.0) is zero
   // A constant (zero derivatives), from a double or from any scalar T converts from.
   template <class U, class = std::enable_if_t<std::is_convertible_v<U, T>>>
   Fwd(const U& c) : v(T(c)) {  // NOLINT: implicit by design (constants in expressions)

@@ -63,8 +63,7 @@ const Mat14& Structure::initial_mass(int e) const {
   if (initial_mass_.size() != beams_.size()) {
     const BeamState s0 = initial_state();
     initial_mass_.resize(beams_.size());
-    for (int k = 0; k < elements(); ++k)
-      initial_mass_[k] = beams_[k].consistent().mass(element_config(s0, k));
+    for (int k = 0; k < elements(); ++k) initial_mass_[k] = beams_[k].mass(element_config(s0, k));
   }
   return initial_mass_[e];
 }

@@ -17,11 +17,12 @@ constexpr int kNodeDofs = 7;
 
 // Inertia of the elements ([structure]/[analysis] mass = ...):
 //  consistent: Le, Battini & Hjiaj (2014), deformation-dependent interpolation, eqs. (22)-(27)
-//              (ConsistentInertia); the default.
+//              (ConsistentInertia), linearised exactly by nested forward differentiation:
+//              ~100x the cost of corotated per step (see beam/README.md).
 //  corotated:  constant local consistent mass co-rotated with the element frame,
-//              M_G = E M_L E^T, with its exact gyroscopic and inertia-stiffness terms; about
-//              an order of magnitude cheaper, the same for small local deformation.
-//  constant:   the consistent mass of the initial configuration throughout, f_k = M_0 a, no
+//              M_G = E M_L E^T, with its exact gyroscopic and inertia-stiffness terms; the same
+//              as consistent to first order in the local deformation. The default (cost).
+//  constant:   the corotated mass of the initial configuration throughout, f_k = M_0 a, no
 //              gyroscopic terms (the Timoshenko comparison of Le et al. 2012).
 enum class MassModel { consistent, corotated, constant };
 // "consistent", "corotated" or "constant"; InputError naming `key` otherwise.
@@ -104,7 +105,7 @@ class Structure {
   std::vector<CorotationalBeam> beams_;
   std::vector<std::array<int, 2>> conn_;
   std::vector<char> fixed_;
-  MassModel mass_model_ = MassModel::consistent;
+  MassModel mass_model_ = MassModel::corotated;
   // Mass of element e in configuration s (per mass_model()).
   Mat14 element_mass(int e, const BeamState& s) const;
   const Mat14& initial_mass(int e) const;  // M_0 of element e, computed once

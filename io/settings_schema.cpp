@@ -266,7 +266,7 @@ const std::vector<KeySpec>& settings_schema() {
       {"structure.density", T::Real, "7800.0", 1e-12, 1e6, {}, "material density, kg/m^3"},
       {"structure.mass",
        T::String,
-       "\"consistent\"",
+       "\"corotated\"",
        -kInf,
        kInf,
        {"consistent", "corotated", "constant"},

@@ -15,3 +15,5 @@ flapwing_add_test(NAME beam_frame_verification SOURCES test_frame.cpp LIBS flapw
                   LABELS verification)
 flapwing_add_test(NAME beam_consistent_inertia_unit SOURCES test_consistent_inertia.cpp
                   LIBS flapwing::beam LABELS unit)
+flapwing_add_test(NAME beam_consistent_dynamics_verification SOURCES test_consistent_dynamics.cpp
+                  LIBS flapwing::beam LABELS verification)

@@ -202,3 +202,38 @@ TEST_CASE("consistent inertia reduces to the standard consistent mass", "[beam][
   INFO("relative difference " << rel(M, expected));
   CHECK(rel(M, expected) < 1e-12);
 }
+
+TEST_CASE("consistent inertia: kinetic energy of a bent spinning element", "[beam][unit]") {
+  // Where the deformation-dependent interpolation matters. An element bent symmetrically in
+  // its x-y plane (local nodal rotations theta_z = +kappa, -kappa; chord along x) has the
+  // centreline v(xi) = l kappa (N1 - N2) = l kappa xi (1 - xi) and bending rotation
+  // theta_z(xi) = kappa (1 - 2 xi). Spinning rigidly about its chord with Omega, the exact
+  // kinetic energy of this shape is
+  //   T = Omega^2 / 2 [rho A l^3 kappa^2 / 30 + l (rho Ix (1/2 + s) + rho Iy (1/2 - s))],
+  //   s = sin(2 kappa) / (4 kappa)
+  // (int xi^2 (1-xi)^2 = 1/30; the section's material spin (cos, -sin, 0) theta_z Omega). The
+  // co-rotated constant mass sees only the nodes, which are on the axis: rho Ix l Omega^2 / 2
+  // (12 % short here).
+  Section s = test_section(false);
+  const double l = 0.9, kappa = 0.3, Omega = 7.0;
+  const CorotationalBeam el(s, Vec3::Zero(), Vec3(l, 0, 0), Vec3(0.0, 1.0, 0.0));
+  ElementConfig c;
+  c.x1 = Vec3::Zero();
+  c.x2 = Vec3(l, 0, 0);
+  c.R1 = exp_so3(Vec3(0, 0, kappa));
+  c.R2 = exp_so3(Vec3(0, 0, -kappa));
+  Vec14 v = Vec14::Zero();
+  v[3] = v[10] = Omega;  // spin about x at both nodes; the nodes do not move
+  const double sk = std::sin(2 * kappa) / (4 * kappa);
+  const double exact = 0.5 * Omega * Omega *
+                       (s.mass_per_length() * l * l * l * kappa * kappa / 30.0 +
+                        l * (s.rotary_x() * (0.5 + sk) + s.rotary_y() * (0.5 - sk)));
+  const double consistent = el.consistent().kinetic_energy(c, v);
+  const double corotated = el.kinetic_energy(c, v);
+  INFO("T exact " << exact << ", consistent " << consistent << ", corotated " << corotated);
+  // 4-point Gauss is exact for the translational (polynomial) part; the rotary part (cos^2 of
+  // the slope) has a quadrature error ~1e-10 (observed 7e-11).
+  CHECK(std::abs(consistent - exact) < 1e-9 * exact);
+  CHECK(std::abs(corotated - 0.5 * s.rotary_x() * l * Omega * Omega) < 1e-12 * exact);
+  CHECK(std::abs(corotated - exact) > 0.1 * exact);  // the old mass misses the bent shape
+}

@@ -360,7 +360,7 @@ TEST_CASE("constant (Timoshenko) mass option: same at small rotation, wrong when
   auto tip_after = [&](bool constant, double amplitude) {
     Structure st = chain(s, 1.0, 8);
     st.fix_all(0);
-    st.set_mass_model(constant ? MassModel::constant : MassModel::consistent);
+    st.set_mass_model(constant ? MassModel::constant : MassModel::corotated);
     BeamState s0 = st.initial_state();
     for (int i = 0; i <= 8; ++i) s0.v[kNodeDofs * i + 2] = amplitude * std::pow(i / 8.0, 2);
     HhtOptions opt;
@@ -377,7 +377,7 @@ TEST_CASE("constant (Timoshenko) mass option: same at small rotation, wrong when
 
   auto energy_drift = [&](bool constant) {
     Structure st = chain(s, 1.0, 10);
-    st.set_mass_model(constant ? MassModel::constant : MassModel::consistent);
+    st.set_mass_model(constant ? MassModel::constant : MassModel::corotated);
     BeamState b = st.initial_state();
     const Vec3 omega(0.0, 0.0, 2.0 * M_PI * 20.0), centre(0.5, 0.0, 0.0);
     for (int i = 0; i < st.nodes(); ++i) {
