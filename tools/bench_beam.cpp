@@ -1,7 +1,8 @@
 // Benchmark (issue 3, "Performance"): one HHT-alpha step of the 39-element wing beam (the
 // paper's 0.3 x 0.1 x 0.001 m steel plate, 40 nodes x 7 DOF = 280 DOF) under root plunge,
 // with the Newton iterations it takes (2 with the rigid root-frame predictor). Target: under
-// 1 ms per step on one core. Prints CPU time (robust on a shared machine) and wall time.
+// 1 ms per step on one core. Prints CPU time (robust on a shared machine) and wall time, for
+// the default (corotated) inertia and the consistent inertia of Le, Battini & Hjiaj (2014).
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -10,7 +11,9 @@
 
 using namespace flapwing::beam;
 
-int main() {
+namespace {
+// Steps of the plunging 39-element plate with the given inertia; prints the figures.
+void run(MassModel mass, const char* name, int steps) {
   Section s = thin_rectangle(0.1, 0.001);
   s.E = 210e9;
   s.set_poisson(0.3);
@@ -19,6 +22,7 @@ int main() {
   Structure st;
   for (int i = 0; i <= n; ++i) st.add_node(Vec3(0.3 * i / n, 0.0, 0.0));
   for (int i = 0; i < n; ++i) st.add_element(i, i + 1, s, Vec3(0.0, 1.0, 0.0));
+  st.set_mass_model(mass);
   HhtOptions opt;
   opt.alpha = -0.05;
   HhtAlpha hht(st, opt);
@@ -30,7 +34,6 @@ int main() {
   Eigen::VectorXd f = Eigen::VectorXd::Zero(st.dofs());
   const double dt = 1e-3;
   for (int k = 0; k < 50; ++k) hht.step(dt);  // warm-up
-  const int steps = 500;
   int iterations = 0;
   // CPU time of this process as well as wall time: the figure is robust on a shared machine.
   auto cpu_now = [] {
@@ -48,12 +51,19 @@ int main() {
   const double wall =
       std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
   const double us = cpu_now() - c0;
-  std::printf("flapwing-bench-beam: %d elements, %d DOF, %d HHT steps\n", n, st.dofs(), steps);
+  std::printf("flapwing-bench-beam (mass = %s): %d elements, %d DOF, %d HHT steps\n", name, n,
+              st.dofs(), steps);
   std::printf("  %.2f Newton corrections per step (each: assembly + band LU)\n",
               double(iterations) / steps);
   std::printf("  %.3f ms CPU per HHT step, %.3f ms CPU per Newton iteration (wall %.3f ms/step)\n",
               us / steps / 1000.0, us / iterations / 1000.0, wall / steps / 1000.0);
   std::printf("  a step with 3 Newton corrections would take ~%.3f ms CPU\n",
               3.0 * us / iterations / 1000.0);
+}
+}  // namespace
+
+int main() {
+  run(MassModel::corotated, "corotated (default)", 500);
+  run(MassModel::consistent, "consistent, Le et al. 2014", 20);
   return 0;
 }
