@@ -81,6 +81,23 @@ TEST_CASE("invalid case files are input errors naming the key", "[beam][unit]") 
   expect_error(replace(kValid, "[section]", "[section\n"), "case.toml:");
 }
 
+TEST_CASE("analysis.mass selects the inertia", "[beam][unit]") {
+  const std::string dynamic = replace(replace(kValid, "type = \"static\"\nload_steps = 3",
+                                              "type = \"dynamic\"\ndt = 1e-3\nend_time = 0.1"),
+                                      "nu = 0.0", "nu = 0.0\nrho = 1.0");
+  CHECK(parse_case_text(dynamic, "case.toml").mass == MassModel::corotated);  // the default
+  const std::pair<const char*, MassModel> options[] = {{"consistent", MassModel::consistent},
+                                                       {"corotated", MassModel::corotated},
+                                                       {"constant", MassModel::constant}};
+  for (const auto& [name, model] : options)
+    CHECK(parse_case_text(replace(dynamic, "end_time = 0.1",
+                                  "end_time = 0.1\nmass = \"" + std::string(name) + "\""),
+                          "case.toml")
+              .mass == model);
+  expect_error(replace(dynamic, "end_time = 0.1", "end_time = 0.1\nmass = \"lumped\""),
+               "'analysis.mass' = 'lumped' is not one of consistent, corotated, constant");
+}
+
 TEST_CASE("a static case runs and writes CSV and VTK", "[beam][unit]") {
   CaseSpec c = parse_case_text(kValid, "case.toml");
   c.output = std::string(FLAPWING_BINARY_DIR) + "/beam_case_test";
