@@ -6,6 +6,7 @@
 //   mpirun -np 1 build/tools/flapwing-bench-flow [--steps 3] [--max-iterations 30] [--scale 1]
 //   mpirun -np 2 build/tools/flapwing-bench-flow            (parallel efficiency: compare)
 #include <sys/resource.h>
+#include <time.h>
 
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -35,6 +36,13 @@ double stretch_ratio(double h0, double L, int n) {
   return 0.5 * (lo + hi);
 }
 
+// CPU time of this process (s): on a shared machine a steadier measure than wall time.
+double cpu_seconds() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
 void wiggle(std::vector<double>& x, const std::vector<double>& x0, double amp) {
   for (std::size_t n = 0; n < x.size(); n += 3) {
     const double sx = x0[n], sy = x0[n + 1], sz = x0[n + 2] / 0.5;
@@ -53,6 +61,7 @@ int main(int argc, char** argv) {
   CLI::App app{"flapwing flow-solver benchmark (3D laminar flat plate, deforming grid)"};
   int steps = 3, max_it = 30, scale = 1, warmup = 0;
   double cfl = 20.0;
+  bool history = false;
   app.add_option("--steps", steps, "physical time steps")->capture_default_str();
   app.add_option("--max-iterations", max_it, "pseudo iterations per step")->capture_default_str();
   app.add_option("--cfl", cfl, "pseudo-time CFL")->capture_default_str();
@@ -60,6 +69,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--scale", scale, "divide the cell counts by this (quick runs)")
       ->capture_default_str();
+  app.add_flag("--history", history,
+               "print every pseudo-iteration's residual norm to 17 digits (to compare builds)");
   CLI11_PARSE(app, argc, argv);
 
   mesh::BoxGridSpec spec;
@@ -109,7 +120,7 @@ int main(int argc, char** argv) {
       std::cout << "warm-up: " << warmup << " steady iterations, drop " << std::setprecision(3)
                 << rep.drop_decades() << " decades\n";
   }
-  double t_iter = 0.0;
+  double t_iter = 0.0, t_cpu = 0.0;
   long iterations = 0;
   for (int s = 1; s <= steps; ++s) {
     flow.start_time_step();
@@ -117,14 +128,18 @@ int main(int argc, char** argv) {
     grid.advance(x, cfg.dt);
     comm.barrier();
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = cpu_seconds();
     int to_two = -1;
     double first = 0.0, last = 0.0;
     for (int it = 0; it < max_it; ++it) {
       const double r = flow.iterate().total();
+      if (history && comm.is_root())
+        std::cout << "history " << s << " " << it << " " << std::setprecision(17) << r << "\n";
       if (it == 0) first = r;
       last = r;
       if (to_two < 0 && r <= 1e-2 * first) to_two = it;
     }
+    t_cpu += comm.max(cpu_seconds() - c0);
     comm.barrier();
     const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     t_iter += dt;
@@ -148,7 +163,9 @@ int main(int argc, char** argv) {
     std::cout << "RESULT ranks " << comm.size() << ": " << std::setprecision(4)
               << 1e6 * t_iter / (double(cells) * iterations) << " us per cell-iteration (wall), "
               << 1e6 * t_iter * comm.size() / (double(cells) * iterations)
-              << " us per cell-iteration x ranks, peak memory " << rss / double(max_local)
-              << " bytes per cell (max over ranks)\n";
+              << " us per cell-iteration x ranks, "
+              << 1e6 * t_cpu * comm.size() / (double(cells) * iterations)
+              << " us CPU per cell-iteration x ranks (max over ranks), peak memory "
+              << rss / double(max_local) << " bytes per cell (max over ranks)\n";
   return 0;
 }
