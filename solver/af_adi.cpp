@@ -1,7 +1,8 @@
 #include "solver/af_adi.hpp"
 
-#include <Eigen/LU>
 #include <vector>
+
+#include "solver/block5.hpp"
 
 #include "solver/flux_jacobian.hpp"
 #include "solver/residual.hpp"
@@ -12,76 +13,44 @@ namespace flapwing::solver {
 using CMap5 = Eigen::Map<const Vec5>;
 using Map5 = Eigen::Map<Vec5>;
 
+// One cell of the line being solved: N, and after the forward sweep of the block Thomas
+// algorithm the eliminated upper block D^-1 U and right-hand side D^-1 (r - L x_prev).
+struct LineCell {
+  Mat5 n, up;
+  Vec5 rhs;
+};
+
 struct AfAdiWork {
-  // One line: lower, diagonal, upper blocks and right-hand side / solution.
-  std::vector<Mat5> lower, diag, upper;
-  std::vector<Mat5> n;  // N of the line's cells (the diagonal's start, and N x afterwards)
-  std::vector<Vec5> rhs;
+  std::vector<LineCell> line;
+  std::vector<double> theta;  // Theta of N per interior cell (i fastest), once per solve
   void size_line(int len) {
-    if (int(diag.size()) >= len) return;
-    n.resize(len);
-    lower.resize(len);
-    diag.resize(len);
-    upper.resize(len);
-    rhs.resize(len);
+    if (int(line.size()) < len) line.resize(len);
   }
 };
 
 namespace {
 
-// In-place LU of a 5x5 block without pivoting (the diagonal blocks of the AF-ADI factors are
-// dominated by N = Gamma V / dtau + ...); falls back to partial pivoting on a small pivot.
-struct Lu5 {
-  Mat5 lu;
-  bool pivoted = false;
-  Eigen::PartialPivLU<Mat5> plu;
-  explicit Lu5(const Mat5& a) : lu(a) {
-    const double scale = a.cwiseAbs().maxCoeff();
-    for (int k = 0; k < 5; ++k) {
-      if (!(std::abs(lu(k, k)) > 1e-12 * scale)) {
-        pivoted = true;
-        plu.compute(a);
-        return;
-      }
-      const double inv = 1.0 / lu(k, k);
-      for (int i = k + 1; i < 5; ++i) {
-        lu(i, k) *= inv;
-        for (int j = k + 1; j < 5; ++j) lu(i, j) -= lu(i, k) * lu(k, j);
-      }
-    }
+// N = c_tau Gamma + c_t dW/dQ in closed form (c_tau = V/dtau, c_t = a0 V/dt): Gamma and dW/dQ
+// differ only in their first column, which is (Theta or rho_p) (1, u, v, w, H) - e_4
+// (solver/weiss_smith.hpp, solver/gas_model.hpp).
+Mat5 pseudo_time_matrix(const GasModel& gas, const Vec5& q, double theta, double c_tau,
+                        double c_t) {
+  const double rho = density(gas, q), rho_p = rho / q[kP], rho_T = -rho / q[kT];
+  const double H = total_enthalpy(gas, q), c = c_tau + c_t;
+  const double s0 = c_tau * theta + c_t * rho_p, sr = c * rho, sT = c * rho_T;
+  Mat5 m = Mat5::Zero();
+  m(0, 0) = s0;
+  m(0, 4) = sT;
+  for (int i = 0; i < 3; ++i) {
+    const double u = q[kU + i];
+    m(1 + i, 0) = s0 * u;
+    m(1 + i, 1 + i) = sr;
+    m(1 + i, 4) = sT * u;
+    m(4, 1 + i) = sr * u;
   }
-  template <class V>
-  void solve_in_place(V& b) const {  // b: 5 rows, any number of columns
-    for (int i = 1; i < 5; ++i)
-      for (int k = 0; k < i; ++k) b.row(i) -= lu(i, k) * b.row(k);
-    for (int i = 4; i >= 0; --i) {
-      for (int k = i + 1; k < 5; ++k) b.row(i) -= lu(i, k) * b.row(k);
-      b.row(i) /= lu(i, i);
-    }
-  }
-  void solve(Vec5& b) const {
-    if (pivoted) b = plu.solve(b);
-    else solve_in_place(b);
-  }
-  void solve(Mat5& b) const {
-    if (pivoted) b = plu.solve(b);
-    else solve_in_place(b);
-  }
-};
-
-// Block Thomas algorithm; the solution overwrites rhs.
-void solve_block_tridiagonal(int n, std::vector<Mat5>& lo, std::vector<Mat5>& di,
-                             std::vector<Mat5>& up, std::vector<Vec5>& r) {
-  for (int t = 0; t < n; ++t) {
-    if (t > 0) {
-      di[t].noalias() -= lo[t] * up[t - 1];
-      r[t].noalias() -= lo[t] * r[t - 1];
-    }
-    const Lu5 lu(di[t]);
-    if (t + 1 < n) lu.solve(up[t]);
-    lu.solve(r[t]);
-  }
-  for (int t = n - 2; t >= 0; --t) r[t].noalias() -= up[t] * r[t + 1];
+  m(4, 0) = s0 * H - c;
+  m(4, 4) = sT * H + sr * gas.cp();
+  return m;
 }
 
 struct FaceJacobians {
@@ -93,15 +62,14 @@ struct FaceJacobians {
 // A+ = (A(Q_L) + D)/2 and A- = (A(Q_R) - D)/2 with one dissipation matrix D = |S| Gamma
 // |Gamma^-1 A| per face, at the mean state of the two cells (the Roe flux's dissipation
 // linearised at the face); thin-layer N_v for the viscous flux.
-FaceJacobians face_jacobians(const FlowConfig& cfg, const Vec5& ql, const Vec5& qr,
-                             const Vec3& S, double vgn, double vol) {
+FaceJacobians face_jacobians(const FlowConfig& cfg, const Vec5& ql, const Vec5& qr, const Vec3& S,
+                             double vgn, double vol) {
   FaceJacobians fj;
   const double area = S.norm();
   const Vec5 qf = 0.5 * (ql + qr);
   const double u_rel = velocity(qf).dot(S) / area - vgn / area;
   const double ur = face_reference_velocity(
-      cfg.gas, qf, u_rel, face_ur_floor(cfg, qf, area, vol, qr[kP] - ql[kP]),
-      cfg.roe.precondition);
+      cfg.gas, qf, u_rel, face_ur_floor(cfg, qf, area, vol, qr[kP] - ql[kP]), cfg.roe.precondition);
   const Mat5 d = preconditioned_dissipation_matrix(cfg.gas, qf, S, vgn, ur, cfg.roe.entropy_fix,
                                                    cfg.roe.entropy_fix_convective);
   fj.plus_left = 0.5 * (inviscid_flux_jacobian(cfg.gas, ql, S, vgn) + d);
@@ -113,11 +81,51 @@ FaceJacobians face_jacobians(const FlowConfig& cfg, const Vec5& ql, const Vec5& 
   return fj;
 }
 
+// Theta of N = Gamma V/dtau + a0 V/dt dW/dQ for every interior cell: Ur from the cell's speed
+// with the floor of an isotropic cell (|S| ~ V^(2/3)).
+void cell_thetas(const FlowConfig& cfg, const mesh::BlockMetrics& m, const mesh::CellView& q,
+                 std::vector<double>& theta) {
+  const mesh::Ijk& n = m.cells;
+  theta.resize(std::size_t(n[0]) * n[1] * n[2]);
+  std::size_t c = 0;
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i, ++c) {
+        const CMap5 qc(q(i, j, k));
+        const double vol = m.volume(i, j, k, 0);
+        const double cs = sound_speed(cfg.gas, qc[kT]);
+        const double floor = face_ur_floor(cfg, qc, std::cbrt(vol) * std::cbrt(vol), vol,
+                                           cell_pressure_jump(q, i, j, k));
+        const double ur =
+            cfg.roe.precondition ? reference_velocity(velocity(qc).norm(), cs, floor) : cs;
+        theta[c] = weiss_smith_theta(cfg.gas, qc, ur);
+      }
+}
+
+// Eliminates cell t of the line in the forward sweep of the block Thomas algorithm: d is its
+// complete diagonal block, jl_prev the J_L of its left face (its lower block is -jl_prev);
+// leaves D^-1 U in up (unless last) and D^-1 (r + jl_prev x_{t-1}) in rhs.
+void eliminate(std::vector<LineCell>& line, int t, int len, Mat5& d, const Mat5& jl_prev) {
+  LineCell& cell = line[t];
+  if (t > 0) {
+    block5::mul_add<5>(d.data(), jl_prev.data(), line[t - 1].up.data());
+    block5::mul_add<1>(cell.rhs.data(), jl_prev.data(), line[t - 1].rhs.data());
+  }
+  double* up = t + 1 < len ? cell.up.data() : nullptr;
+  const Mat5 d0 = d;
+  if (!block5::lu_solve_in_place(d.data(), up, cell.rhs.data()))
+    block5::pivoted_solve(d0.data(), up, cell.rhs.data());
+}
+
 }  // namespace
 
 AfAdi::AfAdi() : work_(new AfAdiWork) {}
-AfAdi::~AfAdi() { delete work_; }
-AfAdi::AfAdi(AfAdi&& o) noexcept : work_(o.work_) { o.work_ = nullptr; }
+AfAdi::~AfAdi() {
+  delete work_;
+}
+AfAdi::AfAdi(AfAdi&& o) noexcept : work_(o.work_) {
+  o.work_ = nullptr;
+}
 AfAdi& AfAdi::operator=(AfAdi&& o) noexcept {
   std::swap(work_, o.work_);
   return *this;
@@ -125,25 +133,11 @@ AfAdi& AfAdi::operator=(AfAdi&& o) noexcept {
 
 void AfAdi::solve(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMetrics& m,
                   const GridMotion& gm, const BoundaryMap& bmap, const mesh::CellView& q,
-                  const mesh::CellView& dtau, const mesh::CellView& res,
-                  const mesh::CellView& dq) {
+                  const mesh::CellView& dtau, const mesh::CellView& res, const mesh::CellView& dq) {
   const mesh::Ijk& n = m.cells;
   AfAdiWork& w = *work_;
   const double a0 = levels == TimeLevels::Bdf2 ? 1.5 : (levels == TimeLevels::Bdf1 ? 1.0 : 0.0);
-  // N = Gamma V/dtau + a0 V/dt dW/dQ of a cell, recomputed where needed (cheaper than storing
-  // 25 numbers per cell).
-  auto n_matrix = [&](int i, int j, int k) {
-    const CMap5 qc(q(i, j, k));
-    const double vol = m.volume(i, j, k, 0);
-    const double c = sound_speed(cfg.gas, qc[kT]);
-    const double floor = face_ur_floor(cfg, qc, std::cbrt(vol) * std::cbrt(vol), vol,
-                                       cell_pressure_jump(q, i, j, k));
-    const double ur =
-        cfg.roe.precondition ? reference_velocity(velocity(qc).norm(), c, floor) : c;
-    Mat5 N = (vol / dtau(i, j, k, 0)) * weiss_smith_matrix(cfg.gas, qc, ur);
-    if (a0 > 0.0) N += (a0 * vol / cfg.dt) * dw_dq(cfg.gas, qc);
-    return N;
-  };
+  cell_thetas(cfg, m, q, w.theta);
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)
       for (int i = 0; i < n[0]; ++i) Map5(dq(i, j, k)) = -CMap5(res(i, j, k));
@@ -151,21 +145,27 @@ void AfAdi::solve(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMet
     const int t0 = d == 0 ? 1 : 0, t1 = d == 2 ? 1 : 2;
     const int len = n[d];
     w.size_line(len);
+    std::vector<LineCell>& line = w.line;
     const long s = q.stride(d);
+    const long ts[3] = {1, long(n[0]), long(n[0]) * n[1]};  // strides of w.theta
     for (int c1 = 0; c1 < n[t1]; ++c1)
       for (int c0 = 0; c0 < n[t0]; ++c0) {
         mesh::Ijk c{0, 0, 0};
         c[t0] = c0;
         c[t1] = c1;
+        const long th0 = c0 * ts[t0] + c1 * ts[t1];
         for (int t = 0; t < len; ++t) {
           c[d] = t;
-          w.n[t] = n_matrix(c[0], c[1], c[2]);
-          w.diag[t] = w.n[t];
-          w.lower[t].setZero();
-          w.upper[t].setZero();
-          w.rhs[t] = CMap5(dq(c[0], c[1], c[2]));
+          const double vol = m.volume(c[0], c[1], c[2], 0);
+          line[t].n = pseudo_time_matrix(cfg.gas, CMap5(q(c[0], c[1], c[2])),
+                                         w.theta[th0 + t * ts[d]], vol / dtau(c[0], c[1], c[2], 0),
+                                         a0 > 0.0 ? a0 * vol / cfg.dt : 0.0);
+          line[t].rhs = CMap5(dq(c[0], c[1], c[2]));
         }
-        // Faces 0..len along the line: face f lies between cells f-1 and f.
+        // Faces 0..len along the line: face f lies between cells f-1 and f. The forward sweep
+        // of the block Thomas algorithm runs with the assembly: cell f-1 is eliminated as soon
+        // as face f completed its diagonal block.
+        Mat5 diag, jl_prev;
         for (int f = 0; f <= len; ++f) {
           c[d] = f;
           const long cr = q.cell(c[0], c[1], c[2]), cl = cr - s;
@@ -174,13 +174,15 @@ void AfAdi::solve(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMet
           const double vgn = face_vgn(gm, m, d, c[0], c[1], c[2]);
           const double vol = 0.5 * (m.volume.raw()[cl] + m.volume.raw()[cr]);
           const FaceJacobians fj = face_jacobians(cfg, ql, qr, S, vgn, vol);
-          // Flux F_f ~ A+ dQ_L + A- dQ_R - N_v (dQ_R - dQ_L): +F into cell f-1, -F into cell f.
+          // Flux F_f ~ A+ dQ_L + A- dQ_R - N_v (dQ_R - dQ_L): +F into cell f-1, -F into cell f,
+          // so lower(f) = -J_L, diag(f-1) += J_L, upper(f-1) = J_R, diag(f) -= J_R.
           const Mat5 jl = fj.plus_left + fj.viscous, jr = fj.minus_right - fj.viscous;
           if (f > 0 && f < len) {
-            w.diag[f - 1] += jl;
-            w.upper[f - 1] += jr;
-            w.lower[f] -= jl;
-            w.diag[f] -= jr;
+            diag += jl;
+            line[f - 1].up = jr;
+            eliminate(line, f - 1, len, diag, jl_prev);
+            diag = line[f].n - jr;
+            jl_prev = jl;
             continue;
           }
           // Block boundary: a ghost state couples back to the interior cell; interfaces are
@@ -188,24 +190,36 @@ void AfAdi::solve(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMet
           const mesh::Face face = mesh::make_face(d, f == len);
           const Beyond kind = bmap.at(face, c0, c1);
           if (kind == Beyond::Interface) {
-            if (f == 0) w.diag[0] -= jr;
-            else w.diag[len - 1] += jl;
-            continue;
+            if (f == 0)
+              diag = line[0].n - jr;
+            else
+              diag += jl;
+          } else {
+            const BoundaryFace bf = boundary_face(m, gm, face, c);
+            const Vec5 qi = f == 0 ? Vec5(qr) : Vec5(ql);
+            const Mat5 jg = ghost_state_jacobian(cfg, kind, qi, bf,
+                                                 face_ur_floor(cfg, qi, bf.S_out.norm(), vol));
+            if (f == 0)
+              diag = line[0].n - (jr + jl * jg);
+            else
+              diag += jl + jr * jg;
           }
-          const BoundaryFace bf = boundary_face(m, gm, face, c);
-          const Vec5 qi = f == 0 ? Vec5(qr) : Vec5(ql);
-          const Mat5 jg = ghost_state_jacobian(
-              cfg, kind, qi, bf, face_ur_floor(cfg, qi, bf.S_out.norm(), vol));
-          if (f == 0) w.diag[0] -= jr + jl * jg;
-          else w.diag[len - 1] += jl + jr * jg;
+          if (f == len)
+            eliminate(line, len - 1, len, diag, jl_prev);
+          else
+            jl_prev = jl;
         }
-        solve_block_tridiagonal(len, w.lower, w.diag, w.upper, w.rhs);
-        // dq <- N x for the next factor, x itself after the last.
+        // Back substitution x_t = y_t - (D^-1 U)_t x_{t+1}; then dq <- N x for the next
+        // factor, x itself after the last.
+        for (int t = len - 2; t >= 0; --t)
+          block5::mul_sub<1>(line[t].rhs.data(), line[t].up.data(), line[t + 1].rhs.data());
         for (int t = 0; t < len; ++t) {
           c[d] = t;
           Map5 out(dq(c[0], c[1], c[2]));
-          if (d < 2) out = w.n[t] * w.rhs[t];
-          else out = w.rhs[t];
+          if (d < 2)
+            out.noalias() = line[t].n * line[t].rhs;
+          else
+            out = line[t].rhs;
         }
       }
   }

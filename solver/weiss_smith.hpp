@@ -187,26 +187,39 @@ class WeissSmithEigensystem {
     return {f0, fp, fm};
   }
 
-  // The matrix of apply(., f0, fp, fm) in closed form (same algebra, no column loop).
-  Mat5 matrix(double f0, double fp, double fm) const {
+  // The coefficients of the matrix of apply(., f0, fp, fm): its dp column is (P_p, U_p n,
+  // phi (P_p - f0)), its du column a is (P_n n_a, (U_n - f0) n_a n + f0 e_a, phi P_n n_a) and
+  // its dT column f0 e_T.
+  struct MatrixCoefficients {
+    double P_p, P_n, U_p, U_n, f0, phi;
+  };
+  MatrixCoefficients matrix_coefficients(const std::array<double, 3>& f) const {
+    const double f0 = f[0], fp = f[1], fm = f[2];
     const double lp = plus(), lm = minus();
     const double inv = 1.0 / (2.0 * rho_ * cprime_);
     const double ap_p = inv, ap_n = rho_ * (lp - b_ * U_) * inv;
     const double am_p = -inv, am_n = -rho_ * (lm - b_ * U_) * inv;
-    const double P_p = rho_ * (fp * ap_p * (lp - U_) + fm * am_p * (lm - U_));
-    const double P_n = rho_ * (fp * ap_n * (lp - U_) + fm * am_n * (lm - U_));
-    const double U_p = fp * ap_p + fm * am_p;
-    const double U_n = fp * ap_n + fm * am_n;
+    return {rho_ * (fp * ap_p * (lp - U_) + fm * am_p * (lm - U_)),
+            rho_ * (fp * ap_n * (lp - U_) + fm * am_n * (lm - U_)),
+            fp * ap_p + fm * am_p,
+            fp * ap_n + fm * am_n,
+            f0,
+            phi_};
+  }
+
+  // The matrix of apply(., f0, fp, fm) in closed form (same algebra, no column loop).
+  Mat5 matrix(double f0, double fp, double fm) const {
+    const MatrixCoefficients c = matrix_coefficients({f0, fp, fm});
     Mat5 m = Mat5::Zero();
-    m(kP, kP) = P_p;
-    m(kT, kP) = phi_ * (P_p - f0);
+    m(kP, kP) = c.P_p;
+    m(kT, kP) = phi_ * (c.P_p - f0);
     m(kT, kT) = f0;
     for (int a = 0; a < 3; ++a) {
-      m(kP, kU + a) = P_n * n_[a];
-      m(kT, kU + a) = phi_ * P_n * n_[a];
-      m(kU + a, kP) = U_p * n_[a];
-      for (int c = 0; c < 3; ++c)
-        m(kU + a, kU + c) = (U_n - f0) * n_[a] * n_[c] + (a == c ? f0 : 0.0);
+      m(kP, kU + a) = c.P_n * n_[a];
+      m(kT, kU + a) = phi_ * c.P_n * n_[a];
+      m(kU + a, kP) = c.U_p * n_[a];
+      for (int e = 0; e < 3; ++e)
+        m(kU + a, kU + e) = (c.U_n - f0) * n_[a] * n_[e] + (a == e ? f0 : 0.0);
     }
     return m;
   }
