@@ -27,10 +27,12 @@ struct CellView {
 class CellField {
  public:
   CellField() = default;
-  CellField(const Ijk& cells, int nvar, double init = 0.0)
-      : cells_(cells), nvar_(nvar) {
-    FLAPWING_ASSERT(nvar > 0 && cells[0] > 0 && cells[1] > 0 && cells[2] > 0);
-    const long n = long(cells[0] + 2 * kGhost) * (cells[1] + 2 * kGhost) * (cells[2] + 2 * kGhost);
+  // ghosts: layers around the interior (kGhost for fields that stencils read beyond the block,
+  // 0 for interior-only fields such as residuals and updates).
+  CellField(const Ijk& cells, int nvar, double init = 0.0, int ghosts = kGhost)
+      : cells_(cells), nvar_(nvar), ghosts_(ghosts) {
+    FLAPWING_ASSERT(nvar > 0 && cells[0] > 0 && cells[1] > 0 && cells[2] > 0 && ghosts >= 0);
+    const long n = long(cells[0] + 2 * ghosts) * (cells[1] + 2 * ghosts) * (cells[2] + 2 * ghosts);
     data_.assign(std::size_t(n) * nvar, init);
   }
   CellView view() {
@@ -40,9 +42,9 @@ class CellField {
     v.nj = cells_[1];
     v.nk = cells_[2];
     v.nvar = nvar_;
-    v.sj = cells_[0] + 2 * kGhost;
-    v.sk = v.sj * (cells_[1] + 2 * kGhost);
-    v.origin = kGhost + kGhost * v.sj + kGhost * v.sk;
+    v.sj = cells_[0] + 2 * ghosts_;
+    v.sk = v.sj * (cells_[1] + 2 * ghosts_);
+    v.origin = ghosts_ + ghosts_ * v.sj + ghosts_ * v.sk;
     return v;
   }
   double* operator()(int i, int j, int k) { return view()(i, j, k); }
@@ -55,12 +57,14 @@ class CellField {
   }
   const Ijk& cells() const { return cells_; }
   int nvar() const { return nvar_; }
+  int ghosts() const { return ghosts_; }
   std::vector<double>& raw() { return data_; }
   const std::vector<double>& raw() const { return data_; }
 
  private:
   Ijk cells_{0, 0, 0};
   int nvar_ = 0;
+  int ghosts_ = kGhost;
   std::vector<double> data_;
 };
 

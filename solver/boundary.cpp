@@ -22,10 +22,14 @@ Beyond beyond_of(mesh::BcKind k, const FlowConfig& cfg, const std::string& famil
     case mesh::BcKind::Wall:
       return wall_temperature_of(cfg, family) > 0.0 && cfg.viscous ? Beyond::WallIsothermal
                                                                    : Beyond::Wall;
-    case mesh::BcKind::Symmetry: return Beyond::Symmetry;
-    case mesh::BcKind::Farfield: return Beyond::Farfield;
-    case mesh::BcKind::Outlet: return Beyond::Outlet;
-    case mesh::BcKind::Inlet: return Beyond::Inlet;
+    case mesh::BcKind::Symmetry:
+      return Beyond::Symmetry;
+    case mesh::BcKind::Farfield:
+      return Beyond::Farfield;
+    case mesh::BcKind::Outlet:
+      return Beyond::Outlet;
+    case mesh::BcKind::Inlet:
+      return Beyond::Inlet;
   }
   return Beyond::Farfield;
 }
@@ -100,7 +104,7 @@ BoundaryFace boundary_face(const mesh::BlockMetrics& m, const GridMotion& gm, me
   bf.S_out = sign * Eigen::Map<const Vec3>(m.face(d, fi[0], fi[1], fi[2]));
   bf.vgn_out = sign * face_vgn(gm, m, d, fi[0], fi[1], fi[2]);
   bf.v_face = gm.moving() ? Vec3(Eigen::Map<const Vec3>(
-                                &gm.vface[d][3 * m.face_index(d, fi[0], fi[1], fi[2])]))
+                                &gm.vface[d][3 * GridMotion::boundary_face_index(m.cells, d, fi)]))
                           : Vec3::Zero();
   return bf;
 }
@@ -113,15 +117,18 @@ Vec5 ghost_state(const FlowConfig& cfg, Beyond k, const Vec5& qi, const Boundary
       return ghost_no_slip_adiabatic_wall(qi, bf.v_face);
     case Beyond::WallIsothermal:
       return ghost_no_slip_isothermal_wall(qi, bf.v_face, bf.T_wall);
-    case Beyond::Symmetry: return ghost_symmetry(qi, bf.S_out, bf.vgn_out);
+    case Beyond::Symmetry:
+      return ghost_symmetry(qi, bf.S_out, bf.vgn_out);
     case Beyond::Farfield:
       return ghost_far_field(cfg.gas, qi, cfg.q_inf, bf.S_out, bf.vgn_out, ur_floor,
                              cfg.roe.precondition);
     case Beyond::Outlet:
       return ghost_pressure_outlet(cfg.gas, qi, bf.S_out, bf.vgn_out, cfg.outlet_pressure,
                                    cfg.q_inf[kT]);
-    case Beyond::Inlet: return ghost_velocity_inlet(qi, velocity(cfg.q_inf), cfg.q_inf[kT]);
-    case Beyond::Interface: break;
+    case Beyond::Inlet:
+      return ghost_velocity_inlet(qi, velocity(cfg.q_inf), cfg.q_inf[kT]);
+    case Beyond::Interface:
+      break;
   }
   FLAPWING_ASSERT(!"ghost_state of an interface");
   return qi;
@@ -133,16 +140,20 @@ Mat5 ghost_state_jacobian(const FlowConfig& cfg, Beyond k, const Vec5& qi, const
     case Beyond::Wall:
       if (!cfg.viscous) return ghost_symmetry_jacobian(bf.S_out);
       return ghost_no_slip_adiabatic_wall_jacobian();
-    case Beyond::WallIsothermal: return ghost_no_slip_isothermal_wall_jacobian();
-    case Beyond::Symmetry: return ghost_symmetry_jacobian(bf.S_out);
+    case Beyond::WallIsothermal:
+      return ghost_no_slip_isothermal_wall_jacobian();
+    case Beyond::Symmetry:
+      return ghost_symmetry_jacobian(bf.S_out);
     case Beyond::Farfield:
       return ghost_far_field_jacobian(cfg.gas, qi, bf.S_out, bf.vgn_out, ur_floor,
                                       cfg.roe.precondition);
     case Beyond::Outlet:
-      return ghost_pressure_outlet_jacobian(cfg.gas, qi, bf.S_out, bf.vgn_out,
-                                            cfg.outlet_pressure, cfg.q_inf[kT]);
-    case Beyond::Inlet: return ghost_velocity_inlet_jacobian();
-    case Beyond::Interface: break;
+      return ghost_pressure_outlet_jacobian(cfg.gas, qi, bf.S_out, bf.vgn_out, cfg.outlet_pressure,
+                                            cfg.q_inf[kT]);
+    case Beyond::Inlet:
+      return ghost_velocity_inlet_jacobian();
+    case Beyond::Interface:
+      break;
   }
   return Mat5::Zero();
 }

@@ -6,24 +6,27 @@ namespace flapwing::solver {
 
 namespace {
 
-// Face grid velocity: the mean of the face's four node velocities.
+// Face grid velocity on the block faces: the mean of the face's four node velocities.
 void face_velocities(const mesh::Block& b, const std::vector<double>& vnode, GridMotion& gm) {
   for (int d = 0; d < 3; ++d) {
-    mesh::Ijk n = b.cells;
-    n[d] += 1;
-    gm.vface[d].assign(std::size_t(3) * n[0] * n[1] * n[2], 0.0);
-    const int t0 = (d + 1) % 3, t1 = (d + 2) % 3;
-    long f = 0;
-    for (int k = 0; k < n[2]; ++k)
-      for (int j = 0; j < n[1]; ++j)
-        for (int i = 0; i < n[0]; ++i, ++f)
+    const int t0 = d == 0 ? 1 : 0, t1 = d == 2 ? 1 : 2;
+    gm.vface[d].assign(std::size_t(6) * b.cells[t0] * b.cells[t1], 0.0);
+    for (int side = 0; side < 2; ++side)
+      for (int c1 = 0; c1 < b.cells[t1]; ++c1)
+        for (int c0 = 0; c0 < b.cells[t0]; ++c0) {
+          mesh::Ijk fi{0, 0, 0};
+          fi[d] = side * b.cells[d];
+          fi[t0] = c0;
+          fi[t1] = c1;
+          double* vf = &gm.vface[d][3 * GridMotion::boundary_face_index(b.cells, d, fi)];
           for (int c = 0; c < 4; ++c) {
-            mesh::Ijk p{i, j, k};
+            mesh::Ijk p = fi;
             p[t0] += c & 1;
             p[t1] += c >> 1;
             const double* v = &vnode[3 * b.node_index(p[0], p[1], p[2])];
-            for (int x = 0; x < 3; ++x) gm.vface[d][3 * f + x] += 0.25 * v[x];
+            for (int x = 0; x < 3; ++x) vf[x] += 0.25 * v[x];
           }
+        }
   }
 }
 
@@ -45,7 +48,7 @@ void MovingGrid::set_motion(std::size_t l, const std::vector<double>& x_new,
                             const mesh::FaceField& dv_new, const mesh::FaceField* dv_old,
                             double dt) {
   const mesh::Block& b = part_.pieces.blocks[part_.local[l]];
-  const mesh::FaceField flux =
+  mesh::FaceField flux =
       dv_old ? mesh::bdf2_face_flux(dv_new, *dv_old, dt) : mesh::bdf1_face_flux(dv_new, dt);
   std::vector<double> vnode(x_new.size());
   if (!dv_old) {
@@ -54,7 +57,7 @@ void MovingGrid::set_motion(std::size_t l, const std::vector<double>& x_new,
     vnode = mesh::bdf2_node_velocity(x_new, x_old, x_older, dt);
   }
   GridMotion& gm = motion_[l];
-  for (int d = 0; d < 3; ++d) gm.vgn[d] = flux.v[d];
+  for (int d = 0; d < 3; ++d) gm.vgn[d] = std::move(flux.v[d]);
   face_velocities(b, vnode, gm);
 }
 
@@ -117,8 +120,10 @@ void MovingGrid::restore(std::vector<std::vector<double>> x_n,
 }
 
 void MovingGrid::update_metrics() {
-  for (std::size_t l = 0; l < part_.local.size(); ++l)
+  for (std::size_t l = 0; l < part_.local.size(); ++l) {
+    metrics_[l] = mesh::BlockMetrics{};  // released first: two copies would set the peak memory
     metrics_[l] = mesh::compute_metrics(part_.pieces.blocks[part_.local[l]]);
+  }
   mesh::exchange_ghost_geometry(metrics_, halo_);
 }
 
