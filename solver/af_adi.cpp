@@ -13,11 +13,13 @@ namespace flapwing::solver {
 using CMap5 = Eigen::Map<const Vec5>;
 using Map5 = Eigen::Map<Vec5>;
 
-// One cell of the line being solved: N, and after the forward sweep of the block Thomas
-// algorithm the eliminated upper block D^-1 U and right-hand side D^-1 (r - L x_prev).
+// One cell of the line being solved: N, the right-hand side, and after the forward sweep of
+// the block Thomas algorithm the eliminated block row [D^-1 U | D^-1 (r + J_L x_prev)], whose
+// last column becomes the solution in the back substitution.
 struct LineCell {
-  Mat5 n, up;
+  Mat5 n;
   Vec5 rhs;
+  block5::Eliminated e;
 };
 
 struct AfAdiWork {
@@ -54,11 +56,9 @@ Mat5 pseudo_time_matrix(const GasModel& gas, const Vec5& q, double theta, double
 }
 
 struct FaceJacobians {
-  Mat5 plus_left;    // A+ at the left cell state
-  Mat5 minus_right;  // A- at the right cell state
-  Mat5 viscous;      // thin-layer N_v at the face
+  Mat5 left;   // J_L = A+(Q_L) + N_v: dF/dQ_L
+  Mat5 right;  // J_R = A-(Q_R) - N_v: dF/dQ_R
 };
-
 // A+ = (A(Q_L) + D)/2 and A- = (A(Q_R) - D)/2 with one dissipation matrix D = |S| Gamma
 // |Gamma^-1 A| per face, at the mean state of the two cells (the Roe flux's dissipation
 // linearised at the face); thin-layer N_v for the viscous flux.
@@ -72,12 +72,14 @@ FaceJacobians face_jacobians(const FlowConfig& cfg, const Vec5& ql, const Vec5& 
       cfg.gas, qf, u_rel, face_ur_floor(cfg, qf, area, vol, qr[kP] - ql[kP]), cfg.roe.precondition);
   const Mat5 d = preconditioned_dissipation_matrix(cfg.gas, qf, S, vgn, ur, cfg.roe.entropy_fix,
                                                    cfg.roe.entropy_fix_convective);
-  fj.plus_left = 0.5 * (inviscid_flux_jacobian(cfg.gas, ql, S, vgn) + d);
-  fj.minus_right = 0.5 * (inviscid_flux_jacobian(cfg.gas, qr, S, vgn) - d);
-  if (cfg.viscous && cfg.implicit_viscous)
-    fj.viscous = viscous_jacobian_thin_layer(cfg.gas, qf, S, vol);
-  else
-    fj.viscous.setZero();
+  if (cfg.viscous && cfg.implicit_viscous) {
+    const Mat5 nv = viscous_jacobian_thin_layer(cfg.gas, qf, S, vol);
+    fj.left = 0.5 * (inviscid_flux_jacobian(cfg.gas, ql, S, vgn) + d) + nv;
+    fj.right = 0.5 * (inviscid_flux_jacobian(cfg.gas, qr, S, vgn) - d) - nv;
+  } else {
+    fj.left = 0.5 * (inviscid_flux_jacobian(cfg.gas, ql, S, vgn) + d);
+    fj.right = 0.5 * (inviscid_flux_jacobian(cfg.gas, qr, S, vgn) - d);
+  }
   return fj;
 }
 
@@ -103,18 +105,22 @@ void cell_thetas(const FlowConfig& cfg, const mesh::BlockMetrics& m, const mesh:
 }
 
 // Eliminates cell t of the line in the forward sweep of the block Thomas algorithm: d is its
-// complete diagonal block, jl_prev the J_L of its left face (its lower block is -jl_prev);
-// leaves D^-1 U in up (unless last) and D^-1 (r + jl_prev x_{t-1}) in rhs.
-void eliminate(std::vector<LineCell>& line, int t, int len, Mat5& d, const Mat5& jl_prev) {
-  LineCell& cell = line[t];
-  if (t > 0) {
-    block5::mul_add<5>(d.data(), jl_prev.data(), line[t - 1].up.data());
-    block5::mul_add<1>(cell.rhs.data(), jl_prev.data(), line[t - 1].rhs.data());
+// complete diagonal block, up its upper block (null for the last cell), jl_prev the J_L of its
+// left face (its lower block is -jl_prev).
+void eliminate(std::vector<LineCell>& line, int t, const Mat5& d, const Mat5* up,
+               const Mat5& jl_prev) {
+  block5::AugmentedRow row;
+  for (int i = 0; i < 5; ++i) {
+    for (int j = 0; j < 5; ++j) {
+      row.a[i][j] = d(i, j);
+      row.a[i][6 + j] = up ? (*up)(i, j) : 0.0;
+    }
+    row.a[i][5] = line[t].rhs[i];
+    row.a[i][11] = 0.0;
   }
-  double* up = t + 1 < len ? cell.up.data() : nullptr;
-  const Mat5 d0 = d;
-  if (!block5::lu_solve_in_place(d.data(), up, cell.rhs.data()))
-    block5::pivoted_solve(d0.data(), up, cell.rhs.data());
+  if (t > 0) block5::schur_update(row, jl_prev.data(), line[t - 1].e);
+  block5::AugmentedRow work = row;
+  if (!block5::eliminate_row(work, line[t].e)) block5::pivoted_eliminate_row(row, line[t].e);
 }
 
 }  // namespace
@@ -174,13 +180,12 @@ void AfAdi::solve(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMet
           const double vgn = face_vgn(gm, m, d, c[0], c[1], c[2]);
           const double vol = 0.5 * (m.volume.raw()[cl] + m.volume.raw()[cr]);
           const FaceJacobians fj = face_jacobians(cfg, ql, qr, S, vgn, vol);
+          const Mat5 &jl = fj.left, &jr = fj.right;
           // Flux F_f ~ A+ dQ_L + A- dQ_R - N_v (dQ_R - dQ_L): +F into cell f-1, -F into cell f,
           // so lower(f) = -J_L, diag(f-1) += J_L, upper(f-1) = J_R, diag(f) -= J_R.
-          const Mat5 jl = fj.plus_left + fj.viscous, jr = fj.minus_right - fj.viscous;
           if (f > 0 && f < len) {
             diag += jl;
-            line[f - 1].up = jr;
-            eliminate(line, f - 1, len, diag, jl_prev);
+            eliminate(line, f - 1, diag, &jr, jl_prev);
             diag = line[f].n - jr;
             jl_prev = jl;
             continue;
@@ -205,21 +210,22 @@ void AfAdi::solve(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMet
               diag += jl + jr * jg;
           }
           if (f == len)
-            eliminate(line, len - 1, len, diag, jl_prev);
+            eliminate(line, len - 1, diag, nullptr, jl_prev);
           else
             jl_prev = jl;
         }
         // Back substitution x_t = y_t - (D^-1 U)_t x_{t+1}; then dq <- N x for the next
         // factor, x itself after the last.
-        for (int t = len - 2; t >= 0; --t)
-          block5::mul_sub<1>(line[t].rhs.data(), line[t].up.data(), line[t + 1].rhs.data());
+        for (int t = len - 2; t >= 0; --t) block5::back_substitute(line[t].e, line[t + 1].e);
         for (int t = 0; t < len; ++t) {
           c[d] = t;
+          const block5::Eliminated& e = line[t].e;
+          const Vec5 x(e.e[0][5], e.e[1][5], e.e[2][5], e.e[3][5], e.e[4][5]);
           Map5 out(dq(c[0], c[1], c[2]));
           if (d < 2)
-            out.noalias() = line[t].n * line[t].rhs;
+            out.noalias() = line[t].n * x;
           else
-            out = line[t].rhs;
+            out = x;
         }
       }
   }

@@ -1,9 +1,8 @@
 #pragma once
-// Fixed-size 5x5 kernels of the block-tridiagonal (Thomas) solve of the AF-ADI factors, on raw
-// column-major arrays (the layout of Mat5, so Eigen::Map<Mat5> views them): a(i, j) = a[i + 5 j].
-// Unrolled by the compiler (constant trip counts), no temporaries, no pivoting in the common
-// path. The block Thomas algorithm itself (Pulliam & Chaussee 1981; any text on block
-// tridiagonal systems) is in solver/af_adi.cpp.
+// Fixed-size 5x5 kernels of the block-tridiagonal (Thomas) solve of the AF-ADI factors, on
+// fixed-size row-major arrays: unrolled and vectorised by the compiler (constant trip counts,
+// six-wide rows), no temporaries, no pivoting in the common path. The block Thomas algorithm itself
+// (Pulliam & Chaussee 1981; any text on block tridiagonal systems) is in solver/af_adi.cpp.
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
@@ -12,69 +11,93 @@
 
 namespace flapwing::solver::block5 {
 
-// c += a b (5x5 times 5xm, m = 5 or 1; all column-major with leading dimension 5).
-template <int M>
-inline void mul_add(double* __restrict c, const double* __restrict a, const double* __restrict b) {
-  for (int j = 0; j < M; ++j)
-    for (int k = 0; k < 5; ++k) {
-      const double bkj = b[k + 5 * j];
-      for (int i = 0; i < 5; ++i) c[i + 5 * j] += a[i + 5 * k] * bkj;
-    }
-}
+// One block row of the forward sweep, row-major and augmented: row i holds
+// [D(i, 0..4) | r(i) | U(i, 0..4) | pad], so that [D | r] (columns 0..5) takes the Schur
+// update from the previous row's eliminated [U' | r'] in one 6-wide product and the right-hand
+// sides [r | U] (columns 5..10) are eliminated together. Six-wide rows are whole SIMD packets.
+struct alignas(16) AugmentedRow {
+  double a[5][12];
+};
 
-// c -= a b (5x5 times 5xm).
-template <int M>
-inline void mul_sub(double* __restrict c, const double* __restrict a, const double* __restrict b) {
-  for (int j = 0; j < M; ++j)
-    for (int k = 0; k < 5; ++k) {
-      const double bkj = b[k + 5 * j];
-      for (int i = 0; i < 5; ++i) c[i + 5 * j] -= a[i + 5 * k] * bkj;
-    }
-}
+// The eliminated previous block row [U' | r'] = D^-1 [U | r], row-major 5x6.
+struct alignas(16) Eliminated {
+  double e[5][6];
+};
 
-// Solves d x = b in place for b = [u r] (u: 5x5, may be null; r: 5x1), d overwritten by its
-// unpivoted LU factors (unit lower triangle, reciprocal pivots on the diagonal). Returns false,
-// with u and r untouched, when a pivot is not above 1e-12 max|d| (then d is spoilt and the
-// caller solves with partial pivoting from a copy).
-inline bool lu_solve_in_place(double* __restrict d, double* __restrict u, double* __restrict r) {
-  double scale = 0.0;
-  for (int e = 0; e < 25; ++e) scale = std::max(scale, std::abs(d[e]));
-  const double tiny = 1e-12 * scale;
-  for (int k = 0; k < 5; ++k) {
-    if (!(std::abs(d[k + 5 * k]) > tiny)) return false;
-    const double inv = 1.0 / d[k + 5 * k];
-    d[k + 5 * k] = inv;
-    for (int i = k + 1; i < 5; ++i) d[i + 5 * k] *= inv;
-    for (int j = k + 1; j < 5; ++j) {
-      const double dkj = d[k + 5 * j];
-      for (int i = k + 1; i < 5; ++i) d[i + 5 * j] -= d[i + 5 * k] * dkj;
+// [D | r] += L [U' | r'] (L = jl column-major 5x5): the Schur update of the block Thomas
+// algorithm (the lower block is -L).
+inline void schur_update(AugmentedRow& row, const double* __restrict jl, const Eliminated& prev) {
+  for (int i = 0; i < 5; ++i) {
+    double* __restrict ai = row.a[i];
+    for (int k = 0; k < 5; ++k) {
+      const double l = jl[i + 5 * k];
+      const double* __restrict ek = prev.e[k];
+      for (int j = 0; j < 6; ++j) ai[j] += l * ek[j];
     }
   }
-  // Forward (unit L) and backward (U) substitution, column by column of b.
-  auto substitute = [d](double* __restrict b) {
-    for (int k = 0; k < 4; ++k)
-      for (int i = k + 1; i < 5; ++i) b[i] -= d[i + 5 * k] * b[k];
-    for (int i = 4; i >= 0; --i) {
-      double s = b[i];
-      for (int k = i + 1; k < 5; ++k) s -= d[i + 5 * k] * b[k];
-      b[i] = s * d[i + 5 * i];
+}
+
+// Gaussian elimination without pivoting of D X = [r | U] in place (unit lower factors applied
+// to whole rows, then back substitution on the six right-hand sides), the result written to
+// out as [U' | r']. Returns false, leaving out untouched, when a pivot is not above
+// 1e-12 max|D| (the caller then solves a copy with partial pivoting).
+inline bool eliminate_row(AugmentedRow& row, Eliminated& out) {
+  double(&a)[5][12] = row.a;
+  double scale = 0.0;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) scale = std::max(scale, std::abs(a[i][j]));
+  const double tiny = 1e-12 * scale;
+  double inv[5];
+  for (int k = 0; k < 5; ++k) {
+    if (!(std::abs(a[k][k]) > tiny)) return false;
+    inv[k] = 1.0 / a[k][k];
+    for (int i = k + 1; i < 5; ++i) {
+      const double l = a[i][k] * inv[k];
+      double* __restrict ai = a[i];
+      const double* __restrict ak = a[k];
+      for (int j = 0; j < 12; ++j) ai[j] -= l * ak[j];
     }
-  };
-  if (u)
-    for (int j = 0; j < 5; ++j) substitute(u + 5 * j);
-  substitute(r);
+  }
+  for (int i = 4; i >= 0; --i) {
+    double x[6];
+    for (int j = 0; j < 6; ++j) x[j] = a[i][5 + j];
+    for (int k = i + 1; k < 5; ++k) {
+      const double u = a[i][k];
+      for (int j = 0; j < 6; ++j) x[j] -= u * a[k][5 + j];
+    }
+    for (int j = 0; j < 6; ++j) a[i][5 + j] = x[j] * inv[i];
+  }
+  for (int i = 0; i < 5; ++i) {
+    for (int j = 0; j < 5; ++j) out.e[i][j] = a[i][6 + j];
+    out.e[i][5] = a[i][5];
+  }
   return true;
 }
 
 // The same with partial pivoting (Eigen), for blocks whose unpivoted pivots are too small.
-inline void pivoted_solve(const double* d, double* u, double* r) {
-  const Eigen::PartialPivLU<Mat5> lu(Eigen::Map<const Mat5>{d});
-  if (u) {
-    Eigen::Map<Mat5> um(u);
-    um = lu.solve(Mat5(um));
+inline void pivoted_eliminate_row(const AugmentedRow& row, Eliminated& out) {
+  Mat5 d;
+  Eigen::Matrix<double, 5, 6> b;
+  for (int i = 0; i < 5; ++i) {
+    for (int j = 0; j < 5; ++j) {
+      d(i, j) = row.a[i][j];
+      b(i, j) = row.a[i][6 + j];
+    }
+    b(i, 5) = row.a[i][5];
   }
-  Eigen::Map<Vec5> rm(r);
-  rm = lu.solve(Vec5(rm));
+  const Eigen::Matrix<double, 5, 6> x = Eigen::PartialPivLU<Mat5>(d).solve(b);
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 6; ++j) out.e[i][j] = x(i, j);
+}
+
+// x -= E.U' x_next and returns: the back substitution x_t = r'_t - U'_t x_{t+1}, in place on
+// the r' column of E.
+inline void back_substitute(Eliminated& cur, const Eliminated& next) {
+  for (int i = 0; i < 5; ++i) {
+    double s = cur.e[i][5];
+    for (int k = 0; k < 5; ++k) s -= cur.e[i][k] * next.e[k][5];
+    cur.e[i][5] = s;
+  }
 }
 
 }  // namespace flapwing::solver::block5
