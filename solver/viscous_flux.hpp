@@ -43,19 +43,28 @@ inline Vec5 viscous_flux(const GasModel& gas, const Vec5& q_face, const Primitiv
 //                                          [ 0  mu (I + n n^T / 3)     0 ]
 //                                          [ 0  u^T mu (I + n n^T / 3) k ]
 // frozen at the face state q. dF_v/dQ_R ~ N and dF_v/dQ_L ~ -N.
+// Written out entry by entry: (s2/V) mu (I + n n^T/3) = (s2/V) mu I + (mu/(3V)) S S^T.
 inline Mat5 viscous_jacobian_thin_layer(const GasModel& gas, const Vec5& q, const Vec3& S,
                                         double volume) {
   const double T = q[kT];
   const double mu = viscosity(gas, T);
   const double k = conductivity(gas, T);
   const double s2 = S.squaredNorm();
-  const Vec3 n = S / std::sqrt(s2);
-  const Eigen::Matrix3d blk = mu * (Eigen::Matrix3d::Identity() + n * n.transpose() / 3.0);
-  Mat5 N = Mat5::Zero();
-  N.block<3, 3>(1, 1) = blk;
-  N.block<1, 3>(4, 1) = velocity(q).transpose() * blk;
-  N(4, 4) = k;
-  return (s2 / volume) * N;
+  const double diag = s2 * mu / volume, outer = mu / (3.0 * volume);
+  const Vec3 u = velocity(q);
+  const double uS = u.dot(S);
+  Mat5 N;
+  for (int r = 0; r < 5; ++r) N(r, 0) = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    N(0, 1 + a) = 0.0;
+    for (int b = 0; b < 3; ++b) N(1 + b, 1 + a) = outer * S[b] * S[a];
+    N(1 + a, 1 + a) += diag;
+    N(4, 1 + a) = diag * u[a] + outer * uS * S[a];  // u^T (block)
+    N(1 + a, 4) = 0.0;
+  }
+  N(0, 4) = 0.0;
+  N(4, 4) = (s2 / volume) * k;
+  return N;
 }
 
 // Viscous spectral radius for local time steps and diagonal implicit operators:
