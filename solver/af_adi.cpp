@@ -96,8 +96,8 @@ void cell_thetas(const FlowConfig& cfg, const mesh::BlockMetrics& m, const mesh:
         const CMap5 qc(q(i, j, k));
         const double vol = m.volume(i, j, k, 0);
         const double cs = sound_speed(cfg.gas, qc[kT]);
-        const double floor = face_ur_floor(cfg, qc, std::cbrt(vol) * std::cbrt(vol), vol,
-                                           cell_pressure_jump(q, i, j, k));
+        const double h = std::cbrt(vol);
+        const double floor = face_ur_floor(cfg, qc, h * h, vol, cell_pressure_jump(q, i, j, k));
         const double ur =
             cfg.roe.precondition ? reference_velocity(velocity(qc).norm(), cs, floor) : cs;
         theta[c] = weiss_smith_theta(cfg.gas, qc, ur);
@@ -109,18 +109,22 @@ void cell_thetas(const FlowConfig& cfg, const mesh::BlockMetrics& m, const mesh:
 // left face (its lower block is -jl_prev).
 void eliminate(std::vector<LineCell>& line, int t, const Mat5& d, const Mat5* up,
                const Mat5& jl_prev) {
-  block5::AugmentedRow row;
-  for (int i = 0; i < 5; ++i) {
-    for (int j = 0; j < 5; ++j) {
-      row.a[i][j] = d(i, j);
-      row.a[i][6 + j] = up ? (*up)(i, j) : 0.0;
+  auto assemble = [&](block5::AugmentedRow& row) {
+    for (int i = 0; i < 5; ++i) {
+      for (int j = 0; j < 5; ++j) {
+        row.a[i][j] = d(i, j);
+        row.a[i][6 + j] = up ? (*up)(i, j) : 0.0;
+      }
+      row.a[i][5] = line[t].rhs[i];
+      row.a[i][11] = 0.0;
     }
-    row.a[i][5] = line[t].rhs[i];
-    row.a[i][11] = 0.0;
-  }
-  if (t > 0) block5::schur_update(row, jl_prev.data(), line[t - 1].e);
-  block5::AugmentedRow work = row;
-  if (!block5::eliminate_row(work, line[t].e)) block5::pivoted_eliminate_row(row, line[t].e);
+    if (t > 0) block5::schur_update(row, jl_prev.data(), line[t - 1].e);
+  };
+  block5::AugmentedRow row;
+  assemble(row);
+  if (block5::eliminate_row(row, line[t].e)) return;
+  assemble(row);  // a pivot was too small: again, with partial pivoting
+  block5::pivoted_eliminate_row(row, line[t].e);
 }
 
 }  // namespace
