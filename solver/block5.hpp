@@ -43,10 +43,11 @@ inline void schur_update(AugmentedRow& row, const double* __restrict jl, const E
 // 1e-12 max|D| (the caller then solves a copy with partial pivoting).
 inline bool eliminate_row(AugmentedRow& row, Eliminated& out) {
   double(&a)[5][12] = row.a;
-  double scale = 0.0;
+  double col_max[5] = {0.0, 0.0, 0.0, 0.0, 0.0};  // five independent chains (max is exact)
   for (int i = 0; i < 5; ++i)
-    for (int j = 0; j < 5; ++j) scale = std::max(scale, std::abs(a[i][j]));
-  const double tiny = 1e-12 * scale;
+    for (int j = 0; j < 5; ++j) col_max[j] = std::max(col_max[j], std::abs(a[i][j]));
+  const double tiny =
+      1e-12 * std::max({col_max[0], col_max[1], col_max[2], col_max[3], col_max[4]});
   double inv[5];
   for (int k = 0; k < 5; ++k) {
     if (!(std::abs(a[k][k]) > tiny)) return false;
