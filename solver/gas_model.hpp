@@ -75,13 +75,16 @@ inline double total_enthalpy(const GasModel& gas, const Vec5& q) {
 }
 
 // Primitive (p,u,v,w,T) -> conservative (rho, rho u, rho v, rho w, rho E), rho E = rho H - p.
-inline Vec5 to_conservative(const GasModel& gas, const Vec5& q) {
-  const double rho = density(gas, q);
+// (The same from the state's density and total enthalpy when the caller has them.)
+inline Vec5 to_conservative(const Vec5& q, double rho, double H) {
   Vec5 w;
   w[kRho] = rho;
   w.segment<3>(kMomX) = rho * velocity(q);
-  w[kRhoE] = rho * total_enthalpy(gas, q) - q[kP];
+  w[kRhoE] = rho * H - q[kP];
   return w;
+}
+inline Vec5 to_conservative(const GasModel& gas, const Vec5& q) {
+  return to_conservative(q, density(gas, q), total_enthalpy(gas, q));
 }
 
 // Conservative -> primitive: p = (gamma - 1)(rho E - rho |u|^2 / 2), T = p / (rho R).

@@ -10,16 +10,19 @@
 
 namespace flapwing::solver {
 
-inline Vec5 inviscid_flux(const GasModel& gas, const Vec5& q, const Vec3& S, double vgn) {
-  const double rho = density(gas, q);
+// rho and H: the state's density and total enthalpy (when the caller has them).
+inline Vec5 inviscid_flux(const Vec5& q, double rho, double H, const Vec3& S, double vgn) {
   const Vec3 u = velocity(q);
   const double theta = u.dot(S) - vgn;
   const double mass = rho * theta;
   Vec5 f;
   f[kRho] = mass;
   f.segment<3>(kMomX) = mass * u + q[kP] * S;
-  f[kRhoE] = mass * total_enthalpy(gas, q) + q[kP] * vgn;
+  f[kRhoE] = mass * H + q[kP] * vgn;
   return f;
+}
+inline Vec5 inviscid_flux(const GasModel& gas, const Vec5& q, const Vec3& S, double vgn) {
+  return inviscid_flux(q, density(gas, q), total_enthalpy(gas, q), S, vgn);
 }
 
 // A = dF/dQ of inviscid_flux (Q = (p,u,v,w,T)), analytic:

@@ -18,15 +18,27 @@ struct RoeSettings {
   double entropy_fix_convective = 0.0;  // same on the convective/shear waves (0: off)
 };
 
+// Density and total enthalpy of one side of a face, computed once for its flux, its W and the
+// Roe average.
+struct SideScalars {
+  double rho, H;
+};
+inline SideScalars side_scalars(const GasModel& gas, const Vec5& q) {
+  return {density(gas, q), total_enthalpy(gas, q)};
+}
+
 // Roe-averaged primitive state of two primitive states.
-inline Vec5 roe_average(const GasModel& gas, const Vec5& qL, const Vec5& qR) {
-  const double rl = density(gas, qL), rr = density(gas, qR);
-  const double sl = std::sqrt(rl), sr = std::sqrt(rr);
+inline Vec5 roe_average(const GasModel& gas, const Vec5& qL, const Vec5& qR, const SideScalars& l,
+                        const SideScalars& r) {
+  const double sl = std::sqrt(l.rho), sr = std::sqrt(r.rho);
   const double wl = sl / (sl + sr), wr = 1.0 - wl;
   const Vec3 u = wl * velocity(qL) + wr * velocity(qR);
-  const double H = wl * total_enthalpy(gas, qL) + wr * total_enthalpy(gas, qR);
+  const double H = wl * l.H + wr * r.H;
   const double T = (H - 0.5 * u.squaredNorm()) / gas.cp();
   return primitive(sl * sr * gas.gas_constant() * T, u, T);
+}
+inline Vec5 roe_average(const GasModel& gas, const Vec5& qL, const Vec5& qR) {
+  return roe_average(gas, qL, qR, side_scalars(gas, qL), side_scalars(gas, qR));
 }
 
 class PreconditionedRoe {
@@ -41,15 +53,23 @@ class PreconditionedRoe {
   // flux vgn = x_t . S; ur_floor = reference_velocity_floor(...) of the face (ignored without
   // preconditioning).
   Vec5 flux(const Vec5& qL, const Vec5& qR, const Vec3& S, double vgn, double ur_floor) const {
-    const Vec5 central = 0.5 * (inviscid_flux(gas_, qL, S, vgn) + inviscid_flux(gas_, qR, S, vgn));
-    return central - 0.5 * dissipation(qL, qR, S, vgn, ur_floor);
+    const SideScalars l = side_scalars(gas_, qL), r = side_scalars(gas_, qR);
+    const Vec5 central =
+        0.5 * (inviscid_flux(qL, l.rho, l.H, S, vgn) + inviscid_flux(qR, r.rho, r.H, S, vgn));
+    return central - 0.5 * dissipation(qL, qR, l, r, S, vgn, ur_floor);
   }
 
   // |S| Gamma |Gamma^{-1} A| dQ at the Roe state (the upwind part, flux = central - 1/2 this).
   Vec5 dissipation(const Vec5& qL, const Vec5& qR, const Vec3& S, double vgn,
                    double ur_floor) const {
-    const Vec5 qa = roe_average(gas_, qL, qR);
-    const Vec5 dq = dq_from_dw(gas_, qa, to_conservative(gas_, qR) - to_conservative(gas_, qL));
+    return dissipation(qL, qR, side_scalars(gas_, qL), side_scalars(gas_, qR), S, vgn, ur_floor);
+  }
+  // The same with the sides' density and total enthalpy given.
+  Vec5 dissipation(const Vec5& qL, const Vec5& qR, const SideScalars& l, const SideScalars& r,
+                   const Vec3& S, double vgn, double ur_floor) const {
+    const Vec5 qa = roe_average(gas_, qL, qR, l, r);
+    const Vec5 dq =
+        dq_from_dw(gas_, qa, to_conservative(qR, r.rho, r.H) - to_conservative(qL, l.rho, l.H));
     const double area = S.norm();
     const Vec3 n = S / area;
     const double u_rel = velocity(qa).dot(n) - vgn / area;
