@@ -12,12 +12,14 @@ namespace flapwing::solver {
 
 using CMap5 = Eigen::Map<const Vec5>;
 using Map5 = Eigen::Map<Vec5>;
+// Row-major blocks: the rows of the augmented block rows of the Thomas solve (block5.hpp).
+using Mat5R = Eigen::Matrix<double, 5, 5, Eigen::RowMajor>;
 
 // One cell of the line being solved: N, the right-hand side, and after the forward sweep of
 // the block Thomas algorithm the eliminated block row [D^-1 U | D^-1 (r + J_L x_prev)], whose
 // last column becomes the solution in the back substitution.
 struct LineCell {
-  Mat5 n;
+  Mat5R n;
   Vec5 rhs;
   block5::Eliminated e;
 };
@@ -35,12 +37,12 @@ namespace {
 // N = c_tau Gamma + c_t dW/dQ in closed form (c_tau = V/dtau, c_t = a0 V/dt): Gamma and dW/dQ
 // differ only in their first column, which is (Theta or rho_p) (1, u, v, w, H) - e_4
 // (solver/weiss_smith.hpp, solver/gas_model.hpp).
-Mat5 pseudo_time_matrix(const GasModel& gas, const Vec5& q, double theta, double c_tau,
-                        double c_t) {
+Mat5R pseudo_time_matrix(const GasModel& gas, const Vec5& q, double theta, double c_tau,
+                         double c_t) {
   const double rho = density(gas, q), rho_p = rho / q[kP], rho_T = -rho / q[kT];
   const double H = total_enthalpy(gas, q), c = c_tau + c_t;
   const double s0 = c_tau * theta + c_t * rho_p, sr = c * rho, sT = c * rho_T;
-  Mat5 m = Mat5::Zero();
+  Mat5R m = Mat5R::Zero();
   m(0, 0) = s0;
   m(0, 4) = sT;
   for (int i = 0; i < 3; ++i) {
@@ -56,8 +58,8 @@ Mat5 pseudo_time_matrix(const GasModel& gas, const Vec5& q, double theta, double
 }
 
 struct FaceJacobians {
-  Mat5 left;   // J_L = A+(Q_L) + N_v: dF/dQ_L
-  Mat5 right;  // J_R = A-(Q_R) - N_v: dF/dQ_R
+  Mat5R left;   // J_L = A+(Q_L) + N_v: dF/dQ_L
+  Mat5R right;  // J_R = A-(Q_R) - N_v: dF/dQ_R
 };
 // A+ = (A(Q_L) + D)/2 and A- = (A(Q_R) - D)/2 with one dissipation matrix D = |S| Gamma
 // |Gamma^-1 A| per face, at the mean state of the two cells (the Roe flux's dissipation
@@ -107,15 +109,13 @@ void cell_thetas(const FlowConfig& cfg, const mesh::BlockMetrics& m, const mesh:
 // Eliminates cell t of the line in the forward sweep of the block Thomas algorithm: d is its
 // complete diagonal block, up its upper block (null for the last cell), jl_prev the J_L of its
 // left face (its lower block is -jl_prev).
-void eliminate(std::vector<LineCell>& line, int t, const Mat5& d, const Mat5* up,
-               const Mat5& jl_prev) {
+void eliminate(std::vector<LineCell>& line, int t, const Mat5R& d, const Mat5R* up,
+               const Mat5R& jl_prev) {
   auto assemble = [&](block5::AugmentedRow& row) {
     for (int i = 0; i < 5; ++i) {
-      for (int j = 0; j < 5; ++j) {
-        row.a[i][j] = d(i, j);
-        row.a[i][6 + j] = up ? (*up)(i, j) : 0.0;
-      }
+      for (int j = 0; j < 5; ++j) row.a[i][j] = d(i, j);
       row.a[i][5] = line[t].rhs[i];
+      for (int j = 0; j < 5; ++j) row.a[i][6 + j] = up ? (*up)(i, j) : 0.0;
       row.a[i][11] = 0.0;
     }
     if (t > 0) block5::schur_update(row, jl_prev.data(), line[t - 1].e);
@@ -175,7 +175,7 @@ void AfAdi::solve(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMet
         // Faces 0..len along the line: face f lies between cells f-1 and f. The forward sweep
         // of the block Thomas algorithm runs with the assembly: cell f-1 is eliminated as soon
         // as face f completed its diagonal block.
-        Mat5 diag, jl_prev;
+        Mat5R diag, jl_prev;
         for (int f = 0; f <= len; ++f) {
           c[d] = f;
           const long cr = q.cell(c[0], c[1], c[2]), cl = cr - s;
@@ -184,7 +184,7 @@ void AfAdi::solve(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMet
           const double vgn = face_vgn(gm, m, d, c[0], c[1], c[2]);
           const double vol = 0.5 * (m.volume.raw()[cl] + m.volume.raw()[cr]);
           const FaceJacobians fj = face_jacobians(cfg, ql, qr, S, vgn, vol);
-          const Mat5 &jl = fj.left, &jr = fj.right;
+          const Mat5R &jl = fj.left, &jr = fj.right;
           // Flux F_f ~ A+ dQ_L + A- dQ_R - N_v (dQ_R - dQ_L): +F into cell f-1, -F into cell f,
           // so lower(f) = -J_L, diag(f-1) += J_L, upper(f-1) = J_R, diag(f) -= J_R.
           if (f > 0 && f < len) {

@@ -24,13 +24,13 @@ struct alignas(16) Eliminated {
   double e[5][6];
 };
 
-// [D | r] += L [U' | r'] (L = jl column-major 5x5): the Schur update of the block Thomas
+// [D | r] += L [U' | r'] (L = jl row-major 5x5): the Schur update of the block Thomas
 // algorithm (the lower block is -L).
 inline void schur_update(AugmentedRow& row, const double* __restrict jl, const Eliminated& prev) {
   for (int i = 0; i < 5; ++i) {
     double* __restrict ai = row.a[i];
     for (int k = 0; k < 5; ++k) {
-      const double l = jl[i + 5 * k];
+      const double l = jl[5 * i + k];
       const double* __restrict ek = prev.e[k];
       for (int j = 0; j < 6; ++j) ai[j] += l * ek[j];
     }
