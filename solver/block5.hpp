@@ -1,0 +1,104 @@
+#pragma once
+// Fixed-size 5x5 kernels of the block-tridiagonal (Thomas) solve of the AF-ADI factors, on
+// fixed-size row-major arrays: unrolled and vectorised by the compiler (constant trip counts,
+// six-wide rows), no temporaries, no pivoting in the common path. The block Thomas algorithm itself
+// (Pulliam & Chaussee 1981; any text on block tridiagonal systems) is in solver/af_adi.cpp.
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+
+#include "solver/types.hpp"
+
+namespace flapwing::solver::block5 {
+
+// One block row of the forward sweep, row-major and augmented: row i holds
+// [D(i, 0..4) | r(i) | U(i, 0..4) | pad], so that [D | r] (columns 0..5) takes the Schur
+// update from the previous row's eliminated [U' | r'] in one 6-wide product and the right-hand
+// sides [r | U] (columns 5..10) are eliminated together. Six-wide rows are whole SIMD packets.
+struct alignas(16) AugmentedRow {
+  double a[5][12];
+};
+
+// The eliminated previous block row [U' | r'] = D^-1 [U | r], row-major 5x6.
+struct alignas(16) Eliminated {
+  double e[5][6];
+};
+
+// [D | r] += L [U' | r'] (L = jl row-major 5x5): the Schur update of the block Thomas
+// algorithm (the lower block is -L).
+inline void schur_update(AugmentedRow& row, const double* __restrict jl, const Eliminated& prev) {
+  for (int i = 0; i < 5; ++i) {
+    double* __restrict ai = row.a[i];
+    for (int k = 0; k < 5; ++k) {
+      const double l = jl[5 * i + k];
+      const double* __restrict ek = prev.e[k];
+      for (int j = 0; j < 6; ++j) ai[j] += l * ek[j];
+    }
+  }
+}
+
+// Gaussian elimination without pivoting of D X = [r | U] in place (unit lower factors applied
+// to whole rows, then back substitution on the six right-hand sides), the result written to
+// out as [U' | r']. Returns false, leaving out untouched, when a pivot is not above
+// 1e-12 max|D| (the caller then solves a copy with partial pivoting).
+inline bool eliminate_row(AugmentedRow& row, Eliminated& out) {
+  double(&a)[5][12] = row.a;
+  double col_max[5] = {0.0, 0.0, 0.0, 0.0, 0.0};  // five independent chains (max is exact)
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) col_max[j] = std::max(col_max[j], std::abs(a[i][j]));
+  const double tiny =
+      1e-12 * std::max({col_max[0], col_max[1], col_max[2], col_max[3], col_max[4]});
+  double inv[5];
+  for (int k = 0; k < 5; ++k) {
+    if (!(std::abs(a[k][k]) > tiny)) return false;
+    inv[k] = 1.0 / a[k][k];
+    for (int i = k + 1; i < 5; ++i) {
+      const double l = a[i][k] * inv[k];
+      double* __restrict ai = a[i];
+      const double* __restrict ak = a[k];
+      for (int j = 0; j < 12; ++j) ai[j] -= l * ak[j];
+    }
+  }
+  for (int i = 4; i >= 0; --i) {
+    double x[6];
+    for (int j = 0; j < 6; ++j) x[j] = a[i][5 + j];
+    for (int k = i + 1; k < 5; ++k) {
+      const double u = a[i][k];
+      for (int j = 0; j < 6; ++j) x[j] -= u * a[k][5 + j];
+    }
+    for (int j = 0; j < 6; ++j) a[i][5 + j] = x[j] * inv[i];
+  }
+  for (int i = 0; i < 5; ++i) {
+    for (int j = 0; j < 5; ++j) out.e[i][j] = a[i][6 + j];
+    out.e[i][5] = a[i][5];
+  }
+  return true;
+}
+
+// The same with partial pivoting (Eigen), for blocks whose unpivoted pivots are too small.
+inline void pivoted_eliminate_row(const AugmentedRow& row, Eliminated& out) {
+  Mat5 d;
+  Eigen::Matrix<double, 5, 6> b;
+  for (int i = 0; i < 5; ++i) {
+    for (int j = 0; j < 5; ++j) {
+      d(i, j) = row.a[i][j];
+      b(i, j) = row.a[i][6 + j];
+    }
+    b(i, 5) = row.a[i][5];
+  }
+  const Eigen::Matrix<double, 5, 6> x = Eigen::PartialPivLU<Mat5>(d).solve(b);
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 6; ++j) out.e[i][j] = x(i, j);
+}
+
+// x -= E.U' x_next and returns: the back substitution x_t = r'_t - U'_t x_{t+1}, in place on
+// the r' column of E.
+inline void back_substitute(Eliminated& cur, const Eliminated& next) {
+  for (int i = 0; i < 5; ++i) {
+    double s = cur.e[i][5];
+    for (int k = 0; k < 5; ++k) s -= cur.e[i][k] * next.e[k][5];
+    cur.e[i][5] = s;
+  }
+}
+
+}  // namespace flapwing::solver::block5
