@@ -122,7 +122,13 @@ TEST_CASE("wing case: Plot3D import, BCs by face, geometric interfaces, partitio
   const auto part = mesh::partition(f.grid, po, 0);
   REQUIRE_NOTHROW(mesh::validate_topology(part.pieces, "pieces"));
   // Deform the zones and the pieces of rank 0: the same displacement on every node.
+  // The mirror plane of the whole grid, as coupling/wing_grid.cpp gives it to every rank: the
+  // pieces of one rank need not touch the symmetry plane (then they would find none and fit a
+  // different interpolant).
   mesh::DeformOptions o;
+  mesh::SymmetryPlane plane;
+  REQUIRE(mesh::symmetry_plane_of(f.grid, plane));
+  o.plane = plane;
   mesh::GridDeformer whole(f.grid, o);
   mesh::GridDeformer pieces(part.pieces, whole.wall_points(), o);
   test::WingBending shape;
