@@ -12,3 +12,5 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/wing.cmake OPTIONAL)
 
 add_executable(flapwing-bench-flow bench_flow.cpp)
 target_link_libraries(flapwing-bench-flow PRIVATE flapwing::solver CLI11::CLI11)
+add_executable(flapwing-conv-study conv_study.cpp)
+target_link_libraries(flapwing-conv-study PRIVATE flapwing::solver CLI11::CLI11)

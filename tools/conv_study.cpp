@@ -1,0 +1,158 @@
+// Pseudo-time convergence study on the benchmark flat plate of issue 4 (tools/bench_flow.cpp:
+// Re = 1e5 per unit length, M = 0.02, first wall spacing 2e-4 x scale; here on a grid at rest,
+// optionally split into blocks): prints the residual norms of every pseudo-iteration per
+// equation and the cell of the largest |R/V|, the drop per iteration and the iterations to two
+// decades, with switches for the numerics that set the rate (CFL, physical time step,
+// preconditioning, MUSCL, implicit viscous terms, block interfaces).
+//   build/tools/flapwing-conv-study --scale 2 --cfl 20 --verbose 5 [--bi 2] [--steady] ...
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "mesh/box_grid.hpp"
+#include "mesh/comm.hpp"
+#include "mesh/halo.hpp"
+#include "mesh/partition.hpp"
+#include "solver/flow_solver.hpp"
+
+using namespace flapwing;
+
+namespace {
+
+struct Options {
+  int steps = 2, iterations = 30, scale = 2, verbose = 0;
+  mesh::Ijk blocks{1, 1, 1};
+  double cfl = 20.0, dt = 0.01, mach = 0.02, ur_epsilon = 1e-3;
+  bool steady = false, no_precondition = false, first_order = false, euler = false,
+       no_implicit_viscous = false;
+};
+
+// Geometric ratio r with first spacing h0 over n cells of total length L (as tools/bench_flow).
+double stretch_ratio(double h0, double L, int n) {
+  double lo = 1.0 + 1e-12, hi = 2.0;
+  for (int it = 0; it < 200; ++it) {
+    const double r = 0.5 * (lo + hi);
+    (L * (r - 1.0) / (std::pow(r, n) - 1.0) > h0 ? lo : hi) = r;
+  }
+  return 0.5 * (lo + hi);
+}
+
+mesh::MultiBlock plate_grid(const Options& o) {
+  mesh::BoxGridSpec spec;
+  spec.lo = {0.0, 0.0, 0.0};
+  spec.hi = {1.0, 1.0, 0.5};
+  spec.cells = {32 / o.scale, 96 / o.scale, 64 / o.scale};
+  spec.blocks = o.blocks;
+  spec.stretch = {1.0, stretch_ratio(2e-4 * o.scale, 1.0, spec.cells[1]), 1.0};
+  for (auto& bc : spec.bc) bc = {mesh::BcKind::Farfield, "farfield"};
+  spec.bc[2] = {mesh::BcKind::Wall, "plate"};
+  spec.bc[4] = spec.bc[5] = {mesh::BcKind::Symmetry, "side"};
+  return mesh::make_box_grid(spec);
+}
+
+solver::FlowConfig plate_config(const Options& o) {
+  solver::FlowConfig cfg;
+  cfg.gas.mach = o.mach;
+  cfg.gas.reynolds = 1e5;
+  cfg.cfl = o.cfl;
+  cfg.ur_epsilon = o.ur_epsilon;
+  cfg.unsteady = !o.steady;
+  cfg.dt = o.dt;
+  cfg.roe.precondition = !o.no_precondition;
+  cfg.second_order = !o.first_order;
+  cfg.viscous = !o.euler;
+  cfg.implicit_viscous = !o.no_implicit_viscous;
+  cfg.q_inf = solver::free_stream(cfg.gas, solver::Vec3(1, 0, 0));
+  return cfg;
+}
+
+// The local cell with the largest |R_e / V| over all equations.
+std::string largest_residual(const solver::FlowSolver& flow,
+                             const std::vector<mesh::BlockMetrics>& metrics) {
+  double best = 0.0;
+  std::ostringstream o;
+  for (std::size_t l = 0; l < flow.blocks().size(); ++l) {
+    const mesh::Ijk& n = metrics[l].cells;
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i)
+          for (int e = 0; e < 5; ++e) {
+            const double r =
+                std::abs(flow.blocks()[l].res(i, j, k)[e]) / metrics[l].volume(i, j, k, 0);
+            if (r <= best) continue;
+            best = r;
+            o.str("");
+            o << "max |R/V| " << r << " piece " << l << " cell (" << i << ", " << j << ", " << k
+              << ") equation " << e;
+          }
+  }
+  return o.str();
+}
+
+void run_step(solver::FlowSolver& flow, const std::vector<mesh::BlockMetrics>& metrics,
+              const Options& o, int step) {
+  if (!o.steady) flow.start_time_step();
+  double first = 0.0, last = 0.0;
+  int to_two = -1;
+  for (int it = 0; it < o.iterations; ++it) {
+    const solver::ResidualNorms r = flow.iterate();
+    if (it == 0) first = r.total();
+    last = r.total();
+    if (to_two < 0 && last <= 1e-2 * first) to_two = it;
+    if (o.verbose > 0 && (it % o.verbose == 0 || it == o.iterations - 1)) {
+      std::cout << "  it " << it << " total " << std::setprecision(4) << r.total()
+                << "  mass, momentum, energy";
+      for (double e : r.rms) std::cout << " " << e;
+      std::cout << "  " << largest_residual(flow, metrics) << "\n";
+    }
+  }
+  const double drop = std::log10(first / last);
+  std::cout << "step " << step << ": drop " << std::setprecision(3) << drop << " decades in "
+            << o.iterations << " iterations (" << drop / (o.iterations - 1)
+            << " per iteration), 2 decades after "
+            << (to_two < 0 ? "more than " + std::to_string(o.iterations) : std::to_string(to_two))
+            << "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  mesh::MpiSession mpi(argc, argv);
+  const mesh::Comm comm = mesh::Comm::world();
+  CLI::App app{"flapwing pseudo-time convergence study (flat plate of the flow benchmark)"};
+  Options o;
+  app.add_option("--steps", o.steps, "physical time steps")->capture_default_str();
+  app.add_option("--iterations", o.iterations, "pseudo-iterations per step")->capture_default_str();
+  app.add_option("--cfl", o.cfl, "pseudo-time CFL")->capture_default_str();
+  app.add_option("--dt", o.dt, "physical time step")->capture_default_str();
+  app.add_option("--mach", o.mach, "free-stream Mach number")->capture_default_str();
+  app.add_option("--ur-epsilon", o.ur_epsilon, "Ur floor eps U_inf")->capture_default_str();
+  app.add_option("--scale", o.scale, "divide the cell counts by this")->capture_default_str();
+  app.add_option("--bi", o.blocks[0], "blocks along x (explicit interfaces)");
+  app.add_option("--bj", o.blocks[1], "blocks along y (wall normal)");
+  app.add_option("--verbose", o.verbose, "print every n-th iteration (0: none)");
+  app.add_flag("--steady", o.steady, "steady (no physical time term)");
+  app.add_flag("--no-precondition", o.no_precondition, "standard Roe (Ur = c)");
+  app.add_flag("--first-order", o.first_order, "first-order residual");
+  app.add_flag("--euler", o.euler, "inviscid");
+  app.add_flag("--no-implicit-viscous", o.no_implicit_viscous, "no viscous Jacobians");
+  CLI11_PARSE(app, argc, argv);
+
+  const mesh::MultiBlock zones = plate_grid(o);
+  mesh::PartitionOptions po;
+  po.ranks = comm.size();
+  const mesh::Partition part = mesh::partition(zones, po, comm.rank());
+  const mesh::HaloExchange halo(part, comm);
+  std::vector<mesh::BlockMetrics> metrics;
+  for (int p : part.local) metrics.push_back(mesh::compute_metrics(part.pieces.blocks[p]));
+  mesh::exchange_ghost_geometry(metrics, halo);
+  const solver::FlowConfig cfg = plate_config(o);
+  solver::FlowSolver flow(part, halo, comm, cfg);
+  flow.set_geometry(&metrics, nullptr);
+  flow.set_uniform_state(cfg.q_inf);
+  if (comm.is_root()) std::cout << part.summary() << "\n";
+  for (int s = 1; s <= o.steps; ++s) run_step(flow, metrics, o, s);
+  return 0;
+}
