@@ -7,6 +7,7 @@
 
 #include "beam/corotational_beam.hpp"
 #include "beam/section.hpp"
+#include "element_perturb.hpp"
 
 using namespace flapwing::beam;
 
@@ -48,24 +49,7 @@ ElementConfig large_deformation(Random& r, const Vec3& X1, const Vec3& X2) {
   return c;
 }
 
-// DOF k of the element perturbed by h: translations and warping additively, rotations as
-// R <- exp(h e) R (the solver's spatial increments).
-ElementConfig perturb(ElementConfig c, int k, double h) {
-  const int node = k / 7, d = k % 7;
-  Vec3& x = node == 0 ? c.x1 : c.x2;
-  Mat3& R = node == 0 ? c.R1 : c.R2;
-  double& a = node == 0 ? c.a1 : c.a2;
-  if (d < 3) {
-    x[d] += h;
-  } else if (d < 6) {
-    Vec3 e = Vec3::Zero();
-    e[d - 3] = h;
-    R = exp_so3(e) * R;
-  } else {
-    a += h;
-  }
-  return c;
-}
+using test::perturb;
 
 double rel(const Mat14& A, const Mat14& B) {
   return (A - B).norm() / B.norm();

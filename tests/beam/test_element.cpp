@@ -5,6 +5,7 @@
 
 #include "beam/corotational_beam.hpp"
 #include "beam/section.hpp"
+#include "element_perturb.hpp"
 
 using namespace flapwing::beam;
 
@@ -43,24 +44,7 @@ ElementConfig random_config(RandomState& rs, const Vec3& X1, const Vec3& X2) {
   return c;
 }
 
-// Perturbs DOF k of the element by h: translations/warping additively, rotations as
-// R <- exp(h e) R (the spatial increments the solver uses).
-ElementConfig perturb(ElementConfig c, int k, double h) {
-  const int node = k / 7, d = k % 7;
-  Vec3& x = node == 0 ? c.x1 : c.x2;
-  Mat3& R = node == 0 ? c.R1 : c.R2;
-  double& a = node == 0 ? c.a1 : c.a2;
-  if (d < 3) {
-    x[d] += h;
-  } else if (d < 6) {
-    Vec3 e = Vec3::Zero();
-    e[d - 3] = h;
-    R = exp_so3(e) * R;
-  } else {
-    a += h;
-  }
-  return c;
-}
+using test::perturb;
 }  // namespace
 
 TEST_CASE("local beam tangent is the derivative of the local force", "[beam][unit]") {
