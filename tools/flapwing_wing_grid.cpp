@@ -68,11 +68,13 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     auto spec = flapwing::mesh::wing_grid_spec(flapwing::mesh::wing_level_from_name(level));
-    spec.thickness = cli.thickness;
-    spec.chord = cli.chord;
-    spec.semi_span = cli.semi_span;
-    spec.far_field = cli.far_field;
-    spec.first_cell = cli.first_cell;
+    // Only the options given replace the level's values (a level may differ from the
+    // defaults shown).
+    if (app.count("--thickness")) spec.thickness = cli.thickness;
+    if (app.count("--chord")) spec.chord = cli.chord;
+    if (app.count("--semi-span")) spec.semi_span = cli.semi_span;
+    if (app.count("--far-field")) spec.far_field = cli.far_field;
+    if (app.count("--first-cell")) spec.first_cell = cli.first_cell;
     // Settings first: a bad --set fails before any work.
     std::string text = heathcote_settings(spec, level), source = "flapwing-wing-grid";
     if (!settings_file.empty()) {
