@@ -2,6 +2,12 @@ flapwing_add_test(NAME flow_free_stream SOURCES test_free_stream.cpp LIBS flapwi
                   LABELS verification RANKS 1 3)
 flapwing_add_test(NAME flow_cavity SOURCES test_cavity.cpp LIBS flapwing::solver
                   LABELS verification)
+# The Re = 1000 cavity is hidden in the executable's default run (~1.5-3 min) but is part of the
+# issue-4 acceptance, so the suite runs it as its own test (parallel with the others under -j).
+add_test(NAME flow_cavity_re1000
+         COMMAND flow_cavity "flow: lid-driven cavity at Re = 1000 matches Ghia et al. (1982)")
+set_tests_properties(flow_cavity_re1000 PROPERTIES LABELS verification
+                     ENVIRONMENT "${FLAPWING_MPIEXEC_ENV}")
 # np = 1 writes the reference history that np = 2, 3, 4 compare with (CTest fixture).
 flapwing_add_test(NAME flow_parallel SOURCES test_parallel.cpp LIBS flapwing::solver
                   LABELS verification RANKS 1 2 3 4)
