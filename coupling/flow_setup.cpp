@@ -36,6 +36,8 @@ solver::FlowConfig flow_config(const io::Settings& s) {
                          : diss == "inviscid"     ? solver::DissipationFloors::Inviscid
                                                   : solver::DissipationFloors::Steady;
   c.implicit_viscous = s.flag("numerics.implicit_viscous");
+  c.implicit = s.text("numerics.implicit") == "diagonal" ? solver::ImplicitOperator::Diagonal
+                                                         : solver::ImplicitOperator::Block;
   c.unsteady = s.text("time.mode") == "unsteady";
   c.dt = s.real("time.dt") / scales(s).time();
   const double a = s.real("flow.angle_of_attack") * M_PI / 180.0;

@@ -132,6 +132,16 @@ const std::vector<KeySpec>& settings_schema() {
        kInf,
        {},
        "thin-layer viscous Jacobians in the AF-ADI factors"},
+      {"numerics.implicit",
+       T::String,
+       "\"block\"",
+       -kInf,
+       kInf,
+       {"block", "diagonal"},
+       "implicit operator of the pseudo-time iteration: block = AF-ADI with 5x5 block-tridiagonal "
+       "line solves; diagonal = scalar-diagonal AF-ADI (Pulliam-Chaussee) in the characteristic "
+       "variables of the preconditioned dual-time system (cheaper per iteration, explicit "
+       "boundaries)"},
       // Time stepping.
       {"time.mode",
        T::String,

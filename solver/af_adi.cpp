@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "solver/block5.hpp"
-
+#include "solver/diagonal_adi.hpp"
 #include "solver/flux_jacobian.hpp"
 #include "solver/residual.hpp"
 #include "solver/viscous_flux.hpp"
@@ -24,11 +24,29 @@ struct LineCell {
   block5::Eliminated e;
 };
 
+// One cell of a line of the diagonal operator: its characteristic decomposition, b of its G,
+// N/G = c_tau + c_t, the split eigenvalues (times the cell's mean area of the direction), the
+// characteristic right-hand side / solution and the coefficients of the forward sweep.
+struct DiagonalCell {
+  PreconditionedCharacteristics ch;
+  SplitEigenvalues ev;
+  double b, c;
+  Char6 w;
+  double up[4];    // modified upper coefficients of w_0..3 (scalar)
+  double up_a[4];  // modified upper 2x2 block of (w_4, w_5), row-major
+};
+
 struct AfAdiWork {
   std::vector<LineCell> line;
+  std::vector<DiagonalCell> dline;
+  std::vector<double> sigma;  // viscous coefficient per face of a line (diagonal operator)
   std::vector<double> theta;  // Theta of N per interior cell (i fastest), once per solve
   void size_line(int len) {
     if (int(line.size()) < len) line.resize(len);
+  }
+  void size_diagonal_line(int len) {
+    if (int(dline.size()) < len) dline.resize(len);
+    if (int(sigma.size()) < len + 1) sigma.resize(len + 1);
   }
 };
 
@@ -128,6 +146,214 @@ void eliminate(std::vector<LineCell>& line, int t, const Mat5R& d, const Mat5R* 
   block5::pivoted_eliminate_row(row, line[t].e);
 }
 
+// Physical boundary term of the diagonal operator for the end cell of a line: the ghost-state
+// part of the boundary face's flux Jacobian, A-(Q_g) dQ_g/dQ_i at the end face (-A+(Q_g) dQ_g/dQ_i
+// at the start), with the diagonal operator's own frozen A-+ = G T Lambda-+ T^-1 and viscous
+// sigma G of the cell, so that in its characteristic variables it is (Lambda- - sigma)
+// T^-1 J_g T (start: -(Lambda+ + sigma) T^-1 J_g T). Kept are its diagonal and the coupling of
+// the two acoustic waves (a wall or symmetry plane reflects one into the other: at U = 0 a
+// mirror ghost maps a+ to -a- and back); the other couplings are dropped (they vanish for a
+// mirror ghost at U = 0). (The block operator's face Jacobians, with the Roe dissipation's Ur at
+// the face state, are not consistent with G and made the diagonal negative at walls.)
+struct CharBoundary {
+  double diag[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  double a45 = 0.0, a54 = 0.0;  // entries (4, 5) and (5, 4)
+};
+
+CharBoundary char_boundary(const DiagonalCell& dc, const Mat5& jg, bool end_face, double sigma) {
+  double scale[3];
+  for (int f = 0; f < 3; ++f)
+    scale[f] = end_face ? dc.ev.minus[f] - sigma : -(dc.ev.plus[f] + sigma);
+  CharBoundary cb;
+  for (int v = 0; v < 6; ++v) {
+    Char6 e{};
+    e[v] = 1.0;
+    const Char6 col = dc.ch.to_characteristic(jg * dc.ch.from_characteristic(e));
+    cb.diag[v] = scale[kCharFamily[v]] * col[v];
+    if (v == 5) cb.a45 = scale[1] * col[4];
+    if (v == 4) cb.a54 = scale[2] * col[5];
+  }
+  return cb;
+}
+
+// The scalar-diagonal AF-ADI (solver/diagonal_adi.hpp): per direction, N + d J ~ c G T
+// (1 + d Lambda / c) T^-1 with T, G and c frozen per cell, so that
+//   (N + d_i A) N^-1 (N + d_j B) N^-1 (N + d_k C) dQ = -R
+// becomes dQ = T_k L_k^-1 T_k^-1 T_j L_j^-1 T_j^-1 T_i L_i^-1 T_i^-1 G^-1 (-R) / c per cell, where
+// L = c + d Lambda is a scalar tridiagonal operator per characteristic variable: the first-order
+// upwind flux lambda+ y_L + lambda- y_R with the eigenvalues of the cell (cell-mean area vector
+// and grid flux of the direction), plus a scalar viscous term sigma (y_R - y_L) per face with
+// sigma = viscous_spectral_radius at the face (the same face state and volume as the block
+// operator's thin-layer Jacobian; an upper bound of the eigenvalues of G^-1 N_v).
+// G: b = Ur^2/c^2 is the smaller of the dual-time b' of N (solver/diagonal_adi.hpp) and the Roe
+// dissipation's in the direction, so that the implicit dissipation |S| G |G^-1 A| is not below
+// the explicit one (with the pseudo-time Ur, larger by the unsteady floor L/(pi dt), the
+// diagonal operator diverges on the benchmark) and G not below N/c in its dp column.
+// Boundaries as in the block operator: at interfaces the cell's own contributions stay on the
+// diagonal (the neighbour's update is taken as zero); at physical boundaries the ghost-state
+// Jacobian term is added in characteristic variables (char_boundary), so the acoustic pair
+// (w_4, w_5) is solved as a 2x2 block-tridiagonal system (diagonal blocks inside the line).
+void solve_diagonal(const FlowConfig& cfg, double a0, const mesh::BlockMetrics& m,
+                    const GridMotion& gm, const BoundaryMap& bmap, const mesh::CellView& q,
+                    const mesh::CellView& dtau, const mesh::CellView& dq, AfAdiWork& w) {
+  const mesh::Ijk& n = m.cells;
+  const GasModel& gas = cfg.gas;
+  const bool viscous = cfg.viscous && cfg.implicit_viscous;
+  for (int d = 0; d < 3; ++d) {
+    const int t0 = d == 0 ? 1 : 0, t1 = d == 2 ? 1 : 2;
+    const int len = n[d];
+    w.size_diagonal_line(len);
+    std::vector<DiagonalCell>& line = w.dline;
+    double* sigma = w.sigma.data();
+    const long s = q.stride(d);
+    const long ts[3] = {1, long(n[0]), long(n[0]) * n[1]};  // strides of w.theta
+    for (int c1 = 0; c1 < n[t1]; ++c1)
+      for (int c0 = 0; c0 < n[t0]; ++c0) {
+        mesh::Ijk c{0, 0, 0};
+        c[t0] = c0;
+        c[t1] = c1;
+        const long th0 = c0 * ts[t0] + c1 * ts[t1];
+        // Faces 0..len: viscous coefficients.
+        for (int f = 0; f <= len; ++f) {
+          if (!viscous) {
+            sigma[f] = 0.0;
+            continue;
+          }
+          c[d] = f;
+          const long cr = q.cell(c[0], c[1], c[2]), cl = cr - s;
+          const Vec5 qf = 0.5 * (CMap5(q.data + cl * 5) + CMap5(q.data + cr * 5));
+          const Eigen::Map<const Vec3> S(m.face(d, c[0], c[1], c[2]));
+          const double vol = 0.5 * (m.volume.raw()[cl] + m.volume.raw()[cr]);
+          sigma[f] = viscous_spectral_radius(gas, qf, S, vol);
+        }
+        // Cells: characteristics at the cell-mean area vector of the direction, and the
+        // right-hand side T^-1 G^-1 (-R) (first direction) or c T^-1 x (the others).
+        c[d] = 0;
+        Vec3 s_lo = Eigen::Map<const Vec3>(m.face(d, c[0], c[1], c[2]));
+        double vgn_lo = face_vgn(gm, m, d, c[0], c[1], c[2]);
+        for (int t = 0; t < len; ++t) {
+          c[d] = t + 1;
+          const Vec3 s_hi = Eigen::Map<const Vec3>(m.face(d, c[0], c[1], c[2]));
+          const double vgn_hi = face_vgn(gm, m, d, c[0], c[1], c[2]);
+          c[d] = t;
+          DiagonalCell& dc = line[t];
+          const CMap5 qc(q(c[0], c[1], c[2]));
+          const double vol = m.volume(c[0], c[1], c[2], 0);
+          const double c_tau = vol / dtau(c[0], c[1], c[2], 0);
+          const double c_t = a0 > 0.0 ? a0 * vol / cfg.dt : 0.0;
+          dc.c = c_tau + c_t;
+          const Vec3 sm = 0.5 * (s_lo + s_hi);
+          const double area = sm.norm();
+          const Vec3 nm = sm / area;
+          const double U = velocity(qc).dot(nm) - 0.5 * (vgn_lo + vgn_hi) / area;
+          const long cc = q.cell(c[0], c[1], c[2]);
+          const double dp = std::max(std::abs(q.data[(cc + s) * 5] - qc[kP]),
+                                     std::abs(qc[kP] - q.data[(cc - s) * 5]));
+          const double ur_d = face_reference_velocity(
+              gas, qc, U, dissipation_ur_floor(cfg, qc, area, vol, dp), cfg.roe.precondition);
+          dc.b = std::min(dual_time_ur_ratio(gas, qc, w.theta[th0 + t * ts[d]], c_tau, c_t),
+                          ur_d * ur_d / sound_speed_squared(gas, qc[kT]));
+          dc.ch = PreconditionedCharacteristics(gas, qc, nm, U, dc.b);
+          dc.ev = split_eigenvalues(dc.ch, area, cfg.roe.entropy_fix,
+                                    cfg.roe.entropy_fix_convective);
+          const CMap5 x(dq(c[0], c[1], c[2]));
+          dc.w = dc.ch.to_characteristic(d == 0 ? weiss_smith_solve_ratio(gas, qc, dc.b, x)
+                                                : Vec5(dc.c * x));
+          s_lo = s_hi;
+          vgn_lo = vgn_hi;
+        }
+        // Physical boundaries at the two ends of the line.
+        CharBoundary ends[2];
+        for (int e = 0; e < 2; ++e) {
+          const int f = e == 0 ? 0 : len;
+          const mesh::Face face = mesh::make_face(d, f == len);
+          const Beyond kind = bmap.at(face, c0, c1);
+          if (kind == Beyond::Interface) continue;
+          c[d] = f;
+          const long cr = q.cell(c[0], c[1], c[2]), cl = cr - s;
+          const double vol = 0.5 * (m.volume.raw()[cl] + m.volume.raw()[cr]);
+          const BoundaryFace bf = boundary_face(m, gm, face, c);
+          const Vec5 qi = CMap5(q.data + (f == 0 ? cr : cl) * 5);
+          const Mat5 jg = ghost_state_jacobian(cfg, kind, qi, bf,
+                                               face_ur_floor(cfg, qi, bf.S_out.norm(), vol));
+          ends[e] = char_boundary(line[f == 0 ? 0 : len - 1], jg, f == len, sigma[f]);
+        }
+        // Forward sweep. Cell t: (c + lambda+_t - lambda-_t + sigma_t + sigma_t+1) y_t
+        // - (lambda+_t-1 + sigma_t) y_t-1 + (lambda-_t+1 - sigma_t+1) y_t+1 = w_t per variable,
+        // plus the boundary terms of the end cells; w_0..3 scalar (family U), (w_4, w_5) in
+        // 2x2 blocks (families u' +- c').
+        for (int t = 0; t < len; ++t) {
+          DiagonalCell& dc = line[t];
+          const DiagonalCell* prev = t > 0 ? &line[t - 1] : nullptr;
+          const DiagonalCell* next = t + 1 < len ? &line[t + 1] : nullptr;
+          double extra[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, x45 = 0.0, x54 = 0.0;
+          for (int e = 0; e < 2; ++e)
+            if ((e == 0 && t == 0) || (e == 1 && t == len - 1)) {
+              for (int v = 0; v < 6; ++v) extra[v] += ends[e].diag[v];
+              x45 += ends[e].a45;
+              x54 += ends[e].a54;
+            }
+          const double visc = sigma[t] + sigma[t + 1];
+          // Family U.
+          {
+            const double base = dc.c + dc.ev.plus[0] - dc.ev.minus[0] + visc;
+            const double lower = prev ? -(prev->ev.plus[0] + sigma[t]) : 0.0;
+            const double upper = next ? next->ev.minus[0] - sigma[t + 1] : 0.0;
+            for (int v = 0; v < 4; ++v) {
+              double diag = base + extra[v];
+              double r = dc.w[v];
+              if (prev) {
+                diag -= lower * prev->up[v];
+                r -= lower * prev->w[v];
+              }
+              const double inv = 1.0 / diag;
+              dc.up[v] = upper * inv;
+              dc.w[v] = r * inv;
+            }
+          }
+          // Acoustic pair.
+          {
+            double a00 = dc.c + dc.ev.plus[1] - dc.ev.minus[1] + visc + extra[4];
+            double a11 = dc.c + dc.ev.plus[2] - dc.ev.minus[2] + visc + extra[5];
+            double a01 = x45, a10 = x54;
+            double r0 = dc.w[4], r1 = dc.w[5];
+            if (prev) {
+              const double l0 = -(prev->ev.plus[1] + sigma[t]);
+              const double l1 = -(prev->ev.plus[2] + sigma[t]);
+              a00 -= l0 * prev->up_a[0];
+              a01 -= l0 * prev->up_a[1];
+              a10 -= l1 * prev->up_a[2];
+              a11 -= l1 * prev->up_a[3];
+              r0 -= l0 * prev->w[4];
+              r1 -= l1 * prev->w[5];
+            }
+            const double det = 1.0 / (a00 * a11 - a01 * a10);
+            const double i00 = a11 * det, i01 = -a01 * det, i10 = -a10 * det, i11 = a00 * det;
+            const double u0 = next ? next->ev.minus[1] - sigma[t + 1] : 0.0;
+            const double u1 = next ? next->ev.minus[2] - sigma[t + 1] : 0.0;
+            dc.up_a[0] = i00 * u0;
+            dc.up_a[1] = i01 * u1;
+            dc.up_a[2] = i10 * u0;
+            dc.up_a[3] = i11 * u1;
+            dc.w[4] = i00 * r0 + i01 * r1;
+            dc.w[5] = i10 * r0 + i11 * r1;
+          }
+        }
+        for (int t = len - 2; t >= 0; --t) {
+          DiagonalCell& dc = line[t];
+          const Char6& x = line[t + 1].w;
+          for (int v = 0; v < 4; ++v) dc.w[v] -= dc.up[v] * x[v];
+          dc.w[4] -= dc.up_a[0] * x[4] + dc.up_a[1] * x[5];
+          dc.w[5] -= dc.up_a[2] * x[4] + dc.up_a[3] * x[5];
+        }
+        for (int t = 0; t < len; ++t) {
+          c[d] = t;
+          Map5(dq(c[0], c[1], c[2])) = line[t].ch.from_characteristic(line[t].w);
+        }
+      }
+  }
+}
+
 }  // namespace
 
 AfAdi::AfAdi() : work_(new AfAdiWork) {}
@@ -152,6 +378,10 @@ void AfAdi::solve(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMet
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)
       for (int i = 0; i < n[0]; ++i) Map5(dq(i, j, k)) = -CMap5(res(i, j, k));
+  if (cfg.implicit == ImplicitOperator::Diagonal) {
+    solve_diagonal(cfg, a0, m, gm, bmap, q, dtau, dq, w);
+    return;
+  }
   for (int d = 0; d < 3; ++d) {
     const int t0 = d == 0 ? 1 : 0, t1 = d == 2 ? 1 : 2;
     const int len = n[d];

@@ -15,6 +15,11 @@ namespace flapwing::solver {
 // Inviscid = eps U_inf and pressure jump; Preconditioner = all floors of face_ur_floor.
 enum class DissipationFloors { Inviscid, Steady, Preconditioner };
 
+// Implicit operator of the pseudo-time iteration (solver/af_adi.hpp): Block = AF-ADI with 5x5
+// block-tridiagonal line solves (the paper's); Diagonal = the scalar-diagonal form of Pulliam &
+// Chaussee (1981) on the preconditioned dual-time system (solver/diagonal_adi.hpp).
+enum class ImplicitOperator { Block, Diagonal };
+
 struct FlowConfig {
   GasModel gas;
   RoeSettings roe;
@@ -43,6 +48,7 @@ struct FlowConfig {
   double default_wall_temperature = 0.0;  // other walls: > 0 isothermal, 0 adiabatic
   // Implicit operator: thin-layer viscous Jacobians in the AF-ADI factors.
   bool implicit_viscous = true;
+  ImplicitOperator implicit = ImplicitOperator::Block;
 };
 
 }  // namespace flapwing::solver

@@ -62,6 +62,7 @@ int main(int argc, char** argv) {
   int steps = 3, max_it = 30, scale = 1, warmup = 0;
   double cfl = 20.0;
   bool history = false;
+  std::string implicit = "block";
   app.add_option("--steps", steps, "physical time steps")->capture_default_str();
   app.add_option("--max-iterations", max_it, "pseudo iterations per step")->capture_default_str();
   app.add_option("--cfl", cfl, "pseudo-time CFL")->capture_default_str();
@@ -71,6 +72,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--history", history,
                "print every pseudo-iteration's residual norm to 17 digits (to compare builds)");
+  app.add_option("--implicit", implicit,
+                 "implicit operator: block (5x5 block AF-ADI) or diagonal (scalar-diagonal AF-ADI)")
+      ->check(CLI::IsMember({"block", "diagonal"}))
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   mesh::BoxGridSpec spec;
@@ -95,6 +100,8 @@ int main(int argc, char** argv) {
   cfg.gas.reynolds = 1e5;
   cfg.cfl = cfl;
   cfg.ur_epsilon = 1e-3;  // as in every figure recorded since session 1
+  cfg.implicit = implicit == "diagonal" ? solver::ImplicitOperator::Diagonal
+                                        : solver::ImplicitOperator::Block;
   cfg.unsteady = true;
   cfg.dt = 0.01;
   cfg.q_inf = solver::free_stream(cfg.gas, solver::Vec3(1, 0, 0));

@@ -27,6 +27,7 @@ struct Options {
   double cfl = 20.0, dt = 0.01, mach = 0.02, ur_epsilon = 1e-3;
   bool steady = false, no_precondition = false, first_order = false, euler = false,
        no_implicit_viscous = false;
+  std::string implicit = "block";
 };
 
 // Geometric ratio r with first spacing h0 over n cells of total length L (as tools/bench_flow).
@@ -58,6 +59,8 @@ solver::FlowConfig plate_config(const Options& o) {
   cfg.gas.reynolds = 1e5;
   cfg.cfl = o.cfl;
   cfg.ur_epsilon = o.ur_epsilon;
+  cfg.implicit = o.implicit == "diagonal" ? solver::ImplicitOperator::Diagonal
+                                          : solver::ImplicitOperator::Block;
   cfg.unsteady = !o.steady;
   cfg.dt = o.dt;
   cfg.roe.precondition = !o.no_precondition;
@@ -138,6 +141,9 @@ int main(int argc, char** argv) {
   app.add_flag("--first-order", o.first_order, "first-order residual");
   app.add_flag("--euler", o.euler, "inviscid");
   app.add_flag("--no-implicit-viscous", o.no_implicit_viscous, "no viscous Jacobians");
+  app.add_option("--implicit", o.implicit, "implicit operator")
+      ->check(CLI::IsMember({"block", "diagonal"}))
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   const mesh::MultiBlock zones = plate_grid(o);

@@ -24,3 +24,5 @@ flapwing_add_test(NAME flow_wing_free_stream SOURCES test_wing_free_stream.cpp
                   LIBS flapwing::solver LABELS verification)
 flapwing_add_test(NAME flow_ur_floors SOURCES test_ur_floors.cpp LIBS flapwing::solver
                   LABELS unit)
+flapwing_add_test(NAME flow_diagonal_adi SOURCES test_diagonal_adi.cpp LIBS flapwing::solver
+                  LABELS verification)
