@@ -4,6 +4,7 @@
 #   flow_cavity        [.long]  Re = 1000 cavity on 64 x 64 wall-clustered cells vs Ghia (1982)
 #   flow_mms           [.long]  MMS orders on 8/16/32 cells per block (Euler and Navier-Stokes)
 #   flow_cylinder_mach [.long]  unpreconditioned cylinder at M = 0.01 (measurement only)
+#   flow_diagonal_adi  [.long]  flat plate: the diagonal AF-ADI's solution equals the block one's
 #   flow_cylinder_mach [.solver-bug]  Mach independence with the default Ur floor 1e-3 (fails
 #                                     today: the preconditioned AF-ADI diverges, see the test)
 #   flow_flat_plate    [.solver-bug]  Blasius c_f with the default Ur floor (fails today)
@@ -14,7 +15,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build-verify}
-targets="flow_cavity flow_mms flow_cylinder_mach flow_flat_plate"
+targets="flow_cavity flow_mms flow_cylinder_mach flow_flat_plate flow_diagonal_adi"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release > /dev/null
 cmake --build "$build" --target $targets -j2
 bin=$build/tests/solver_flow
@@ -29,6 +30,7 @@ run() {
 run flow_cavity "[.long]"
 run flow_mms "[.long]"
 run flow_cylinder_mach "[.long]"
+run flow_diagonal_adi "[.long]"
 if [[ ${FLAPWING_VERIFY_KNOWN_BUGS:-0} == 1 ]]; then
   run flow_cylinder_mach "[.solver-bug]"
   run flow_flat_plate "[.solver-bug]"
