@@ -24,13 +24,16 @@ struct LineCell {
   block5::Eliminated e;
 };
 
-// One cell of a line of the diagonal operator: its characteristic decomposition, b of its G,
-// N/G = c_tau + c_t, the split eigenvalues (times the cell's mean area of the direction), the
-// characteristic right-hand side / solution and the coefficients of the forward sweep.
+// One cell of a line of the diagonal operator (solve_diagonal): its characteristic
+// decomposition (Gamma_d with Ur^2/c^2 = b), c = c_tau + c_t, the split eigenvalues (times the
+// cell's mean area of the direction), the time term C on the acoustic columns, the
+// characteristic right-hand side / solution and the coefficients of the forward sweeps.
 struct DiagonalCell {
   PreconditionedCharacteristics ch;
   SplitEigenvalues ev;
   double b, c;
+  double ct[2][2];  // rows/columns w_4, w_5 of C = T^-1 Gamma_d^-1 N T
+  double ce[2];     // row w_3 (entropy), columns w_4, w_5 of C
   Char6 w;
   double up[4];    // modified upper coefficients of w_0..3 (scalar)
   double up_a[4];  // modified upper 2x2 block of (w_4, w_5), row-major
@@ -148,51 +151,79 @@ void eliminate(std::vector<LineCell>& line, int t, const Mat5R& d, const Mat5R* 
 
 // Physical boundary term of the diagonal operator for the end cell of a line: the ghost-state
 // part of the boundary face's flux Jacobian, A-(Q_g) dQ_g/dQ_i at the end face (-A+(Q_g) dQ_g/dQ_i
-// at the start), with the diagonal operator's own frozen A-+ = G T Lambda-+ T^-1 and viscous
-// sigma G of the cell, so that in its characteristic variables it is (Lambda- - sigma)
-// T^-1 J_g T (start: -(Lambda+ + sigma) T^-1 J_g T). Kept are its diagonal and the coupling of
-// the two acoustic waves (a wall or symmetry plane reflects one into the other: at U = 0 a
-// mirror ghost maps a+ to -a- and back); the other couplings are dropped (they vanish for a
-// mirror ghost at U = 0). (The block operator's face Jacobians, with the Roe dissipation's Ur at
-// the face state, are not consistent with G and made the diagonal negative at walls.)
+// at the start), with the operator's own frozen A-+ = Gamma_d T Lambda-+ T^-1 and viscous
+// term of the cell, so that in its characteristic variables it is (Lambda- - V) T^-1 J_g T
+// (start: -(Lambda+ + V) T^-1 J_g T). Kept are its diagonal and the block of the two acoustic
+// waves (a wall or symmetry plane reflects one into the other: at U = 0 a mirror ghost maps a+
+// to -a- and back); the other couplings are dropped (they vanish for a mirror ghost at U = 0).
+// (The block operator's face Jacobians, with the Roe dissipation's Ur at the face state, are
+// not consistent with the cell's T and made the diagonal negative at walls.)
 struct CharBoundary {
-  double diag[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-  double a45 = 0.0, a54 = 0.0;  // entries (4, 5) and (5, 4)
+  double diag[4] = {0.0, 0.0, 0.0, 0.0};      // rows 0..3: diagonal entries
+  double a[2][2] = {{0.0, 0.0}, {0.0, 0.0}};  // the (w_4, w_5) block
 };
 
-CharBoundary char_boundary(const DiagonalCell& dc, const Mat5& jg, bool end_face, double sigma) {
-  double scale[3];
-  for (int f = 0; f < 3; ++f)
-    scale[f] = end_face ? dc.ev.minus[f] - sigma : -(dc.ev.plus[f] + sigma);
-  CharBoundary cb;
+// Viscous coefficients of a face for the equations of cell dc: thin-layer F_v ~ N_v (Q_R - Q_L)
+// (solver/viscous_flux.hpp) in the cell's characteristic variables, with sigma = mu |S|^2/(rho V)
+// of the face: mu/rho on the tangential velocity (w_0..2), k (1 + (gamma - 1) b)/(rho c_p) on
+// the entropy variable (the temperature diffusivity of Gamma_d^-1 N_v), 4/3 mu/rho on the
+// normal velocity w_4 + w_5 (acting as sigma_n [[g4, g4], [g5, g5]] on (w_4, w_5)); the
+// couplings through the viscous work and of T into p are dropped.
+struct ViscousRow {
+  double shear, entropy, normal;
+  double g[2];
+};
+ViscousRow viscous_row(const GasModel& gas, const DiagonalCell& dc, double sigma) {
+  return {sigma, sigma * (1.0 + (gas.gamma - 1.0) * dc.b) / gas.prandtl, sigma * (4.0 / 3.0),
+          {dc.ch.acoustic_weight_plus(), dc.ch.acoustic_weight_minus()}};
+}
+
+CharBoundary char_boundary(const GasModel& gas, const DiagonalCell& dc, const Mat5& jg,
+                           bool end_face, double sigma) {
+  const ViscousRow vr = viscous_row(gas, dc, sigma);
+  const double sgn = end_face ? 1.0 : -1.0;
+  Char6 col[6];  // columns of T^-1 J_g T
   for (int v = 0; v < 6; ++v) {
     Char6 e{};
     e[v] = 1.0;
-    const Char6 col = dc.ch.to_characteristic(jg * dc.ch.from_characteristic(e));
-    cb.diag[v] = scale[kCharFamily[v]] * col[v];
-    if (v == 5) cb.a45 = scale[1] * col[4];
-    if (v == 4) cb.a54 = scale[2] * col[5];
+    col[v] = dc.ch.to_characteristic(jg * dc.ch.from_characteristic(e));
+  }
+  CharBoundary cb;
+  for (int v = 0; v < 4; ++v) {
+    const double conv = end_face ? dc.ev.minus[0] : dc.ev.plus[0];
+    cb.diag[v] = (sgn * conv - (v < 3 ? vr.shear : vr.entropy)) * col[v][v];
+  }
+  for (int r = 0; r < 2; ++r) {
+    const double conv = end_face ? dc.ev.minus[1 + r] : dc.ev.plus[1 + r];
+    for (int v = 0; v < 2; ++v) {
+      const double jn = col[4 + v][4] + col[4 + v][5];  // normal-velocity part of the column
+      cb.a[r][v] = sgn * conv * col[4 + v][4 + r] - vr.normal * vr.g[r] * jn;
+    }
   }
   return cb;
 }
 
-// The scalar-diagonal AF-ADI (solver/diagonal_adi.hpp): per direction, N + d J ~ c G T
-// (1 + d Lambda / c) T^-1 with T, G and c frozen per cell, so that
+// The diagonal AF-ADI (solver/diagonal_adi.hpp; Pulliam & Chaussee 1981). Each factor of
 //   (N + d_i A) N^-1 (N + d_j B) N^-1 (N + d_k C) dQ = -R
-// becomes dQ = T_k L_k^-1 T_k^-1 T_j L_j^-1 T_j^-1 T_i L_i^-1 T_i^-1 G^-1 (-R) / c per cell, where
-// L = c + d Lambda is a scalar tridiagonal operator per characteristic variable: the first-order
-// upwind flux lambda+ y_L + lambda- y_R with the eigenvalues of the cell (cell-mean area vector
-// and grid flux of the direction), plus a scalar viscous term sigma (y_R - y_L) per face with
-// sigma = viscous_spectral_radius at the face (the same face state and volume as the block
-// operator's thin-layer Jacobian; an upper bound of the eigenvalues of G^-1 N_v).
-// G: b = Ur^2/c^2 is the smaller of the dual-time b' of N (solver/diagonal_adi.hpp) and the Roe
-// dissipation's in the direction, so that the implicit dissipation |S| G |G^-1 A| is not below
-// the explicit one (with the pseudo-time Ur, larger by the unsteady floor L/(pi dt), the
-// diagonal operator diverges on the benchmark) and G not below N/c in its dp column.
+// is solved in the characteristic variables of the direction: with Gamma_d the Weiss-Smith
+// matrix of the Roe dissipation's Ur in direction d at the cell (the cell-mean area vector and
+// grid flux, dissipation_ur_floor with the direction's larger pressure jump),
+// A = Gamma_d T Lambda T^-1 and A+- = Gamma_d T Lambda+- T^-1 (the split of the Roe
+// dissipation |S| Gamma_d |Gamma_d^-1 A|, the same entropy fix), T frozen per cell, so that
+//   N + d J = Gamma_d T (C + d Lambda+-) T^-1,   C = T^-1 Gamma_d^-1 N T,
+//   x_d = T (C + d Lambda+-)^-1 T^-1 Gamma_d^-1 N x_{d-1}   (N x_{-1} = -R).
+// C is c = c_tau + c_t on the shear and entropy variables and differs from c I only in the
+// acoustic columns (Gamma_d and N/c = G differ only in their dp column): its acoustic 2x2 block
+// is kept exactly, its entropy row enters the entropy solve as a known term after the acoustic
+// solve (the acoustic rows do not involve the entropy variable), so the time term is exact.
+// Per line: four scalar tridiagonal systems (shear, entropy: eigenvalue U) and one 2x2 block
+// tridiagonal system (the acoustic pair: C, the viscous normal-velocity term and the boundary
+// reflections couple it), first-order upwind lambda+ y_L + lambda- y_R per face plus the
+// viscous terms of viscous_row. With one Gamma per direction the factors are consistent for
+// any Gamma_d (each factor is N + d J up to the freezing of T and the dropped couplings).
 // Boundaries as in the block operator: at interfaces the cell's own contributions stay on the
 // diagonal (the neighbour's update is taken as zero); at physical boundaries the ghost-state
-// Jacobian term is added in characteristic variables (char_boundary), so the acoustic pair
-// (w_4, w_5) is solved as a 2x2 block-tridiagonal system (diagonal blocks inside the line).
+// Jacobian term enters through char_boundary.
 void solve_diagonal(const FlowConfig& cfg, double a0, const mesh::BlockMetrics& m,
                     const GridMotion& gm, const BoundaryMap& bmap, const mesh::CellView& q,
                     const mesh::CellView& dtau, const mesh::CellView& dq, AfAdiWork& w) {
@@ -213,7 +244,7 @@ void solve_diagonal(const FlowConfig& cfg, double a0, const mesh::BlockMetrics& 
         c[t0] = c0;
         c[t1] = c1;
         const long th0 = c0 * ts[t0] + c1 * ts[t1];
-        // Faces 0..len: viscous coefficients.
+        // Faces 0..len: sigma = mu |S|^2 / (rho V) at the face state and the mean volume.
         for (int f = 0; f <= len; ++f) {
           if (!viscous) {
             sigma[f] = 0.0;
@@ -224,10 +255,9 @@ void solve_diagonal(const FlowConfig& cfg, double a0, const mesh::BlockMetrics& 
           const Vec5 qf = 0.5 * (CMap5(q.data + cl * 5) + CMap5(q.data + cr * 5));
           const Eigen::Map<const Vec3> S(m.face(d, c[0], c[1], c[2]));
           const double vol = 0.5 * (m.volume.raw()[cl] + m.volume.raw()[cr]);
-          sigma[f] = viscous_spectral_radius(gas, qf, S, vol);
+          sigma[f] = viscosity(gas, qf[kT]) * S.squaredNorm() / (density(gas, qf) * vol);
         }
-        // Cells: characteristics at the cell-mean area vector of the direction, and the
-        // right-hand side T^-1 G^-1 (-R) (first direction) or c T^-1 x (the others).
+        // Cells: characteristics, time term C and right-hand side T^-1 Gamma_d^-1 N x.
         c[d] = 0;
         Vec3 s_lo = Eigen::Map<const Vec3>(m.face(d, c[0], c[1], c[2]));
         double vgn_lo = face_vgn(gm, m, d, c[0], c[1], c[2]);
@@ -242,6 +272,7 @@ void solve_diagonal(const FlowConfig& cfg, double a0, const mesh::BlockMetrics& 
           const double c_tau = vol / dtau(c[0], c[1], c[2], 0);
           const double c_t = a0 > 0.0 ? a0 * vol / cfg.dt : 0.0;
           dc.c = c_tau + c_t;
+          const double b_n = dual_time_ur_ratio(gas, qc, w.theta[th0 + t * ts[d]], c_tau, c_t);
           const Vec3 sm = 0.5 * (s_lo + s_hi);
           const double area = sm.norm();
           const Vec3 nm = sm / area;
@@ -251,14 +282,24 @@ void solve_diagonal(const FlowConfig& cfg, double a0, const mesh::BlockMetrics& 
                                      std::abs(qc[kP] - q.data[(cc - s) * 5]));
           const double ur_d = face_reference_velocity(
               gas, qc, U, dissipation_ur_floor(cfg, qc, area, vol, dp), cfg.roe.precondition);
-          dc.b = std::min(dual_time_ur_ratio(gas, qc, w.theta[th0 + t * ts[d]], c_tau, c_t),
-                          ur_d * ur_d / sound_speed_squared(gas, qc[kT]));
+          dc.b = std::min(1.0, ur_d * ur_d / sound_speed_squared(gas, qc[kT]));
           dc.ch = PreconditionedCharacteristics(gas, qc, nm, U, dc.b);
           dc.ev = split_eigenvalues(dc.ch, area, cfg.roe.entropy_fix,
                                     cfg.roe.entropy_fix_convective);
+          // C on the acoustic columns: c T^-1 Gamma_d^-1 G T e_v, v = 4, 5.
+          for (int v = 0; v < 2; ++v) {
+            Char6 e{};
+            e[4 + v] = 1.0;
+            const Vec5 gx = weiss_smith_apply_ratio(gas, qc, b_n, dc.ch.from_characteristic(e));
+            const Char6 col =
+                dc.ch.to_characteristic(weiss_smith_solve_ratio(gas, qc, dc.b, gx));
+            dc.ct[0][v] = dc.c * col[4];
+            dc.ct[1][v] = dc.c * col[5];
+            dc.ce[v] = dc.c * col[3];
+          }
           const CMap5 x(dq(c[0], c[1], c[2]));
-          dc.w = dc.ch.to_characteristic(d == 0 ? weiss_smith_solve_ratio(gas, qc, dc.b, x)
-                                                : Vec5(dc.c * x));
+          const Vec5 nx = d == 0 ? Vec5(x) : Vec5(dc.c * weiss_smith_apply_ratio(gas, qc, b_n, x));
+          dc.w = dc.ch.to_characteristic(weiss_smith_solve_ratio(gas, qc, dc.b, nx));
           s_lo = s_hi;
           vgn_lo = vgn_hi;
         }
@@ -276,76 +317,89 @@ void solve_diagonal(const FlowConfig& cfg, double a0, const mesh::BlockMetrics& 
           const Vec5 qi = CMap5(q.data + (f == 0 ? cr : cl) * 5);
           const Mat5 jg = ghost_state_jacobian(cfg, kind, qi, bf,
                                                face_ur_floor(cfg, qi, bf.S_out.norm(), vol));
-          ends[e] = char_boundary(line[f == 0 ? 0 : len - 1], jg, f == len, sigma[f]);
+          ends[e] = char_boundary(gas, line[f == 0 ? 0 : len - 1], jg, f == len, sigma[f]);
         }
-        // Forward sweep. Cell t: (c + lambda+_t - lambda-_t + sigma_t + sigma_t+1) y_t
-        // - (lambda+_t-1 + sigma_t) y_t-1 + (lambda-_t+1 - sigma_t+1) y_t+1 = w_t per variable,
-        // plus the boundary terms of the end cells; w_0..3 scalar (family U), (w_4, w_5) in
-        // 2x2 blocks (families u' +- c').
+        auto end_terms = [&](int t, CharBoundary& extra) {
+          for (int e = 0; e < 2; ++e)
+            if ((e == 0 && t == 0) || (e == 1 && t == len - 1)) {
+              for (int v = 0; v < 4; ++v) extra.diag[v] += ends[e].diag[v];
+              for (int r = 0; r < 2; ++r)
+                for (int v = 0; v < 2; ++v) extra.a[r][v] += ends[e].a[r][v];
+            }
+        };
+        // Acoustic pair: 2x2 block Thomas algorithm. Cell t:
+        // (C + Lambda+_t - Lambda-_t + V_lo + V_hi + ends) y_t - (Lambda+_t-1 + V_lo) y_t-1
+        // + (Lambda-_t+1 - V_hi) y_t+1 = w_t.
         for (int t = 0; t < len; ++t) {
           DiagonalCell& dc = line[t];
           const DiagonalCell* prev = t > 0 ? &line[t - 1] : nullptr;
           const DiagonalCell* next = t + 1 < len ? &line[t + 1] : nullptr;
-          double extra[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, x45 = 0.0, x54 = 0.0;
-          for (int e = 0; e < 2; ++e)
-            if ((e == 0 && t == 0) || (e == 1 && t == len - 1)) {
-              for (int v = 0; v < 6; ++v) extra[v] += ends[e].diag[v];
-              x45 += ends[e].a45;
-              x54 += ends[e].a54;
+          CharBoundary extra;
+          end_terms(t, extra);
+          const ViscousRow lo = viscous_row(gas, dc, sigma[t]);
+          const double vn_lo = lo.normal, vn_hi = (4.0 / 3.0) * sigma[t + 1];
+          double a[2][2], low[2][2], up[2][2];
+          for (int r = 0; r < 2; ++r)
+            for (int v = 0; v < 2; ++v) {
+              const double dg = r == v ? 1.0 : 0.0;
+              a[r][v] = dc.ct[r][v] + dg * (dc.ev.plus[1 + r] - dc.ev.minus[1 + r]) +
+                        (vn_lo + vn_hi) * lo.g[r] + extra.a[r][v];
+              low[r][v] = -(dg * (prev ? prev->ev.plus[1 + r] : 0.0) + vn_lo * lo.g[r]);
+              up[r][v] = dg * (next ? next->ev.minus[1 + r] : 0.0) - vn_hi * lo.g[r];
             }
-          const double visc = sigma[t] + sigma[t + 1];
-          // Family U.
-          {
-            const double base = dc.c + dc.ev.plus[0] - dc.ev.minus[0] + visc;
-            const double lower = prev ? -(prev->ev.plus[0] + sigma[t]) : 0.0;
-            const double upper = next ? next->ev.minus[0] - sigma[t + 1] : 0.0;
-            for (int v = 0; v < 4; ++v) {
-              double diag = base + extra[v];
-              double r = dc.w[v];
-              if (prev) {
-                diag -= lower * prev->up[v];
-                r -= lower * prev->w[v];
-              }
-              const double inv = 1.0 / diag;
-              dc.up[v] = upper * inv;
-              dc.w[v] = r * inv;
+          double r0 = dc.w[4], r1 = dc.w[5];
+          if (prev) {
+            const double* pu = prev->up_a;  // row-major 2x2
+            for (int r = 0; r < 2; ++r) {
+              a[r][0] -= low[r][0] * pu[0] + low[r][1] * pu[2];
+              a[r][1] -= low[r][0] * pu[1] + low[r][1] * pu[3];
             }
+            const double p0 = prev->w[4], p1 = prev->w[5];
+            r0 -= low[0][0] * p0 + low[0][1] * p1;
+            r1 -= low[1][0] * p0 + low[1][1] * p1;
           }
-          // Acoustic pair.
-          {
-            double a00 = dc.c + dc.ev.plus[1] - dc.ev.minus[1] + visc + extra[4];
-            double a11 = dc.c + dc.ev.plus[2] - dc.ev.minus[2] + visc + extra[5];
-            double a01 = x45, a10 = x54;
-            double r0 = dc.w[4], r1 = dc.w[5];
-            if (prev) {
-              const double l0 = -(prev->ev.plus[1] + sigma[t]);
-              const double l1 = -(prev->ev.plus[2] + sigma[t]);
-              a00 -= l0 * prev->up_a[0];
-              a01 -= l0 * prev->up_a[1];
-              a10 -= l1 * prev->up_a[2];
-              a11 -= l1 * prev->up_a[3];
-              r0 -= l0 * prev->w[4];
-              r1 -= l1 * prev->w[5];
-            }
-            const double det = 1.0 / (a00 * a11 - a01 * a10);
-            const double i00 = a11 * det, i01 = -a01 * det, i10 = -a10 * det, i11 = a00 * det;
-            const double u0 = next ? next->ev.minus[1] - sigma[t + 1] : 0.0;
-            const double u1 = next ? next->ev.minus[2] - sigma[t + 1] : 0.0;
-            dc.up_a[0] = i00 * u0;
-            dc.up_a[1] = i01 * u1;
-            dc.up_a[2] = i10 * u0;
-            dc.up_a[3] = i11 * u1;
-            dc.w[4] = i00 * r0 + i01 * r1;
-            dc.w[5] = i10 * r0 + i11 * r1;
-          }
+          const double det = 1.0 / (a[0][0] * a[1][1] - a[0][1] * a[1][0]);
+          const double i00 = a[1][1] * det, i01 = -a[0][1] * det, i10 = -a[1][0] * det,
+                       i11 = a[0][0] * det;
+          dc.up_a[0] = i00 * up[0][0] + i01 * up[1][0];
+          dc.up_a[1] = i00 * up[0][1] + i01 * up[1][1];
+          dc.up_a[2] = i10 * up[0][0] + i11 * up[1][0];
+          dc.up_a[3] = i10 * up[0][1] + i11 * up[1][1];
+          dc.w[4] = i00 * r0 + i01 * r1;
+          dc.w[5] = i10 * r0 + i11 * r1;
         }
         for (int t = len - 2; t >= 0; --t) {
           DiagonalCell& dc = line[t];
-          const Char6& x = line[t + 1].w;
-          for (int v = 0; v < 4; ++v) dc.w[v] -= dc.up[v] * x[v];
-          dc.w[4] -= dc.up_a[0] * x[4] + dc.up_a[1] * x[5];
-          dc.w[5] -= dc.up_a[2] * x[4] + dc.up_a[3] * x[5];
+          const double x4 = line[t + 1].w[4], x5 = line[t + 1].w[5];
+          dc.w[4] -= dc.up_a[0] * x4 + dc.up_a[1] * x5;
+          dc.w[5] -= dc.up_a[2] * x4 + dc.up_a[3] * x5;
         }
+        // Shear (w_0..2) and entropy (w_3): scalar Thomas algorithm; the entropy row of C
+        // moves the acoustic solution to the right-hand side.
+        for (int t = 0; t < len; ++t) {
+          DiagonalCell& dc = line[t];
+          const DiagonalCell* prev = t > 0 ? &line[t - 1] : nullptr;
+          const DiagonalCell* next = t + 1 < len ? &line[t + 1] : nullptr;
+          CharBoundary extra;
+          end_terms(t, extra);
+          const ViscousRow lo = viscous_row(gas, dc, sigma[t]), hi = viscous_row(gas, dc, sigma[t + 1]);
+          dc.w[3] -= dc.ce[0] * dc.w[4] + dc.ce[1] * dc.w[5];
+          for (int v = 0; v < 4; ++v) {
+            const double s_lo = v < 3 ? lo.shear : lo.entropy, s_hi = v < 3 ? hi.shear : hi.entropy;
+            double diag = dc.c + dc.ev.plus[0] - dc.ev.minus[0] + s_lo + s_hi + extra.diag[v];
+            double r = dc.w[v];
+            if (prev) {
+              const double lower = -(prev->ev.plus[0] + s_lo);
+              diag -= lower * prev->up[v];
+              r -= lower * prev->w[v];
+            }
+            const double inv = 1.0 / diag;
+            dc.up[v] = next ? (next->ev.minus[0] - s_hi) * inv : 0.0;
+            dc.w[v] = r * inv;
+          }
+        }
+        for (int t = len - 2; t >= 0; --t)
+          for (int v = 0; v < 4; ++v) line[t].w[v] -= line[t].up[v] * line[t + 1].w[v];
         for (int t = 0; t < len; ++t) {
           c[d] = t;
           Map5(dq(c[0], c[1], c[2])) = line[t].ch.from_characteristic(line[t].w);

@@ -50,6 +50,20 @@ inline Vec5 weiss_smith_solve_ratio(const GasModel& gas, const Vec5& q, double b
   return y;
 }
 
+// G x for the Weiss-Smith matrix G with Ur^2/c^2 = b (Theta = 1/(b c^2) + 1/(c_p T);
+// weiss_smith_apply with b given).
+inline Vec5 weiss_smith_apply_ratio(const GasModel& gas, const Vec5& q, double b, const Vec5& x) {
+  const double rho = density(gas, q), rho_T = -rho / q[kT];
+  const double theta = 1.0 / (b * sound_speed_squared(gas, q[kT])) + 1.0 / (gas.cp() * q[kT]);
+  const double s = theta * x[kP] + rho_T * x[kT];
+  const double ux = q[kU] * x[kU] + q[kV] * x[kV] + q[kW] * x[kW];
+  Vec5 y;
+  y[0] = s;
+  for (int i = 0; i < 3; ++i) y[1 + i] = s * q[kU + i] + rho * x[kU + i];
+  y[4] = s * total_enthalpy(gas, q) - x[kP] + rho * (ux + gas.cp() * x[kT]);
+  return y;
+}
+
 using Char6 = std::array<double, 6>;
 
 // Eigen-system of G^-1 A for a unit normal n, relative normal velocity U = u.n - vgn/|S| and
@@ -99,6 +113,12 @@ class PreconditionedCharacteristics {
     dq[kT] = w[3] + phi_ * dp;
     return dq;
   }
+
+  // The normal-velocity weights of the acoustic variables: (w_4, w_5) of a pure normal-velocity
+  // change dun are dun (g4, g5), g4 = (l+ - b U)/(2 c'), g5 = -(l- - b U)/(2 c'), g4 + g5 = 1; so
+  // a viscous term sigma acting on dun alone is sigma [[g4, g4], [g5, g5]] on (w_4, w_5).
+  double acoustic_weight_plus() const { return (lp_ - b_ * U_) / (2.0 * cprime_); }
+  double acoustic_weight_minus() const { return -(lm_ - b_ * U_) / (2.0 * cprime_); }
 
   // The eigenvalue of characteristic variable v (0..5).
   double eigenvalue(int v) const { return v < 4 ? U_ : (v == 4 ? lp_ : lm_); }
