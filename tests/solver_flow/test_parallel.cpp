@@ -11,6 +11,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <string>
 #include <vector>
 
 #include "mesh/box_grid.hpp"
@@ -23,13 +24,18 @@ using namespace flapwing;
 #error "FLOW_PARALLEL_REFERENCE (history file of the np = 1 run) must be defined"
 #endif
 
-TEST_CASE("flow: residual history independent of the rank count", "[flow][mpi]") {
+namespace {
+
+// The 12-iteration history on np ranks, compared with (np > 1) or written to (np = 1) the
+// reference file.
+void check_history(solver::ImplicitOperator op, const std::string& path) {
   auto spec = test::rotated_box_spec(1, true);  // wall at jmin, far field elsewhere
   mesh::MultiBlock zones = mesh::make_box_grid(spec);
   test::wiggle(zones, spec.lo, spec.hi, 0.04);
   auto cfg = test::basic_config(0.2, 500.0, true);
   cfg.q_inf = solver::free_stream(cfg.gas, solver::Vec3(0.8, 0.36, 0.48));
   cfg.cfl = 5.0;
+  cfg.implicit = op;
   test::FlowFixture fx(zones, cfg, 11);
   REQUIRE(fx.part.pieces.blocks.size() >= 11);
   std::vector<double> hist;  // 5 norms per iteration
@@ -41,7 +47,6 @@ TEST_CASE("flow: residual history independent of the rank count", "[flow][mpi]")
   // iterations change it.
   REQUIRE(hist[1] > 1e-3);
   REQUIRE(std::abs(hist[hist.size() - 4] - hist[1]) > 1e-3 * hist[1]);
-  const std::string path = FLOW_PARALLEL_REFERENCE;
   if (fx.comm.size() == 1) {
     std::ofstream f(path);
     f.precision(17);
@@ -59,7 +64,21 @@ TEST_CASE("flow: residual history independent of the rank count", "[flow][mpi]")
   for (std::size_t i = 0; i < ref.size(); ++i)
     worst = std::max(worst, std::abs(hist[i] - ref[i]) / std::max(std::abs(ref[i]), 1e-300));
   if (fx.comm.rank() == 0)
-    std::printf("np %d: max relative difference of the history to np 1: %.3e\n", fx.comm.size(),
+    std::printf("np %d (%s operator): max relative difference of the history to np 1: %.3e\n",
+                fx.comm.size(), op == solver::ImplicitOperator::Block ? "block" : "diagonal",
                 worst);
   CHECK(worst < 1e-12);
+}
+
+}  // namespace
+
+TEST_CASE("flow: residual history independent of the rank count", "[flow][mpi]") {
+  check_history(solver::ImplicitOperator::Block, FLOW_PARALLEL_REFERENCE);
+}
+
+// The same with the diagonal AF-ADI (numerics.implicit = "diagonal").
+TEST_CASE("flow: residual history independent of the rank count (diagonal operator)",
+          "[flow][mpi]") {
+  check_history(solver::ImplicitOperator::Diagonal,
+                std::string(FLOW_PARALLEL_REFERENCE) + ".diagonal");
 }
