@@ -139,9 +139,9 @@ const std::vector<KeySpec>& settings_schema() {
        kInf,
        {"block", "diagonal"},
        "implicit operator of the pseudo-time iteration: block = AF-ADI with 5x5 block-tridiagonal "
-       "line solves; diagonal = scalar-diagonal AF-ADI (Pulliam-Chaussee) in the characteristic "
-       "variables of the preconditioned dual-time system (cheaper per iteration, explicit "
-       "boundaries)"},
+       "line solves; diagonal = diagonalised AF-ADI (Pulliam-Chaussee) in the characteristic "
+       "variables of the preconditioned dual-time system: scalar line solves, the acoustic pair in "
+       "2x2 blocks (less work per iteration, usually more iterations)"},
       // Time stepping.
       {"time.mode",
        T::String,

@@ -33,7 +33,6 @@ struct DiagonalCell {
   SplitEigenvalues ev;
   double b, c;
   double ct[2][2];  // rows/columns w_4, w_5 of C = T^-1 Gamma_d^-1 N T
-  double ce[2];     // row w_3 (entropy), columns w_4, w_5 of C
   Char6 w;
   double up[4];    // modified upper coefficients of w_0..3 (scalar)
   double up_a[4];  // modified upper 2x2 block of (w_4, w_5), row-major
@@ -212,10 +211,8 @@ CharBoundary char_boundary(const GasModel& gas, const DiagonalCell& dc, const Ma
 // dissipation |S| Gamma_d |Gamma_d^-1 A|, the same entropy fix), T frozen per cell, so that
 //   N + d J = Gamma_d T (C + d Lambda+-) T^-1,   C = T^-1 Gamma_d^-1 N T,
 //   x_d = T (C + d Lambda+-)^-1 T^-1 Gamma_d^-1 N x_{d-1}   (N x_{-1} = -R).
-// C is c = c_tau + c_t on the shear and entropy variables and differs from c I only in the
-// acoustic columns (Gamma_d and N/c = G differ only in their dp column): its acoustic 2x2 block
-// is kept exactly, its entropy row enters the entropy solve as a known term after the acoustic
-// solve (the acoustic rows do not involve the entropy variable), so the time term is exact.
+// C is c = c_tau + c_t but for its acoustic 2x2 block (Gamma_d and N/c = G differ only in their
+// dp column, a rank-one difference along the acoustic waves), so the time term is exact.
 // Per line: four scalar tridiagonal systems (shear, entropy: eigenvalue U) and one 2x2 block
 // tridiagonal system (the acoustic pair: C, the viscous normal-velocity term and the boundary
 // reflections couple it), first-order upwind lambda+ y_L + lambda- y_R per face plus the
@@ -286,20 +283,25 @@ void solve_diagonal(const FlowConfig& cfg, double a0, const mesh::BlockMetrics& 
           dc.ch = PreconditionedCharacteristics(gas, qc, nm, U, dc.b);
           dc.ev = split_eigenvalues(dc.ch, area, cfg.roe.entropy_fix,
                                     cfg.roe.entropy_fix_convective);
-          // C on the acoustic columns: c T^-1 Gamma_d^-1 G T e_v, v = 4, 5.
-          for (int v = 0; v < 2; ++v) {
-            Char6 e{};
-            e[4 + v] = 1.0;
-            const Vec5 gx = weiss_smith_apply_ratio(gas, qc, b_n, dc.ch.from_characteristic(e));
-            const Char6 col =
-                dc.ch.to_characteristic(weiss_smith_solve_ratio(gas, qc, dc.b, gx));
-            dc.ct[0][v] = dc.c * col[4];
-            dc.ct[1][v] = dc.c * col[5];
-            dc.ce[v] = dc.c * col[3];
-          }
+          // Gamma_d^-1 G x = x + kappa x_p (1, 0, 0, 0, phi), kappa = b_d/b' - 1 (Gamma_b =
+          // dW/dQ (I + (1/b - 1) e_phi e_p^T), e_phi = (1, 0, 0, 0, phi)): C = c (I + kappa
+          // T^-1 e_phi e_p^T T) with T^-1 e_phi = (0, 0, 0, 0, 1, -1)/(2 rho c') and e_p^T T =
+          // rho (0, 0, 0, 0, l+ - U, l- - U), so C is c I but for its acoustic 2x2 block.
+          const double kappa = dc.b / b_n - 1.0;
+          const double lu[2] = {dc.ch.plus() - U, dc.ch.minus() - U};
+          const double k2 = kappa / (dc.ch.plus() - dc.ch.minus());  // 2 c' = l+ - l-
+          for (int r = 0; r < 2; ++r)
+            for (int v = 0; v < 2; ++v)
+              dc.ct[r][v] = dc.c * ((r == v ? 1.0 : 0.0) + (r == 0 ? k2 : -k2) * lu[v]);
           const CMap5 x(dq(c[0], c[1], c[2]));
-          const Vec5 nx = d == 0 ? Vec5(x) : Vec5(dc.c * weiss_smith_apply_ratio(gas, qc, b_n, x));
-          dc.w = dc.ch.to_characteristic(weiss_smith_solve_ratio(gas, qc, dc.b, nx));
+          if (d == 0) {
+            dc.w = dc.ch.to_characteristic(weiss_smith_solve_ratio(gas, qc, dc.b, x));
+          } else {
+            Vec5 y = dc.c * x;
+            y[kP] += kappa * y[kP];
+            y[kT] += kappa * dc.c * x[kP] * dc.ch.phi();
+            dc.w = dc.ch.to_characteristic(y);
+          }
           s_lo = s_hi;
           vgn_lo = vgn_hi;
         }
@@ -374,8 +376,7 @@ void solve_diagonal(const FlowConfig& cfg, double a0, const mesh::BlockMetrics& 
           dc.w[4] -= dc.up_a[0] * x4 + dc.up_a[1] * x5;
           dc.w[5] -= dc.up_a[2] * x4 + dc.up_a[3] * x5;
         }
-        // Shear (w_0..2) and entropy (w_3): scalar Thomas algorithm; the entropy row of C
-        // moves the acoustic solution to the right-hand side.
+        // Shear (w_0..2) and entropy (w_3): scalar Thomas algorithm.
         for (int t = 0; t < len; ++t) {
           DiagonalCell& dc = line[t];
           const DiagonalCell* prev = t > 0 ? &line[t - 1] : nullptr;
@@ -383,7 +384,6 @@ void solve_diagonal(const FlowConfig& cfg, double a0, const mesh::BlockMetrics& 
           CharBoundary extra;
           end_terms(t, extra);
           const ViscousRow lo = viscous_row(gas, dc, sigma[t]), hi = viscous_row(gas, dc, sigma[t + 1]);
-          dc.w[3] -= dc.ce[0] * dc.w[4] + dc.ce[1] * dc.w[5];
           for (int v = 0; v < 4; ++v) {
             const double s_lo = v < 3 ? lo.shear : lo.entropy, s_hi = v < 3 ? hi.shear : hi.entropy;
             double diag = dc.c + dc.ev.plus[0] - dc.ev.minus[0] + s_lo + s_hi + extra.diag[v];

@@ -9,6 +9,9 @@
 // grid lines of one direction; every line is copied into contiguous buffers for the solve.
 // Physical boundaries enter through the ghost-state Jacobians; interfaces are explicit (the
 // neighbour's update is taken as zero), so lines end at block and piece boundaries.
+// FlowConfig::implicit = Diagonal solves the same factors in characteristic variables instead
+// (solver/diagonal_adi.hpp, Pulliam & Chaussee 1981): scalar tridiagonal systems for the shear
+// and entropy waves and 2x2 block tridiagonal systems for the acoustic pair.
 #include "mesh/block.hpp"
 #include "mesh/field.hpp"
 #include "mesh/metrics.hpp"

@@ -1,7 +1,7 @@
 #pragma once
-// Point functions of the scalar-diagonal AF-ADI operator (numerics.implicit = "diagonal";
+// Point functions of the diagonalised AF-ADI operator (numerics.implicit = "diagonal";
 // Pulliam & Chaussee, J. Comput. Phys. 39:347-363, 1981, extended to the Weiss-Smith
-// preconditioned dual-time system).
+// preconditioned dual-time system; the line solves are in solver/af_adi.cpp, solve_diagonal).
 //
 // Dual-time preconditioner. The AF-ADI factors use N = c_tau Gamma + c_t dW/dQ with
 // c_tau = V/dtau and c_t = a0 V/dt (solver/af_adi.hpp). Gamma and dW/dQ differ only in the
@@ -10,18 +10,24 @@
 //   (c_tau + c_t),
 // i.e. G is Gamma with an effective reference velocity, 1/Ur'^2 = Theta' - 1/(c_p T), and
 // b' = Ur'^2/c^2 = b (1 + r) / (1 + r b) with r = c_t/c_tau and b = Ur^2/c^2 (b' = 1 without
-// preconditioning). G^-1 A then has the Weiss-Smith eigenvalues U, U, U, u' +- c' with b'.
+// preconditioning): dual_time_ur_ratio, weiss_smith_apply_ratio (G x), weiss_smith_solve_ratio
+// (G^-1 x). Every Weiss-Smith matrix here is given by its b = Ur^2/c^2 <= 1.
 //
-// Characteristic variables. For a unit normal n and relative normal velocity U, G^-1 A (A =
-// dF/dQ per unit area) is T Lambda T^-1 with the six characteristic variables (the two shear
-// waves are carried as the tangential velocity vector, which avoids choosing tangent vectors;
-// T is 5x6 and T^-1 6x5 with T T^-1 = I):
+// Characteristic variables. For a unit normal n, relative normal velocity U and a Weiss-Smith
+// matrix Gamma_b, Gamma_b^-1 A (A = dF/dQ per unit area) is T Lambda T^-1 with eigenvalues U, U,
+// U, u' +- c' (WS95) and the six characteristic variables (the two shear waves are carried as
+// the tangential velocity vector, which avoids choosing tangent vectors; T is 5x6 and T^-1 6x5
+// with T T^-1 = I):
 //   w_0..2 = du - (n.du) n              (shear, eigenvalue U; the normal part of w_0..2 is zero)
 //   w_3    = dT - phi dp                (entropy, U),  phi = (gamma - 1) T / (rho c^2)
-//   w_4    =  (dp + rho (l+ - b' U) n.du) / (2 rho c')   (acoustic, l+ = u' + c')
-//   w_5    = -(dp + rho (l- - b' U) n.du) / (2 rho c')   (acoustic, l- = u' - c')
+//   w_4    =  (dp + rho (l+ - b U) n.du) / (2 rho c')   (acoustic, l+ = u' + c')
+//   w_5    = -(dp + rho (l- - b U) n.du) / (2 rho c')   (acoustic, l- = u' - c')
 // and back: dp = rho (w_4 (l+ - U) + w_5 (l- - U)), du = w_0..2 + (w_4 + w_5) n,
 // dT = w_3 + phi dp (the eigenvectors of WeissSmithEigensystem, solver/weiss_smith.hpp).
+// solve_diagonal uses the b of the Roe dissipation in each direction (Gamma_d), so that the
+// split A+- = Gamma_d T Lambda+- T^-1 is the Roe flux's first-order Jacobian with its
+// dissipation |S| Gamma_d |Gamma_d^-1 A|, and the time term N enters through
+// C = T^-1 Gamma_d^-1 N T (exact, not diagonal in the acoustic columns).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -86,6 +92,7 @@ class PreconditionedCharacteristics {
   double convective() const { return U_; }  // eigenvalue of w_0..3
   double plus() const { return lp_; }       // of w_4
   double minus() const { return lm_; }      // of w_5
+  double phi() const { return phi_; }       // (gamma - 1) T / (rho c^2)
   double spectral_radius() const { return std::max(std::abs(lp_), std::abs(lm_)); }
 
   // w = T^-1 dq.

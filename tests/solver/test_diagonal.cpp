@@ -135,6 +135,36 @@ TEST_CASE("diagonal AF-ADI: T Lambda T^-1 = G^-1 A and T T^-1 = I", "[solver][di
   CHECK(worst_left < 1e-12);
 }
 
+TEST_CASE("diagonal AF-ADI: Gamma_d^-1 G is a rank-one update along the acoustic waves",
+          "[solver][diagonal]") {
+  // Gamma_d^-1 G x = x + (b_d/b_G - 1) x_p (1, 0, 0, 0, phi), the closed form of the time term
+  // C = T^-1 Gamma_d^-1 N T of solve_diagonal (solver/af_adi.cpp).
+  std::mt19937 rng(44);
+  double worst = 0.0;
+  for (double mach : {0.01, 0.2, 1.5})
+    for (int k = 0; k < 100; ++k) {
+      const GasModel gas = gas_at(mach);
+      const Vec5 q = random_state(rng, gas);
+      std::uniform_real_distribution<double> d(0.0, 1.0);
+      const double bd = std::pow(10.0, -4.0 * d(rng)), bg = std::pow(10.0, -4.0 * d(rng));
+      const double c = sound_speed(gas, q[kT]);
+      const Mat5 gd = weiss_smith_matrix(gas, q, std::sqrt(bd) * c);
+      const Mat5 gg = weiss_smith_matrix(gas, q, std::sqrt(bg) * c);
+      const Vec5 x = Vec5::Random();
+      const Vec5 ref = gd.partialPivLu().solve(gg * x);
+      const double phi = (gas.gamma - 1.0) * q[kT] / (density(gas, q) * c * c);
+      Vec5 y = x;
+      y[kP] += (bd / bg - 1.0) * x[kP];
+      y[kT] += (bd / bg - 1.0) * x[kP] * phi;
+      // Compare in the scale of each component of x (the p entries span 1/b).
+      worst = std::max(worst, rel_err(y, ref, x.cwiseAbs().maxCoeff()));
+      // and G x by weiss_smith_apply_ratio.
+      worst = std::max(worst, rel_err(weiss_smith_apply_ratio(gas, q, bg, x), Vec5(gg * x)));
+    }
+  std::printf("Gamma_d^-1 G rank-one form, G x: %.2e\n", worst);
+  CHECK(worst < 1e-10);
+}
+
 TEST_CASE("diagonal AF-ADI: upwind split eigenvalues", "[solver][diagonal]") {
   std::mt19937 rng(43);
   for (int k = 0; k < 200; ++k) {
