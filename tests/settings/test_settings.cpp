@@ -42,6 +42,11 @@ TEST_CASE("settings: errors name the key and the value", "[unit]") {
                     Contains("'output.checkpoint_keep' must be an integer"));
   CHECK_THROWS_WITH(Settings::parse("[flow]\nviscosity = \"sometimes\"\n", "case.cgns"),
                     Contains("\"sometimes\" is not one of: constant, sutherland, inviscid"));
+  CHECK_THROWS_WITH(Settings::parse("[numerics]\nimplicit = \"scalar\"\n", "case.cgns"),
+                    Contains("numerics.implicit") &&
+                        Contains("\"scalar\" is not one of: block, diagonal"));
+  CHECK(Settings::parse("[numerics]\nimplicit = \"diagonal\"\n", "case.cgns")
+            .text("numerics.implicit") == "diagonal");
   CHECK_THROWS_WITH(Settings::parse("", "case.cgns", {"flow.mach"}),
                     Contains("expected section.key=value"));
   CHECK_THROWS_WITH(Settings::parse("", "case.cgns", {"flow.mach=abc"}),
