@@ -41,7 +41,8 @@ struct DiagonalCell {
 struct AfAdiWork {
   std::vector<LineCell> line;
   std::vector<DiagonalCell> dline;
-  std::vector<double> sigma;  // viscous coefficient per face of a line (diagonal operator)
+  std::vector<double> sigma;      // viscous coefficient per face of a line (diagonal operator)
+  std::vector<double> face_area;  // |S| per face of a line (diagonal operator)
   std::vector<double> theta;  // Theta of N per interior cell (i fastest), once per solve
   void size_line(int len) {
     if (int(line.size()) < len) line.resize(len);
@@ -49,6 +50,7 @@ struct AfAdiWork {
   void size_diagonal_line(int len) {
     if (int(dline.size()) < len) dline.resize(len);
     if (int(sigma.size()) < len + 1) sigma.resize(len + 1);
+    if (int(face_area.size()) < len + 1) face_area.resize(len + 1);
   }
 };
 
@@ -178,7 +180,7 @@ ViscousRow viscous_row(const GasModel& gas, const DiagonalCell& dc, double sigma
 }
 
 CharBoundary char_boundary(const GasModel& gas, const DiagonalCell& dc, const Mat5& jg,
-                           bool end_face, double sigma) {
+                           bool end_face, double sigma, double face_area) {
   const ViscousRow vr = viscous_row(gas, dc, sigma);
   const double sgn = end_face ? 1.0 : -1.0;
   Char6 col[6];  // columns of T^-1 J_g T
@@ -189,11 +191,11 @@ CharBoundary char_boundary(const GasModel& gas, const DiagonalCell& dc, const Ma
   }
   CharBoundary cb;
   for (int v = 0; v < 4; ++v) {
-    const double conv = end_face ? dc.ev.minus[0] : dc.ev.plus[0];
+    const double conv = (end_face ? dc.ev.minus[0] : dc.ev.plus[0]) * face_area;
     cb.diag[v] = (sgn * conv - (v < 3 ? vr.shear : vr.entropy)) * col[v][v];
   }
   for (int r = 0; r < 2; ++r) {
-    const double conv = end_face ? dc.ev.minus[1 + r] : dc.ev.plus[1 + r];
+    const double conv = (end_face ? dc.ev.minus[1 + r] : dc.ev.plus[1 + r]) * face_area;
     for (int v = 0; v < 2; ++v) {
       const double jn = col[4 + v][4] + col[4 + v][5];  // normal-velocity part of the column
       cb.a[r][v] = sgn * conv * col[4 + v][4 + r] - vr.normal * vr.g[r] * jn;
@@ -233,6 +235,7 @@ void solve_diagonal(const FlowConfig& cfg, double a0, const mesh::BlockMetrics& 
     w.size_diagonal_line(len);
     std::vector<DiagonalCell>& line = w.dline;
     double* sigma = w.sigma.data();
+    double* face_area = w.face_area.data();
     const long s = q.stride(d);
     const long ts[3] = {1, long(n[0]), long(n[0]) * n[1]};  // strides of w.theta
     for (int c1 = 0; c1 < n[t1]; ++c1)
@@ -253,6 +256,10 @@ void solve_diagonal(const FlowConfig& cfg, double a0, const mesh::BlockMetrics& 
           const Eigen::Map<const Vec3> S(m.face(d, c[0], c[1], c[2]));
           const double vol = 0.5 * (m.volume.raw()[cl] + m.volume.raw()[cr]);
           sigma[f] = viscosity(gas, qf[kT]) * S.squaredNorm() / (density(gas, qf) * vol);
+        }
+        for (int f = 0; f <= len; ++f) {
+          c[d] = f;
+          face_area[f] = Eigen::Map<const Vec3>(m.face(d, c[0], c[1], c[2])).norm();
         }
         // Cells: characteristics, time term C and right-hand side T^-1 Gamma_d^-1 N x.
         c[d] = 0;
@@ -281,7 +288,7 @@ void solve_diagonal(const FlowConfig& cfg, double a0, const mesh::BlockMetrics& 
               gas, qc, U, dissipation_ur_floor(cfg, qc, area, vol, dp), cfg.roe.precondition);
           dc.b = std::min(1.0, ur_d * ur_d / sound_speed_squared(gas, qc[kT]));
           dc.ch = PreconditionedCharacteristics(gas, qc, nm, U, dc.b);
-          dc.ev = split_eigenvalues(dc.ch, area, cfg.roe.entropy_fix,
+          dc.ev = split_eigenvalues(dc.ch, 1.0, cfg.roe.entropy_fix,
                                     cfg.roe.entropy_fix_convective);
           // Gamma_d^-1 G x = x + kappa x_p (1, 0, 0, 0, phi), kappa = b_d/b' - 1 (Gamma_b =
           // dW/dQ (I + (1/b - 1) e_phi e_p^T), e_phi = (1, 0, 0, 0, phi)): C = c (I + kappa
@@ -319,7 +326,8 @@ void solve_diagonal(const FlowConfig& cfg, double a0, const mesh::BlockMetrics& 
           const Vec5 qi = CMap5(q.data + (f == 0 ? cr : cl) * 5);
           const Mat5 jg = ghost_state_jacobian(cfg, kind, qi, bf,
                                                face_ur_floor(cfg, qi, bf.S_out.norm(), vol));
-          ends[e] = char_boundary(gas, line[f == 0 ? 0 : len - 1], jg, f == len, sigma[f]);
+          ends[e] = char_boundary(gas, line[f == 0 ? 0 : len - 1], jg, f == len, sigma[f],
+                                  face_area[f]);
         }
         auto end_terms = [&](int t, CharBoundary& extra) {
           for (int e = 0; e < 2; ++e)
@@ -339,15 +347,16 @@ void solve_diagonal(const FlowConfig& cfg, double a0, const mesh::BlockMetrics& 
           CharBoundary extra;
           end_terms(t, extra);
           const ViscousRow lo = viscous_row(gas, dc, sigma[t]);
+          const double a_lo = face_area[t], a_hi = face_area[t + 1];
           const double vn_lo = lo.normal, vn_hi = (4.0 / 3.0) * sigma[t + 1];
           double a[2][2], low[2][2], up[2][2];
           for (int r = 0; r < 2; ++r)
             for (int v = 0; v < 2; ++v) {
               const double dg = r == v ? 1.0 : 0.0;
-              a[r][v] = dc.ct[r][v] + dg * (dc.ev.plus[1 + r] - dc.ev.minus[1 + r]) +
+              a[r][v] = dc.ct[r][v] + dg * (dc.ev.plus[1 + r] * a_hi - dc.ev.minus[1 + r] * a_lo) +
                         (vn_lo + vn_hi) * lo.g[r] + extra.a[r][v];
-              low[r][v] = -(dg * (prev ? prev->ev.plus[1 + r] : 0.0) + vn_lo * lo.g[r]);
-              up[r][v] = dg * (next ? next->ev.minus[1 + r] : 0.0) - vn_hi * lo.g[r];
+              low[r][v] = -(dg * (prev ? prev->ev.plus[1 + r] * a_lo : 0.0) + vn_lo * lo.g[r]);
+              up[r][v] = dg * (next ? next->ev.minus[1 + r] * a_hi : 0.0) - vn_hi * lo.g[r];
             }
           double r0 = dc.w[4], r1 = dc.w[5];
           if (prev) {
@@ -384,17 +393,19 @@ void solve_diagonal(const FlowConfig& cfg, double a0, const mesh::BlockMetrics& 
           CharBoundary extra;
           end_terms(t, extra);
           const ViscousRow lo = viscous_row(gas, dc, sigma[t]), hi = viscous_row(gas, dc, sigma[t + 1]);
+          const double a_lo = face_area[t], a_hi = face_area[t + 1];
           for (int v = 0; v < 4; ++v) {
             const double s_lo = v < 3 ? lo.shear : lo.entropy, s_hi = v < 3 ? hi.shear : hi.entropy;
-            double diag = dc.c + dc.ev.plus[0] - dc.ev.minus[0] + s_lo + s_hi + extra.diag[v];
+            double diag = dc.c + dc.ev.plus[0] * a_hi - dc.ev.minus[0] * a_lo + s_lo + s_hi +
+                          extra.diag[v];
             double r = dc.w[v];
             if (prev) {
-              const double lower = -(prev->ev.plus[0] + s_lo);
+              const double lower = -(prev->ev.plus[0] * a_lo + s_lo);
               diag -= lower * prev->up[v];
               r -= lower * prev->w[v];
             }
             const double inv = 1.0 / diag;
-            dc.up[v] = next ? (next->ev.minus[0] - s_hi) * inv : 0.0;
+            dc.up[v] = next ? (next->ev.minus[0] * a_hi - s_hi) * inv : 0.0;
             dc.w[v] = r * inv;
           }
         }
