@@ -73,12 +73,13 @@ void compare(const Converged& a, const Converged& b, double* dp, double* du, dou
 }  // namespace
 
 // Lid-driven cavity Re 100 (as tests/solver_flow/test_cavity.cpp, 32 x 32, isothermal walls,
-// M 0.05, CFL 10), 1500 iterations with both operators: both stall about 6 decades below the
-// peak residual at the round-off level of the absolute pressure (block: 5.9 decades after 700
-// iterations, diagonal: 6.1 after 1000). Measured differences: velocity 7.7e-7, pressure about
-// its mean 2.5e-6 rho U^2, temperature 3.3e-10; the mean pressure itself differs by 1.4e-3
-// rho U^2 (5e-6 of p): in the closed cavity R = 0 fixes the pressure level only through the
-// density's weak effect on the momentum balance, so the iteration path sets it.
+// M 0.05, CFL 10), 1500 iterations with both operators: both stall 5.9 decades below the peak
+// residual at the round-off level of the absolute pressure (block after about 700 iterations,
+// diagonal after about 1000; 6.2 s / 4.4 s for the 1500). Measured differences (5bdc776):
+// velocity 9.1e-7, pressure about its mean 2.9e-6 rho U^2, temperature 4.0e-10; the mean
+// pressure itself differs by 1.7e-3 rho U^2 (6e-6 of p): in the closed cavity R = 0 fixes the
+// pressure level only through the density's weak effect on the momentum balance, so the
+// iteration path sets it.
 TEST_CASE("flow: diagonal AF-ADI converges to the block operator's cavity solution",
           "[flow][diagonal]") {
   using test::SlabBc;
@@ -117,10 +118,10 @@ TEST_CASE("flow: diagonal AF-ADI converges to the block operator's cavity soluti
 // The laminar flat plate of tests/solver_flow/test_flat_plate.cpp (2D slab, M 0.2, Re 2e5,
 // velocity inlet, pressure outlet, far field, symmetry upstream of the adiabatic plate, first
 // cell 1.05e-4, van Albada, ur_epsilon 1, CFL 10): inflow and outflow boundaries and a
-// stretched wall grid. Both operators to 7 decades. Measured (shared machine): block 2550
-// iterations, 54.6 s; diagonal 2650 iterations, 31.0 s; differences: velocity 4.8e-7, pressure
-// about its mean 2.2e-8 rho U^2 (mean 5.6e-10), temperature 1.3e-5 (the mass residual converges
-// last). Hidden ([.long], tools/verify_flow.sh runs it): about 1.5 min.
+// stretched wall grid. Both operators to 7 decades. Measured (shared machine, at 5bdc776):
+// block 2550 iterations, 54.5 s; diagonal 2600 iterations, 48.9 s; differences: velocity
+// 8.3e-7, pressure about its mean 2.0e-8 rho U^2 (mean 3.6e-9), temperature 9.4e-6 (the mass
+// residual converges last). Hidden ([.long], tools/verify_flow.sh runs it): about 2 min.
 TEST_CASE("flow: diagonal AF-ADI converges to the block operator's flat-plate solution",
           "[.long][flow][diagonal]") {
   const int nu = 12, np = 56, nj = 56;
