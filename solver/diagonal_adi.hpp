@@ -50,7 +50,8 @@ inline double dual_time_ur_ratio(const GasModel& gas, const Vec5& q, double thet
 // G^-1 x for the Weiss-Smith matrix G with Ur^2/c^2 = b (weiss_smith_solve with b given).
 inline Vec5 weiss_smith_solve_ratio(const GasModel& gas, const Vec5& q, double b, const Vec5& x) {
   Vec5 y = dq_from_dw(gas, q, x);
-  const double phi = (gas.gamma - 1.0) * q[kT] / (density(gas, q) * sound_speed_squared(gas, q[kT]));
+  const double phi =
+      (gas.gamma - 1.0) * q[kT] / (density(gas, q) * sound_speed_squared(gas, q[kT]));
   y[kT] -= (1.0 - b) * phi * y[kP];
   y[kP] *= b;
   return y;

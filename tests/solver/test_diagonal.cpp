@@ -84,7 +84,8 @@ TEST_CASE("diagonal AF-ADI: G = N/(c_tau + c_t) is Weiss-Smith with the dual-tim
         worst_g = std::max(worst_g, rel_err(weiss_smith_matrix(s.gas, s.q, ur_eff), g));
         const Vec5 x = random_vector(rng).norm() * Vec5::Random();
         const Vec5 ref = g.partialPivLu().solve(x);
-        worst_solve = std::max(worst_solve, rel_err(weiss_smith_solve_ratio(s.gas, s.q, b, x), ref));
+        worst_solve =
+            std::max(worst_solve, rel_err(weiss_smith_solve_ratio(s.gas, s.q, b, x), ref));
       }
   std::printf("G vs Weiss-Smith(Ur'): %.2e, G^-1 x: %.2e\n", worst_g, worst_solve);
   CHECK(worst_g < 1e-12);
@@ -98,30 +99,30 @@ TEST_CASE("diagonal AF-ADI: T Lambda T^-1 = G^-1 A and T T^-1 = I", "[solver][di
     for (double ratio : {0.0, 1e-3, 0.1, 1.0, 10.0, 1e3})
       for (int k = 0; k < 50; ++k) {
         const Case s = random_case(rng, mach, ratio);
-        const Mat5 g = (s.c_tau * weiss_smith_matrix(s.gas, s.q, s.ur) +
-                        s.c_t * dw_dq(s.gas, s.q)) /
-                       (s.c_tau + s.c_t);
+        const Mat5 g =
+            (s.c_tau * weiss_smith_matrix(s.gas, s.q, s.ur) + s.c_t * dw_dq(s.gas, s.q)) /
+            (s.c_tau + s.c_t);
         const double area = s.S.norm();
         const Vec3 n = s.S / area;
         const Mat5 a = inviscid_flux_jacobian(s.gas, s.q, s.S, s.vgn) / area;  // per unit area
         const Mat5 ga = g.partialPivLu().solve(a);
-        const double b = dual_time_ur_ratio(s.gas, s.q, weiss_smith_theta(s.gas, s.q, s.ur),
-                                            s.c_tau, s.c_t);
-        const PreconditionedCharacteristics ch(s.gas, s.q, n,
-                                               velocity(s.q).dot(n) - s.vgn / area, b);
+        const double b =
+            dual_time_ur_ratio(s.gas, s.q, weiss_smith_theta(s.gas, s.q, s.ur), s.c_tau, s.c_t);
+        const PreconditionedCharacteristics ch(s.gas, s.q, n, velocity(s.q).dot(n) - s.vgn / area,
+                                               b);
         const Mat65 tinv = to_characteristic_matrix(ch);
         const Mat56 t = from_characteristic_matrix(ch);
         Eigen::Matrix<double, 6, 6> lambda = Eigen::Matrix<double, 6, 6>::Zero();
         for (int v = 0; v < 6; ++v) lambda(v, v) = ch.eigenvalue(v);
         const Mat5 tlt = t * lambda * tinv;
         // Scale: the largest eigenvalue times the identity (the entries of G^-1 A mix units).
-        worst_a = std::max(worst_a, (tlt - ga).cwiseAbs().maxCoeff() /
-                                        std::max(ga.cwiseAbs().maxCoeff(), 1e-300));
+        worst_a = std::max(
+            worst_a, (tlt - ga).cwiseAbs().maxCoeff() / std::max(ga.cwiseAbs().maxCoeff(), 1e-300));
         worst_i = std::max(worst_i, (t * tinv - Mat5::Identity()).cwiseAbs().maxCoeff());
         // Left eigenvectors: T^-1 (G^-1 A) = Lambda T^-1 on the rows.
-        worst_left = std::max(worst_left, (tinv * ga - lambda * tinv).cwiseAbs().maxCoeff() /
-                                              std::max((lambda * tinv).cwiseAbs().maxCoeff(),
-                                                       1e-300));
+        worst_left =
+            std::max(worst_left, (tinv * ga - lambda * tinv).cwiseAbs().maxCoeff() /
+                                     std::max((lambda * tinv).cwiseAbs().maxCoeff(), 1e-300));
         // The eigenvalues are those of WeissSmithEigensystem at Ur'.
         const WeissSmithEigensystem es(s.gas, s.q, n, velocity(s.q).dot(n) - s.vgn / area,
                                        std::sqrt(b) * sound_speed(s.gas, s.q[kT]));
@@ -171,8 +172,8 @@ TEST_CASE("diagonal AF-ADI: upwind split eigenvalues", "[solver][diagonal]") {
     const Case s = random_case(rng, 0.05, 1.0);
     const double area = s.S.norm();
     const Vec3 n = s.S / area;
-    const double b = dual_time_ur_ratio(s.gas, s.q, weiss_smith_theta(s.gas, s.q, s.ur), s.c_tau,
-                                        s.c_t);
+    const double b =
+        dual_time_ur_ratio(s.gas, s.q, weiss_smith_theta(s.gas, s.q, s.ur), s.c_tau, s.c_t);
     const PreconditionedCharacteristics ch(s.gas, s.q, n, velocity(s.q).dot(n) - s.vgn / area, b);
     for (double eps : {0.0, 0.05}) {
       const SplitEigenvalues ev = split_eigenvalues(ch, area, eps, eps);

@@ -86,7 +86,10 @@ TEST_CASE("flow: diagonal AF-ADI converges to the block operator's cavity soluti
   const int n = 32;
   const SlabBc wall{mesh::BcKind::Wall, "wall"}, lid{mesh::BcKind::Wall, "lid"};
   const auto zones = test::make_slab(
-      n, n, [&](int i, int j) { return std::array<double, 2>{double(i) / n, double(j) / n}; },
+      n, n,
+      [&](int i, int j) {
+        return std::array<double, 2>{double(i) / n, double(j) / n};
+      },
       {wall, wall, wall, lid}, 1.0 / n);
   auto cfg = test::basic_config(0.05, 100.0, true);
   cfg.wall_temperature = {{"lid", 1.0}, {"wall", 1.0}};
@@ -101,15 +104,15 @@ TEST_CASE("flow: diagonal AF-ADI converges to the block operator's cavity soluti
     fx.flow->set_uniform_state(solver::primitive(p0, solver::Vec3::Zero(), 1.0));
     res[op] = converge(fx, 1500, 99.0);
     std::printf("cavity Re 100 %s: %d iterations, drop %.2f decades, %.1f s\n",
-                op == 0 ? "block" : "diagonal", res[op].iterations, res[op].drop,
-                res[op].seconds);
+                op == 0 ? "block" : "diagonal", res[op].iterations, res[op].drop, res[op].seconds);
     CHECK(res[op].drop >= 5.5);
   }
   double dp, du, dT, dp_mean;
   compare(res[0], res[1], &dp, &du, &dT, &dp_mean);
-  std::printf("diagonal - block: max |dp - mean| %.2e rho U^2, mean %.2e, max |du| %.2e U, "
-              "max |dT| %.2e\n",
-              dp, dp_mean, du, dT);
+  std::printf(
+      "diagonal - block: max |dp - mean| %.2e rho U^2, mean %.2e, max |du| %.2e U, "
+      "max |dT| %.2e\n",
+      dp, dp_mean, du, dT);
   CHECK(du < 5e-6);
   CHECK(dp < 2e-5);
   CHECK(dT < 1e-8);
@@ -135,15 +138,17 @@ TEST_CASE("flow: diagonal AF-ADI converges to the block operator's flat-plate so
   using test::SlabBc;
   auto zones = test::make_slab(
       nu + np, nj,
-      [&](int i, int j) { return std::array<double, 2>{xnode(i), 0.5 * test::geometric(j, nj, ry)}; },
+      [&](int i, int j) {
+        return std::array<double, 2>{xnode(i), 0.5 * test::geometric(j, nj, ry)};
+      },
       {SlabBc{mesh::BcKind::Inlet, "inlet"}, SlabBc{mesh::BcKind::Outlet, "outlet"},
        SlabBc{mesh::BcKind::Wall, "wall"}, SlabBc{mesh::BcKind::Farfield, "farfield"}},
       0.01);
   auto& blk = zones.blocks[0];
   for (auto& p : blk.patches)
     if (p.face == mesh::Face::JMin) p.range.lo[0] = nu;
-  blk.patches.push_back({"upstream", "symmetry", mesh::BcKind::Symmetry, mesh::Face::JMin,
-                         {{0, 0, 0}, {nu, 0, 1}}});
+  blk.patches.push_back(
+      {"upstream", "symmetry", mesh::BcKind::Symmetry, mesh::Face::JMin, {{0, 0, 0}, {nu, 0, 1}}});
   auto cfg = test::basic_config(0.2, 2e5, true);
   cfg.muscl.limiter = solver::Limiter::VanAlbada;
   cfg.cfl = 10.0;
@@ -156,15 +161,15 @@ TEST_CASE("flow: diagonal AF-ADI converges to the block operator's flat-plate so
     test::FlowFixture fx(zones, cfg);
     res[op] = converge(fx, max_iter, drop);
     std::printf("flat plate %s: %d iterations, drop %.2f decades, %.1f s\n",
-                op == 0 ? "block" : "diagonal", res[op].iterations, res[op].drop,
-                res[op].seconds);
+                op == 0 ? "block" : "diagonal", res[op].iterations, res[op].drop, res[op].seconds);
     CHECK(res[op].drop >= drop);
   }
   double dp, du, dT, dp_mean;
   compare(res[0], res[1], &dp, &du, &dT, &dp_mean);
-  std::printf("diagonal - block: max |dp - mean| %.2e rho U^2, mean %.2e, max |du| %.2e U, "
-              "max |dT| %.2e\n",
-              dp, dp_mean, du, dT);
+  std::printf(
+      "diagonal - block: max |dp - mean| %.2e rho U^2, mean %.2e, max |du| %.2e U, "
+      "max |dT| %.2e\n",
+      dp, dp_mean, du, dT);
   CHECK(du < 2e-6);
   CHECK(dp < 1e-7);
   CHECK(dp_mean < 1e-7);
