@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "solver/block5.hpp"
-
+#include "solver/diagonal_adi.hpp"
 #include "solver/flux_jacobian.hpp"
 #include "solver/residual.hpp"
 #include "solver/viscous_flux.hpp"
@@ -24,11 +24,33 @@ struct LineCell {
   block5::Eliminated e;
 };
 
+// One cell of a line of the diagonal operator (solve_diagonal): its characteristic
+// decomposition (Gamma_d with Ur^2/c^2 = b), c = c_tau + c_t, the split eigenvalues (times the
+// cell's mean area of the direction), the time term C on the acoustic columns, the
+// characteristic right-hand side / solution and the coefficients of the forward sweeps.
+struct DiagonalCell {
+  PreconditionedCharacteristics ch;
+  SplitEigenvalues ev;
+  double b, c;
+  double ct[2][2];  // rows/columns w_4, w_5 of C = T^-1 Gamma_d^-1 N T
+  Char6 w;
+  double up[4];    // modified upper coefficients of w_0..3 (scalar)
+  double up_a[4];  // modified upper 2x2 block of (w_4, w_5), row-major
+};
+
 struct AfAdiWork {
   std::vector<LineCell> line;
+  std::vector<DiagonalCell> dline;
+  std::vector<double> sigma;      // viscous coefficient per face of a line (diagonal operator)
+  std::vector<double> face_area;  // |S| per face of a line (diagonal operator)
   std::vector<double> theta;  // Theta of N per interior cell (i fastest), once per solve
   void size_line(int len) {
     if (int(line.size()) < len) line.resize(len);
+  }
+  void size_diagonal_line(int len) {
+    if (int(dline.size()) < len) dline.resize(len);
+    if (int(sigma.size()) < len + 1) sigma.resize(len + 1);
+    if (int(face_area.size()) < len + 1) face_area.resize(len + 1);
   }
 };
 
@@ -128,6 +150,275 @@ void eliminate(std::vector<LineCell>& line, int t, const Mat5R& d, const Mat5R* 
   block5::pivoted_eliminate_row(row, line[t].e);
 }
 
+// Physical boundary term of the diagonal operator for the end cell of a line: the ghost-state
+// part of the boundary face's flux Jacobian, A-(Q_g) dQ_g/dQ_i at the end face (-A+(Q_g) dQ_g/dQ_i
+// at the start), with the operator's own frozen A-+ = Gamma_d T Lambda-+ T^-1 and viscous
+// term of the cell, so that in its characteristic variables it is (Lambda- - V) T^-1 J_g T
+// (start: -(Lambda+ + V) T^-1 J_g T). Kept are its diagonal and the block of the two acoustic
+// waves (a wall or symmetry plane reflects one into the other: at U = 0 a mirror ghost maps a+
+// to -a- and back); the other couplings are dropped (they vanish for a mirror ghost at U = 0).
+// (The block operator's face Jacobians, with the Roe dissipation's Ur at the face state, are
+// not consistent with the cell's T and made the diagonal negative at walls.)
+struct CharBoundary {
+  double diag[4] = {0.0, 0.0, 0.0, 0.0};      // rows 0..3: diagonal entries
+  double a[2][2] = {{0.0, 0.0}, {0.0, 0.0}};  // the (w_4, w_5) block
+};
+
+// Viscous coefficients of a face for the equations of cell dc: thin-layer F_v ~ N_v (Q_R - Q_L)
+// (solver/viscous_flux.hpp) in the cell's characteristic variables, with sigma = mu |S|^2/(rho V)
+// of the face: mu/rho on the tangential velocity (w_0..2), k (1 + (gamma - 1) b)/(rho c_p) on
+// the entropy variable (the temperature diffusivity of Gamma_d^-1 N_v), 4/3 mu/rho on the
+// normal velocity w_4 + w_5 (acting as sigma_n [[g4, g4], [g5, g5]] on (w_4, w_5)); the
+// couplings through the viscous work and of T into p are dropped.
+struct ViscousRow {
+  double shear, entropy, normal;
+  double g[2];
+};
+ViscousRow viscous_row(const GasModel& gas, const DiagonalCell& dc, double sigma) {
+  return {sigma, sigma * (1.0 + (gas.gamma - 1.0) * dc.b) / gas.prandtl, sigma * (4.0 / 3.0),
+          {dc.ch.acoustic_weight_plus(), dc.ch.acoustic_weight_minus()}};
+}
+
+CharBoundary char_boundary(const GasModel& gas, const DiagonalCell& dc, const Mat5& jg,
+                           bool end_face, double sigma, double face_area) {
+  const ViscousRow vr = viscous_row(gas, dc, sigma);
+  const double sgn = end_face ? 1.0 : -1.0;
+  Char6 col[6];  // columns of T^-1 J_g T
+  for (int v = 0; v < 6; ++v) {
+    Char6 e{};
+    e[v] = 1.0;
+    col[v] = dc.ch.to_characteristic(jg * dc.ch.from_characteristic(e));
+  }
+  CharBoundary cb;
+  for (int v = 0; v < 4; ++v) {
+    const double conv = (end_face ? dc.ev.minus[0] : dc.ev.plus[0]) * face_area;
+    cb.diag[v] = (sgn * conv - (v < 3 ? vr.shear : vr.entropy)) * col[v][v];
+  }
+  for (int r = 0; r < 2; ++r) {
+    const double conv = (end_face ? dc.ev.minus[1 + r] : dc.ev.plus[1 + r]) * face_area;
+    for (int v = 0; v < 2; ++v) {
+      const double jn = col[4 + v][4] + col[4 + v][5];  // normal-velocity part of the column
+      cb.a[r][v] = sgn * conv * col[4 + v][4 + r] - vr.normal * vr.g[r] * jn;
+    }
+  }
+  return cb;
+}
+
+// The diagonal AF-ADI (solver/diagonal_adi.hpp; Pulliam & Chaussee 1981). Each factor of
+//   (N + d_i A) N^-1 (N + d_j B) N^-1 (N + d_k C) dQ = -R
+// is solved in the characteristic variables of the direction: with Gamma_d the Weiss-Smith
+// matrix of the Roe dissipation's Ur in direction d at the cell (the cell-mean area vector and
+// grid flux, dissipation_ur_floor with the direction's larger pressure jump),
+// A = Gamma_d T Lambda T^-1 and A+- = Gamma_d T Lambda+- T^-1 (the split of the Roe
+// dissipation |S| Gamma_d |Gamma_d^-1 A|, the same entropy fix), T frozen per cell, so that
+//   N + d J = Gamma_d T (C + d Lambda+-) T^-1,   C = T^-1 Gamma_d^-1 N T,
+//   x_d = T (C + d Lambda+-)^-1 T^-1 Gamma_d^-1 N x_{d-1}   (N x_{-1} = -R).
+// C is c = c_tau + c_t but for its acoustic 2x2 block (Gamma_d and N/c = G differ only in their
+// dp column, a rank-one difference along the acoustic waves), so the time term is exact.
+// Per line: four scalar tridiagonal systems (shear, entropy: eigenvalue U) and one 2x2 block
+// tridiagonal system (the acoustic pair: C, the viscous normal-velocity term and the boundary
+// reflections couple it), first-order upwind lambda+ y_L + lambda- y_R per face plus the
+// viscous terms of viscous_row. With one Gamma per direction the factors are consistent for
+// any Gamma_d (each factor is N + d J up to the freezing of T and the dropped couplings).
+// Boundaries as in the block operator: at interfaces the cell's own contributions stay on the
+// diagonal (the neighbour's update is taken as zero); at physical boundaries the ghost-state
+// Jacobian term enters through char_boundary.
+void solve_diagonal(const FlowConfig& cfg, double a0, const mesh::BlockMetrics& m,
+                    const GridMotion& gm, const BoundaryMap& bmap, const mesh::CellView& q,
+                    const mesh::CellView& dtau, const mesh::CellView& dq, AfAdiWork& w) {
+  const mesh::Ijk& n = m.cells;
+  const GasModel& gas = cfg.gas;
+  const bool viscous = cfg.viscous && cfg.implicit_viscous;
+  for (int d = 0; d < 3; ++d) {
+    const int t0 = d == 0 ? 1 : 0, t1 = d == 2 ? 1 : 2;
+    const int len = n[d];
+    w.size_diagonal_line(len);
+    std::vector<DiagonalCell>& line = w.dline;
+    double* sigma = w.sigma.data();
+    double* face_area = w.face_area.data();
+    const long s = q.stride(d);
+    const long ts[3] = {1, long(n[0]), long(n[0]) * n[1]};  // strides of w.theta
+    for (int c1 = 0; c1 < n[t1]; ++c1)
+      for (int c0 = 0; c0 < n[t0]; ++c0) {
+        mesh::Ijk c{0, 0, 0};
+        c[t0] = c0;
+        c[t1] = c1;
+        const long th0 = c0 * ts[t0] + c1 * ts[t1];
+        // Faces 0..len: sigma = mu |S|^2 / (rho V) at the face state and the mean volume.
+        for (int f = 0; f <= len; ++f) {
+          if (!viscous) {
+            sigma[f] = 0.0;
+            continue;
+          }
+          c[d] = f;
+          const long cr = q.cell(c[0], c[1], c[2]), cl = cr - s;
+          const Vec5 qf = 0.5 * (CMap5(q.data + cl * 5) + CMap5(q.data + cr * 5));
+          const Eigen::Map<const Vec3> S(m.face(d, c[0], c[1], c[2]));
+          const double vol = 0.5 * (m.volume.raw()[cl] + m.volume.raw()[cr]);
+          sigma[f] = viscosity(gas, qf[kT]) * S.squaredNorm() / (density(gas, qf) * vol);
+        }
+        for (int f = 0; f <= len; ++f) {
+          c[d] = f;
+          face_area[f] = Eigen::Map<const Vec3>(m.face(d, c[0], c[1], c[2])).norm();
+        }
+        // Cells: characteristics, time term C and right-hand side T^-1 Gamma_d^-1 N x.
+        c[d] = 0;
+        Vec3 s_lo = Eigen::Map<const Vec3>(m.face(d, c[0], c[1], c[2]));
+        double vgn_lo = face_vgn(gm, m, d, c[0], c[1], c[2]);
+        for (int t = 0; t < len; ++t) {
+          c[d] = t + 1;
+          const Vec3 s_hi = Eigen::Map<const Vec3>(m.face(d, c[0], c[1], c[2]));
+          const double vgn_hi = face_vgn(gm, m, d, c[0], c[1], c[2]);
+          c[d] = t;
+          DiagonalCell& dc = line[t];
+          const CMap5 qc(q(c[0], c[1], c[2]));
+          const double vol = m.volume(c[0], c[1], c[2], 0);
+          const double c_tau = vol / dtau(c[0], c[1], c[2], 0);
+          const double c_t = a0 > 0.0 ? a0 * vol / cfg.dt : 0.0;
+          dc.c = c_tau + c_t;
+          const double b_n = dual_time_ur_ratio(gas, qc, w.theta[th0 + t * ts[d]], c_tau, c_t);
+          const Vec3 sm = 0.5 * (s_lo + s_hi);
+          const double area = sm.norm();
+          const Vec3 nm = sm / area;
+          const double U = velocity(qc).dot(nm) - 0.5 * (vgn_lo + vgn_hi) / area;
+          const long cc = q.cell(c[0], c[1], c[2]);
+          const double dp = std::max(std::abs(q.data[(cc + s) * 5] - qc[kP]),
+                                     std::abs(qc[kP] - q.data[(cc - s) * 5]));
+          const double ur_d = face_reference_velocity(
+              gas, qc, U, dissipation_ur_floor(cfg, qc, area, vol, dp), cfg.roe.precondition);
+          dc.b = std::min(1.0, ur_d * ur_d / sound_speed_squared(gas, qc[kT]));
+          dc.ch = PreconditionedCharacteristics(gas, qc, nm, U, dc.b);
+          dc.ev = split_eigenvalues(dc.ch, 1.0, cfg.roe.entropy_fix,
+                                    cfg.roe.entropy_fix_convective);
+          // Gamma_d^-1 G x = x + kappa x_p (1, 0, 0, 0, phi), kappa = b_d/b' - 1 (Gamma_b =
+          // dW/dQ (I + (1/b - 1) e_phi e_p^T), e_phi = (1, 0, 0, 0, phi)): C = c (I + kappa
+          // T^-1 e_phi e_p^T T) with T^-1 e_phi = (0, 0, 0, 0, 1, -1)/(2 rho c') and e_p^T T =
+          // rho (0, 0, 0, 0, l+ - U, l- - U), so C is c I but for its acoustic 2x2 block.
+          const double kappa = dc.b / b_n - 1.0;
+          const double lu[2] = {dc.ch.plus() - U, dc.ch.minus() - U};
+          const double k2 = kappa / (dc.ch.plus() - dc.ch.minus());  // 2 c' = l+ - l-
+          for (int r = 0; r < 2; ++r)
+            for (int v = 0; v < 2; ++v)
+              dc.ct[r][v] = dc.c * ((r == v ? 1.0 : 0.0) + (r == 0 ? k2 : -k2) * lu[v]);
+          const CMap5 x(dq(c[0], c[1], c[2]));
+          if (d == 0) {
+            dc.w = dc.ch.to_characteristic(weiss_smith_solve_ratio(gas, qc, dc.b, x));
+          } else {
+            Vec5 y = dc.c * x;
+            y[kP] += kappa * y[kP];
+            y[kT] += kappa * dc.c * x[kP] * dc.ch.phi();
+            dc.w = dc.ch.to_characteristic(y);
+          }
+          s_lo = s_hi;
+          vgn_lo = vgn_hi;
+        }
+        // Physical boundaries at the two ends of the line.
+        CharBoundary ends[2];
+        for (int e = 0; e < 2; ++e) {
+          const int f = e == 0 ? 0 : len;
+          const mesh::Face face = mesh::make_face(d, f == len);
+          const Beyond kind = bmap.at(face, c0, c1);
+          if (kind == Beyond::Interface) continue;
+          c[d] = f;
+          const long cr = q.cell(c[0], c[1], c[2]), cl = cr - s;
+          const double vol = 0.5 * (m.volume.raw()[cl] + m.volume.raw()[cr]);
+          const BoundaryFace bf = boundary_face(m, gm, face, c);
+          const Vec5 qi = CMap5(q.data + (f == 0 ? cr : cl) * 5);
+          const Mat5 jg = ghost_state_jacobian(cfg, kind, qi, bf,
+                                               face_ur_floor(cfg, qi, bf.S_out.norm(), vol));
+          ends[e] = char_boundary(gas, line[f == 0 ? 0 : len - 1], jg, f == len, sigma[f],
+                                  face_area[f]);
+        }
+        auto end_terms = [&](int t, CharBoundary& extra) {
+          for (int e = 0; e < 2; ++e)
+            if ((e == 0 && t == 0) || (e == 1 && t == len - 1)) {
+              for (int v = 0; v < 4; ++v) extra.diag[v] += ends[e].diag[v];
+              for (int r = 0; r < 2; ++r)
+                for (int v = 0; v < 2; ++v) extra.a[r][v] += ends[e].a[r][v];
+            }
+        };
+        // Acoustic pair: 2x2 block Thomas algorithm. Cell t:
+        // (C + Lambda+_t - Lambda-_t + V_lo + V_hi + ends) y_t - (Lambda+_t-1 + V_lo) y_t-1
+        // + (Lambda-_t+1 - V_hi) y_t+1 = w_t.
+        for (int t = 0; t < len; ++t) {
+          DiagonalCell& dc = line[t];
+          const DiagonalCell* prev = t > 0 ? &line[t - 1] : nullptr;
+          const DiagonalCell* next = t + 1 < len ? &line[t + 1] : nullptr;
+          CharBoundary extra;
+          end_terms(t, extra);
+          const ViscousRow lo = viscous_row(gas, dc, sigma[t]);
+          const double a_lo = face_area[t], a_hi = face_area[t + 1];
+          const double vn_lo = lo.normal, vn_hi = (4.0 / 3.0) * sigma[t + 1];
+          double a[2][2], low[2][2], up[2][2];
+          for (int r = 0; r < 2; ++r)
+            for (int v = 0; v < 2; ++v) {
+              const double dg = r == v ? 1.0 : 0.0;
+              a[r][v] = dc.ct[r][v] + dg * (dc.ev.plus[1 + r] * a_hi - dc.ev.minus[1 + r] * a_lo) +
+                        (vn_lo + vn_hi) * lo.g[r] + extra.a[r][v];
+              low[r][v] = -(dg * (prev ? prev->ev.plus[1 + r] * a_lo : 0.0) + vn_lo * lo.g[r]);
+              up[r][v] = dg * (next ? next->ev.minus[1 + r] * a_hi : 0.0) - vn_hi * lo.g[r];
+            }
+          double r0 = dc.w[4], r1 = dc.w[5];
+          if (prev) {
+            const double* pu = prev->up_a;  // row-major 2x2
+            for (int r = 0; r < 2; ++r) {
+              a[r][0] -= low[r][0] * pu[0] + low[r][1] * pu[2];
+              a[r][1] -= low[r][0] * pu[1] + low[r][1] * pu[3];
+            }
+            const double p0 = prev->w[4], p1 = prev->w[5];
+            r0 -= low[0][0] * p0 + low[0][1] * p1;
+            r1 -= low[1][0] * p0 + low[1][1] * p1;
+          }
+          const double det = 1.0 / (a[0][0] * a[1][1] - a[0][1] * a[1][0]);
+          const double i00 = a[1][1] * det, i01 = -a[0][1] * det, i10 = -a[1][0] * det,
+                       i11 = a[0][0] * det;
+          dc.up_a[0] = i00 * up[0][0] + i01 * up[1][0];
+          dc.up_a[1] = i00 * up[0][1] + i01 * up[1][1];
+          dc.up_a[2] = i10 * up[0][0] + i11 * up[1][0];
+          dc.up_a[3] = i10 * up[0][1] + i11 * up[1][1];
+          dc.w[4] = i00 * r0 + i01 * r1;
+          dc.w[5] = i10 * r0 + i11 * r1;
+        }
+        for (int t = len - 2; t >= 0; --t) {
+          DiagonalCell& dc = line[t];
+          const double x4 = line[t + 1].w[4], x5 = line[t + 1].w[5];
+          dc.w[4] -= dc.up_a[0] * x4 + dc.up_a[1] * x5;
+          dc.w[5] -= dc.up_a[2] * x4 + dc.up_a[3] * x5;
+        }
+        // Shear (w_0..2) and entropy (w_3): scalar Thomas algorithm.
+        for (int t = 0; t < len; ++t) {
+          DiagonalCell& dc = line[t];
+          const DiagonalCell* prev = t > 0 ? &line[t - 1] : nullptr;
+          const DiagonalCell* next = t + 1 < len ? &line[t + 1] : nullptr;
+          CharBoundary extra;
+          end_terms(t, extra);
+          const ViscousRow lo = viscous_row(gas, dc, sigma[t]), hi = viscous_row(gas, dc, sigma[t + 1]);
+          const double a_lo = face_area[t], a_hi = face_area[t + 1];
+          for (int v = 0; v < 4; ++v) {
+            const double s_lo = v < 3 ? lo.shear : lo.entropy, s_hi = v < 3 ? hi.shear : hi.entropy;
+            double diag = dc.c + dc.ev.plus[0] * a_hi - dc.ev.minus[0] * a_lo + s_lo + s_hi +
+                          extra.diag[v];
+            double r = dc.w[v];
+            if (prev) {
+              const double lower = -(prev->ev.plus[0] * a_lo + s_lo);
+              diag -= lower * prev->up[v];
+              r -= lower * prev->w[v];
+            }
+            const double inv = 1.0 / diag;
+            dc.up[v] = next ? (next->ev.minus[0] * a_hi - s_hi) * inv : 0.0;
+            dc.w[v] = r * inv;
+          }
+        }
+        for (int t = len - 2; t >= 0; --t)
+          for (int v = 0; v < 4; ++v) line[t].w[v] -= line[t].up[v] * line[t + 1].w[v];
+        for (int t = 0; t < len; ++t) {
+          c[d] = t;
+          Map5(dq(c[0], c[1], c[2])) = line[t].ch.from_characteristic(line[t].w);
+        }
+      }
+  }
+}
+
 }  // namespace
 
 AfAdi::AfAdi() : work_(new AfAdiWork) {}
@@ -152,6 +443,10 @@ void AfAdi::solve(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMet
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)
       for (int i = 0; i < n[0]; ++i) Map5(dq(i, j, k)) = -CMap5(res(i, j, k));
+  if (cfg.implicit == ImplicitOperator::Diagonal) {
+    solve_diagonal(cfg, a0, m, gm, bmap, q, dtau, dq, w);
+    return;
+  }
   for (int d = 0; d < 3; ++d) {
     const int t0 = d == 0 ? 1 : 0, t1 = d == 2 ? 1 : 2;
     const int len = n[d];
