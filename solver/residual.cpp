@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "solver/face_gradient.hpp"
+#include "solver/residual_kernels.hpp"
 #include "solver/viscous_flux.hpp"
 
 namespace flapwing::solver {
@@ -82,28 +83,34 @@ void inviscid_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m, const
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)
       for (int i = 0; i < n[0]; ++i) Map5(res(i, j, k)).setZero();
-  const PreconditionedRoe roe(cfg.gas, cfg.roe);
+  const kernels::Constants kc(cfg);
+  const RoeSettings rs = cfg.roe;
+  const MusclSettings ms = cfg.muscl;
+  const bool second_order = cfg.second_order;
+  const double* vol = m.volume.raw().data();
   for (int d = 0; d < 3; ++d) {
     const long s = q.stride(d);
     const mesh::Ijk e = step(d);
+    const double* vgn = gm.moving() ? gm.vgn[d].data() : nullptr;
+    const double* faces = m.s[d].data();
     for_each_face(n, d, [&](int i, int j, int k) {
       const long cr = q.cell(i, j, k), cl = cr - s;
       const CMap5 q0(q.data + cl * 5), q1(q.data + cr * 5);
       Vec5 qL = q0, qR = q1;
-      if (cfg.second_order) {
-        const auto lr = muscl(CMap5(q.data + (cl - s) * 5), q0, q1, CMap5(q.data + (cr + s) * 5),
-                              cfg.muscl);
+      if (second_order) {
+        const auto lr =
+            muscl(CMap5(q.data + (cl - s) * 5), q0, q1, CMap5(q.data + (cr + s) * 5), ms);
         if (physical(lr.first) && physical(lr.second)) {
           qL = lr.first;
           qR = lr.second;
         }
       }
-      const Eigen::Map<const Vec3> S(m.face(d, i, j, k));
+      const long fi = m.face_index(d, i, j, k);
+      const Eigen::Map<const Vec3> S(faces + 3 * fi);
       const double area = S.norm();
-      const double vol = 0.5 * (m.volume.raw()[cl] + m.volume.raw()[cr]);
-      const double floor =
-          dissipation_ur_floor(cfg, 0.5 * (q0 + q1), area, vol, q1[kP] - q0[kP]);
-      const Vec5 f = roe.flux(qL, qR, S, face_vgn(gm, m, d, i, j, k), floor);
+      const double floor2 = kernels::ur_floor2(kc, cfg, 0.5 * (q0 + q1), area,
+                                               0.5 * (vol[cl] + vol[cr]), q1[kP] - q0[kP], false);
+      const Vec5 f = kernels::roe_flux(kc, rs, qL, qR, S, area, vgn ? vgn[fi] : 0.0, floor2);
       const int t = (d == 0 ? i : (d == 1 ? j : k));
       if (t > 0) Map5(res(i - e[0], j - e[1], k - e[2])) += f;
       if (t < n[d]) Map5(res(i, j, k)) -= f;
@@ -113,41 +120,35 @@ void inviscid_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m, const
 
 void cell_gradients(const mesh::BlockMetrics& m, const mesh::CellView& q,
                     const mesh::CellView& grad) {
+  // One pass over the cells, each gathering its six faces in the order of a face sweep per
+  // direction (low face -, high face +, directions 0, 1, 2), so the sums are the same
+  // floating-point operations as scattering face by face, and grad is written once.
   const mesh::Ijk& n = m.cells;
+  const long sq[3] = {q.stride(0), q.stride(1), q.stride(2)};
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)
       for (int i = 0; i < n[0]; ++i) {
-        double* g = grad(i, j, k);
-        for (int c = 0; c < kNumGradients; ++c) g[c] = 0.0;
-      }
-  for (int d = 0; d < 3; ++d) {
-    const mesh::Ijk e = step(d);
-    const long s = q.stride(d);
-    for_each_face(n, d, [&](int i, int j, int k) {
-      const long cr = q.cell(i, j, k), cl = cr - s;
-      const double* S = m.face(d, i, j, k);
-      double f[kNumGradients];
-      for (int v = 0; v < 4; ++v) {
-        const double qf = 0.5 * (q.data[cl * 5 + 1 + v] + q.data[cr * 5 + 1 + v]);
-        for (int x = 0; x < 3; ++x) f[3 * v + x] = qf * S[x];
-      }
-      const int t = (d == 0 ? i : (d == 1 ? j : k));
-      if (t > 0) {
-        double* g = grad(i - e[0], j - e[1], k - e[2]);
-        for (int c = 0; c < kNumGradients; ++c) g[c] += f[c];
-      }
-      if (t < n[d]) {
-        double* g = grad(i, j, k);
-        for (int c = 0; c < kNumGradients; ++c) g[c] -= f[c];
-      }
-    });
-  }
-  for (int k = 0; k < n[2]; ++k)
-    for (int j = 0; j < n[1]; ++j)
-      for (int i = 0; i < n[0]; ++i) {
+        const long c = q.cell(i, j, k);
+        double g[kNumGradients];
+        for (int v = 0; v < kNumGradients; ++v) g[v] = 0.0;
+        for (int d = 0; d < 3; ++d) {
+          const int up[3] = {i + (d == 0), j + (d == 1), k + (d == 2)};
+          const double* s_lo = m.face(d, i, j, k);
+          const double* s_hi = m.face(d, up[0], up[1], up[2]);
+          const double* qm = q.data + (c - sq[d]) * 5 + 1;
+          const double* q0 = q.data + c * 5 + 1;
+          const double* qp = q.data + (c + sq[d]) * 5 + 1;
+          for (int v = 0; v < 4; ++v) {
+            const double lo = 0.5 * (qm[v] + q0[v]), hi = 0.5 * (q0[v] + qp[v]);
+            for (int x = 0; x < 3; ++x) {
+              g[3 * v + x] -= lo * s_lo[x];
+              g[3 * v + x] += hi * s_hi[x];
+            }
+          }
+        }
         const double inv = 1.0 / m.volume(i, j, k, 0);
-        double* g = grad(i, j, k);
-        for (int c = 0; c < kNumGradients; ++c) g[c] *= inv;
+        double* out = grad(i, j, k);
+        for (int v = 0; v < kNumGradients; ++v) out[v] = g[v] * inv;
       }
 }
 
@@ -213,13 +214,29 @@ void time_residual(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMe
 
 void local_time_steps(const FlowConfig& cfg, const mesh::BlockMetrics& m, const GridMotion& gm,
                       const mesh::CellView& q, const mesh::CellView& dtau) {
+  // Per cell: lambda = sum_d |S_d| (|u'| + c') (preconditioned_spectral_radius with the Ur of
+  // face_reference_velocity and the floor of face_ur_floor) + viscous_spectral_radius, at the
+  // mean S_d and vgn of the cell's two faces of direction d; the cell's scalars once.
   const mesh::Ijk& n = m.cells;
+  const kernels::Constants kc(cfg);
+  const bool precondition = cfg.roe.precondition, viscous = cfg.viscous;
+  const double cfl = cfg.cfl;
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)
       for (int i = 0; i < n[0]; ++i) {
         const CMap5 qc(q(i, j, k));
         const double vol = m.volume(i, j, k, 0);
         const double dp = cell_pressure_jump(q, i, j, k);
+        const Vec3 u = velocity(qc);
+        const double u2 = u.squaredNorm();
+        const double c2 = kc.gamma * kc.R * qc[kT], inv_c2 = 1.0 / c2;
+        const double rt = kc.R * qc[kT], inv_pv = 1.0 / (qc[kP] * vol);
+        const double mu = kc.mu(qc[kT]);
+        // (nu / dx)^2 = (nu |S| / V)^2 = (mu R T |S| / (p V))^2; 1/rho = R T / p.
+        const double nu_v = mu * rt * inv_pv;
+        const double floor2 =
+            std::max(std::max(kc.eps2, std::abs(dp) * rt * vol * inv_pv), kc.unsteady2);
+        const double visc = viscous ? kc.visc_radius * mu * rt * inv_pv : 0.0;
         double lambda = 0.0;
         for (int d = 0; d < 3; ++d) {
           mesh::Ijk hi{i, j, k};
@@ -228,15 +245,14 @@ void local_time_steps(const FlowConfig& cfg, const mesh::BlockMetrics& m, const 
           const Vec3 S = 0.5 * (s0 + s1);
           const double vgn =
               0.5 * (face_vgn(gm, m, d, i, j, k) + face_vgn(gm, m, d, hi[0], hi[1], hi[2]));
-          const double area = S.norm();
-          const double u_rel = velocity(qc).dot(S) / area - vgn / area;
-          const double ur = face_reference_velocity(cfg.gas, qc, u_rel,
-                                                    face_ur_floor(cfg, qc, area, vol, dp),
-                                                    cfg.roe.precondition);
-          lambda += preconditioned_spectral_radius(cfg.gas, qc, S, vgn, ur);
-          if (cfg.viscous) lambda += viscous_spectral_radius(cfg.gas, qc, S, vol);
+          const double s2 = S.squaredNorm(), area = std::sqrt(s2);
+          const double U = (u.dot(S) - vgn) / area;
+          double f2 = floor2;
+          if (viscous) f2 = std::max(f2, (nu_v * area) * (nu_v * area));
+          const double ur_2 = kernels::ur2(precondition, c2, u2, U, f2);
+          lambda += kernels::spectral_radius(area, U, ur_2, c2, inv_c2) + visc * s2;
         }
-        dtau(i, j, k, 0) = cfg.cfl * vol / lambda;
+        dtau(i, j, k, 0) = cfl * vol / lambda;
       }
 }
 
