@@ -14,20 +14,23 @@ namespace {
 using CMap5 = Eigen::Map<const Vec5>;
 using Map5 = Eigen::Map<Vec5>;
 
-// Cell index offsets along direction d.
-inline mesh::Ijk step(int d) {
-  mesh::Ijk s{0, 0, 0};
-  s[d] = 1;
-  return s;
-}
-
-// Calls fn(i, j, k) for every face of direction d: index along d in [0, n_d], others cells.
+// Calls fn(d, i, j, k) for every face (direction d: index along d in [0, n_d], others cells),
+// plane by plane in k: the faces of directions 0 and 1 in cell plane k, then the direction-2
+// faces between planes k-1 and k. Every cell still receives its faces in the order of separate
+// sweeps per direction (low and high face of direction 0, then 1, then 2), so accumulated sums
+// are unchanged, while the planes a face reads stay in cache for all three directions.
 template <class Fn>
-void for_each_face(const mesh::Ijk& cells, int d, Fn&& fn) {
-  const int n0 = cells[0] + (d == 0), n1 = cells[1] + (d == 1), n2 = cells[2] + (d == 2);
-  for (int k = 0; k < n2; ++k)
-    for (int j = 0; j < n1; ++j)
-      for (int i = 0; i < n0; ++i) fn(i, j, k);
+void for_each_face_by_plane(const mesh::Ijk& n, Fn&& fn) {
+  for (int k = 0; k <= n[2]; ++k) {
+    if (k < n[2]) {
+      for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i <= n[0]; ++i) fn(0, i, j, k);
+      for (int j = 0; j <= n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i) fn(1, i, j, k);
+    }
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) fn(2, i, j, k);
+  }
 }
 
 inline bool physical(const Vec5& q) { return q[kP] > 0.0 && q[kT] > 0.0; }
@@ -88,34 +91,34 @@ void inviscid_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m, const
   const MusclSettings ms = cfg.muscl;
   const bool second_order = cfg.second_order;
   const double* vol = m.volume.raw().data();
-  for (int d = 0; d < 3; ++d) {
-    const long s = q.stride(d);
-    const mesh::Ijk e = step(d);
-    const double* vgn = gm.moving() ? gm.vgn[d].data() : nullptr;
-    const double* faces = m.s[d].data();
-    for_each_face(n, d, [&](int i, int j, int k) {
-      const long cr = q.cell(i, j, k), cl = cr - s;
-      const CMap5 q0(q.data + cl * 5), q1(q.data + cr * 5);
-      Vec5 qL = q0, qR = q1;
-      if (second_order) {
-        const auto lr =
-            muscl(CMap5(q.data + (cl - s) * 5), q0, q1, CMap5(q.data + (cr + s) * 5), ms);
-        if (physical(lr.first) && physical(lr.second)) {
-          qL = lr.first;
-          qR = lr.second;
-        }
+  const long strides[3] = {q.stride(0), q.stride(1), q.stride(2)};
+  const long rstrides[3] = {res.stride(0), res.stride(1), res.stride(2)};
+  const double* vgns[3] = {nullptr, nullptr, nullptr};
+  if (gm.moving())
+    for (int d = 0; d < 3; ++d) vgns[d] = gm.vgn[d].data();
+  for_each_face_by_plane(n, [&](int d, int i, int j, int k) {
+    const long s = strides[d];
+    const long cr = q.cell(i, j, k), cl = cr - s;
+    const CMap5 q0(q.data + cl * 5), q1(q.data + cr * 5);
+    Vec5 qL = q0, qR = q1;
+    if (second_order) {
+      const auto lr = muscl(CMap5(q.data + (cl - s) * 5), q0, q1, CMap5(q.data + (cr + s) * 5), ms);
+      if (physical(lr.first) && physical(lr.second)) {
+        qL = lr.first;
+        qR = lr.second;
       }
-      const long fi = m.face_index(d, i, j, k);
-      const Eigen::Map<const Vec3> S(faces + 3 * fi);
-      const double area = S.norm();
-      const double floor2 = kernels::ur_floor2(kc, cfg, 0.5 * (q0 + q1), area,
-                                               0.5 * (vol[cl] + vol[cr]), q1[kP] - q0[kP], false);
-      const Vec5 f = kernels::roe_flux(kc, rs, qL, qR, S, area, vgn ? vgn[fi] : 0.0, floor2);
-      const int t = (d == 0 ? i : (d == 1 ? j : k));
-      if (t > 0) Map5(res(i - e[0], j - e[1], k - e[2])) += f;
-      if (t < n[d]) Map5(res(i, j, k)) -= f;
-    });
-  }
+    }
+    const long fi = m.face_index(d, i, j, k);
+    const Eigen::Map<const Vec3> S(m.s[d].data() + 3 * fi);
+    const double area = S.norm();
+    const double floor2 = kernels::ur_floor2(kc, cfg, 0.5 * (q0 + q1), area,
+                                             0.5 * (vol[cl] + vol[cr]), q1[kP] - q0[kP], false);
+    const Vec5 f = kernels::roe_flux(kc, rs, qL, qR, S, area, vgns[d] ? vgns[d][fi] : 0.0, floor2);
+    const long rr = res.cell(i, j, k);
+    const int t = (d == 0 ? i : (d == 1 ? j : k));
+    if (t > 0) Map5(res.data + (rr - rstrides[d]) * 5) += f;
+    if (t < n[d]) Map5(res.data + rr * 5) -= f;
+  });
 }
 
 void cell_gradients(const mesh::BlockMetrics& m, const mesh::CellView& q,
@@ -169,20 +172,23 @@ void viscous_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m,
                       const mesh::CellView& q, const mesh::CellView& grad,
                       const mesh::CellView& res) {
   const mesh::Ijk& n = m.cells;
-  for (int d = 0; d < 3; ++d) {
-    const mesh::Ijk e = step(d);
-    const long s = q.stride(d);
-    for_each_face(n, d, [&](int i, int j, int k) {
-      const long cr = q.cell(i, j, k), cl = cr - s;
-      const PrimitiveGradient g = face_gradient(m, q, grad, cl, cr);
-      const Eigen::Map<const Vec3> S(m.face(d, i, j, k));
-      const Vec5 fv =
-          viscous_flux(cfg.gas, 0.5 * (CMap5(q.data + cl * 5) + CMap5(q.data + cr * 5)), g, S);
-      const int tt = (d == 0 ? i : (d == 1 ? j : k));
-      if (tt > 0) Map5(res(i - e[0], j - e[1], k - e[2])) -= fv;
-      if (tt < n[d]) Map5(res(i, j, k)) += fv;
-    });
-  }
+  const kernels::Constants kc(cfg);
+  const double* xc = m.centre.raw().data();
+  const long strides[3] = {q.stride(0), q.stride(1), q.stride(2)};
+  const long rstrides[3] = {res.stride(0), res.stride(1), res.stride(2)};
+  for_each_face_by_plane(n, [&](int d, int i, int j, int k) {
+    const long cr = q.cell(i, j, k), cl = cr - strides[d];
+    const Vec3 dr(xc[3 * cr] - xc[3 * cl], xc[3 * cr + 1] - xc[3 * cl + 1],
+                  xc[3 * cr + 2] - xc[3 * cl + 2]);
+    const Eigen::Map<const Vec3> S(m.s[d].data() + 3 * m.face_index(d, i, j, k));
+    const Vec5 fv = kernels::viscous_flux(kc, grad.data + cl * kNumGradients,
+                                          grad.data + cr * kNumGradients, CMap5(q.data + cl * 5),
+                                          CMap5(q.data + cr * 5), dr, S);
+    const long rr = res.cell(i, j, k);
+    const int tt = (d == 0 ? i : (d == 1 ? j : k));
+    if (tt > 0) Map5(res.data + (rr - rstrides[d]) * 5) -= fv;
+    if (tt < n[d]) Map5(res.data + rr * 5) += fv;
+  });
 }
 
 void volume_times_conservative(const FlowConfig& cfg, const mesh::BlockMetrics& m,

@@ -21,6 +21,7 @@ struct Constants {
   double visc_radius;  // max(4/3, gamma/Pr) of viscous_spectral_radius
   double eps2;         // (eps U_inf)^2
   double unsteady2;    // (L/(pi dt))^2 of the pseudo-time floor, 0 if steady
+  double cp_pr;        // c_p / Pr: conductivity k* = mu* c_p / Pr
   GasModel gas;
   explicit Constants(const FlowConfig& cfg)
       : R(cfg.gas.gas_constant()),
@@ -33,6 +34,7 @@ struct Constants {
         visc_radius(std::max(4.0 / 3.0, cfg.gas.gamma / cfg.gas.prandtl)),
         eps2(cfg.ur_epsilon * cfg.ur_epsilon),
         unsteady2(cfg.unsteady && cfg.dt > 0.0 ? 1.0 / (M_PI * cfg.dt * M_PI * cfg.dt) : 0.0),
+        cp_pr(cp / cfg.gas.prandtl),
         gas(cfg.gas) {}
   double mu(double T) const { return sutherland ? viscosity(gas, T) : mu_const; }
 };
@@ -140,6 +142,37 @@ inline double spectral_radius(double area, double U, double ur_2, double c2, dou
   const double b = std::min(1.0, ur_2 * inv_c2);
   const double alpha = 0.5 * (1.0 - b);
   return area * (std::abs(U * (1.0 - alpha)) + std::sqrt(alpha * alpha * U * U + b * c2));
+}
+
+// Viscous flux of viscous_flux() (solver/viscous_flux.hpp) with the face gradient of
+// corrected_face_gradient() (solver/face_gradient.hpp), written out: gl, gr the 12 cell
+// gradients (grad u, v, w, T) of the two cells, ql, qr their states, dr = x_R - x_L, S the face
+// area vector. The face state is the mean of ql and qr.
+inline Vec5 viscous_flux(const Constants& k, const double* gl, const double* gr, const Vec5& ql,
+                         const Vec5& qr, const Vec3& dr, const Vec3& S) {
+  const double inv_len = 1.0 / dr.norm();
+  const Vec3 t = dr * inv_len;
+  double g[4][3];  // g[a][b] = d q_a / d x_b at the face
+  for (int a = 0; a < 4; ++a) {
+    const Vec3 avg =
+        0.5 * (Eigen::Map<const Vec3>(gl + 3 * a) + Eigen::Map<const Vec3>(gr + 3 * a));
+    const double corr = avg.dot(t) - (qr[kU + a] - ql[kU + a]) * inv_len;
+    for (int b = 0; b < 3; ++b) g[a][b] = avg[b] - corr * t[b];
+  }
+  const double T = 0.5 * (ql[kT] + qr[kT]);
+  const double mu = k.mu(T);
+  const double div = g[0][0] + g[1][1] + g[2][2];
+  // tau S = mu (g + g^T) S - 2/3 mu div S (Stokes hypothesis).
+  Vec3 tS;
+  for (int a = 0; a < 3; ++a)
+    tS[a] = mu * ((g[a][0] + g[0][a]) * S[0] + (g[a][1] + g[1][a]) * S[1] +
+                  (g[a][2] + g[2][a]) * S[2] - (2.0 / 3.0) * div * S[a]);
+  const Vec3 uf = 0.5 * (velocity(ql) + velocity(qr));
+  Vec5 f;
+  f[kRho] = 0.0;
+  f.segment<3>(kMomX) = tS;
+  f[kRhoE] = uf.dot(tS) + mu * k.cp_pr * (g[3][0] * S[0] + g[3][1] * S[1] + g[3][2] * S[2]);
+  return f;
 }
 
 }  // namespace flapwing::solver::kernels
