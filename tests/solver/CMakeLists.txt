@@ -1,5 +1,5 @@
 # Unit tests of the flow-solver point functions (solver/).
-foreach(t flux preconditioning jacobian viscous boundary muscl)
+foreach(t flux preconditioning jacobian viscous boundary muscl residual_kernels)
   flapwing_add_test(NAME solver_${t}_test SOURCES test_${t}.cpp LIBS flapwing::solver
                     LABELS unit)
 endforeach()
