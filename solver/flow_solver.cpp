@@ -72,10 +72,6 @@ void FlowSolver::fill_ghosts() {
 void FlowSolver::assemble_residual() {
   FLAPWING_ASSERT(metrics_);
   fill_ghosts();
-  for (std::size_t l = 0; l < blocks_.size(); ++l) {
-    const GridMotion& gm = motion_ ? (*motion_)[l] : at_rest_[l];
-    inviscid_residual(cfg_, (*metrics_)[l], gm, blocks_[l].q.view(), blocks_[l].res.view());
-  }
   if (cfg_.viscous) {
     std::vector<mesh::CellField*> g;
     for (std::size_t l = 0; l < blocks_.size(); ++l) {
@@ -84,9 +80,12 @@ void FlowSolver::assemble_residual() {
       g.push_back(&blocks_[l].grad);
     }
     halo_.exchange(g);
-    for (std::size_t l = 0; l < blocks_.size(); ++l)
-      viscous_residual(cfg_, (*metrics_)[l], blocks_[l].q.view(), blocks_[l].grad.view(),
-                       blocks_[l].res.view());
+  }
+  // Inviscid minus viscous fluxes in one sweep over the faces.
+  for (std::size_t l = 0; l < blocks_.size(); ++l) {
+    const GridMotion& gm = motion_ ? (*motion_)[l] : at_rest_[l];
+    flux_residual(cfg_, (*metrics_)[l], gm, blocks_[l].q.view(), blocks_[l].grad.view(),
+                  blocks_[l].res.view());
   }
   for (std::size_t l = 0; l < blocks_.size(); ++l) {
     BlockFlow& b = blocks_[l];

@@ -19,10 +19,13 @@ using Map5 = Eigen::Map<Vec5>;
 // faces between planes k-1 and k. Every cell still receives its faces in the order of separate
 // sweeps per direction (low and high face of direction 0, then 1, then 2), so accumulated sums
 // are unchanged, while the planes a face reads stay in cache for all three directions.
-template <class Fn>
-void for_each_face_by_plane(const mesh::Ijk& n, Fn&& fn) {
+// plane(k) is called first for every cell plane k (e.g. to clear it: no face of an earlier
+// plane touches it).
+template <class Plane, class Fn>
+void for_each_face_by_plane(const mesh::Ijk& n, Plane&& plane, Fn&& fn) {
   for (int k = 0; k <= n[2]; ++k) {
     if (k < n[2]) {
+      plane(k);
       for (int j = 0; j < n[1]; ++j)
         for (int i = 0; i <= n[0]; ++i) fn(0, i, j, k);
       for (int j = 0; j <= n[1]; ++j)
@@ -34,6 +37,8 @@ void for_each_face_by_plane(const mesh::Ijk& n, Fn&& fn) {
 }
 
 inline bool physical(const Vec5& q) { return q[kP] > 0.0 && q[kT] > 0.0; }
+
+void no_plane(int) {}
 
 }  // namespace
 
@@ -80,23 +85,32 @@ double face_ur_floor(const FlowConfig& cfg, const Vec5& q, double area, double v
   return floor;
 }
 
-void inviscid_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m, const GridMotion& gm,
-                       const mesh::CellView& q, const mesh::CellView& res) {
+namespace {
+
+// res = sum of the face fluxes F (Roe with MUSCL states) minus, with kViscous, the viscous
+// fluxes F_v (grad: cell gradients, ghosts filled), in one sweep: F - F_v per face.
+template <bool kViscous>
+void face_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m, const GridMotion& gm,
+                   const mesh::CellView& q, const mesh::CellView& grad, const mesh::CellView& res) {
   const mesh::Ijk& n = m.cells;
-  for (int k = 0; k < n[2]; ++k)
-    for (int j = 0; j < n[1]; ++j)
-      for (int i = 0; i < n[0]; ++i) Map5(res(i, j, k)).setZero();
   const kernels::Constants kc(cfg);
   const RoeSettings rs = cfg.roe;
   const MusclSettings ms = cfg.muscl;
   const bool second_order = cfg.second_order;
   const double* vol = m.volume.raw().data();
+  const double* xc = m.centre.raw().data();
   const long strides[3] = {q.stride(0), q.stride(1), q.stride(2)};
   const long rstrides[3] = {res.stride(0), res.stride(1), res.stride(2)};
   const double* vgns[3] = {nullptr, nullptr, nullptr};
   if (gm.moving())
     for (int d = 0; d < 3; ++d) vgns[d] = gm.vgn[d].data();
-  for_each_face_by_plane(n, [&](int d, int i, int j, int k) {
+  auto clear = [&](int k) {
+    for (int j = 0; j < n[1]; ++j) {
+      double* r = res(0, j, k);
+      for (int c = 0; c < 5 * n[0]; ++c) r[c] = 0.0;
+    }
+  };
+  for_each_face_by_plane(n, clear, [&](int d, int i, int j, int k) {
     const long s = strides[d];
     const long cr = q.cell(i, j, k), cl = cr - s;
     const CMap5 q0(q.data + cl * 5), q1(q.data + cr * 5);
@@ -113,12 +127,33 @@ void inviscid_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m, const
     const double area = S.norm();
     const double floor2 = kernels::ur_floor2(kc, cfg, 0.5 * (q0 + q1), area,
                                              0.5 * (vol[cl] + vol[cr]), q1[kP] - q0[kP], false);
-    const Vec5 f = kernels::roe_flux(kc, rs, qL, qR, S, area, vgns[d] ? vgns[d][fi] : 0.0, floor2);
+    Vec5 f = kernels::roe_flux(kc, rs, qL, qR, S, area, vgns[d] ? vgns[d][fi] : 0.0, floor2);
+    if constexpr (kViscous) {
+      const Vec3 dr(xc[3 * cr] - xc[3 * cl], xc[3 * cr + 1] - xc[3 * cl + 1],
+                    xc[3 * cr + 2] - xc[3 * cl + 2]);
+      f -= kernels::viscous_flux(kc, grad.data + cl * kNumGradients,
+                                 grad.data + cr * kNumGradients, q0, q1, dr, S);
+    }
     const long rr = res.cell(i, j, k);
     const int t = (d == 0 ? i : (d == 1 ? j : k));
     if (t > 0) Map5(res.data + (rr - rstrides[d]) * 5) += f;
     if (t < n[d]) Map5(res.data + rr * 5) -= f;
   });
+}
+
+}  // namespace
+
+void inviscid_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m, const GridMotion& gm,
+                       const mesh::CellView& q, const mesh::CellView& res) {
+  face_residual<false>(cfg, m, gm, q, mesh::CellView{}, res);
+}
+
+void flux_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m, const GridMotion& gm,
+                   const mesh::CellView& q, const mesh::CellView& grad, const mesh::CellView& res) {
+  if (cfg.viscous)
+    face_residual<true>(cfg, m, gm, q, grad, res);
+  else
+    face_residual<false>(cfg, m, gm, q, grad, res);
 }
 
 void cell_gradients(const mesh::BlockMetrics& m, const mesh::CellView& q,
@@ -176,7 +211,7 @@ void viscous_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m,
   const double* xc = m.centre.raw().data();
   const long strides[3] = {q.stride(0), q.stride(1), q.stride(2)};
   const long rstrides[3] = {res.stride(0), res.stride(1), res.stride(2)};
-  for_each_face_by_plane(n, [&](int d, int i, int j, int k) {
+  for_each_face_by_plane(n, no_plane, [&](int d, int i, int j, int k) {
     const long cr = q.cell(i, j, k), cl = cr - strides[d];
     const Vec3 dr(xc[3 * cr] - xc[3 * cl], xc[3 * cr + 1] - xc[3 * cl + 1],
                   xc[3 * cr + 2] - xc[3 * cl + 2]);
@@ -205,16 +240,21 @@ void time_residual(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMe
                    const mesh::CellView& vw_nm1, const mesh::CellView& res) {
   if (levels == TimeLevels::Steady) return;
   const mesh::Ijk& n = m.cells;
-  const double dt = cfg.dt;
+  const kernels::Constants kc(cfg);
+  const bool bdf1 = levels == TimeLevels::Bdf1;
+  const double inv_dt = (bdf1 ? 1.0 : 0.5) / cfg.dt;
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)
       for (int i = 0; i < n[0]; ++i) {
-        const Vec5 vw = m.volume(i, j, k, 0) * to_conservative(cfg.gas, CMap5(q(i, j, k)));
-        if (levels == TimeLevels::Bdf1)
-          Map5(res(i, j, k)) += (vw - CMap5(vw_n(i, j, k))) / dt;
+        const CMap5 qc(q(i, j, k));
+        const double rho = qc[kP] / (kc.R * qc[kT]);
+        const double H = kc.cp * qc[kT] + 0.5 * velocity(qc).squaredNorm();
+        const Vec5 vw = m.volume(i, j, k, 0) * to_conservative(qc, rho, H);
+        if (bdf1)
+          Map5(res(i, j, k)) += (vw - CMap5(vw_n(i, j, k))) * inv_dt;
         else
           Map5(res(i, j, k)) +=
-              (3.0 * vw - 4.0 * CMap5(vw_n(i, j, k)) + CMap5(vw_nm1(i, j, k))) / (2.0 * dt);
+              (3.0 * vw - 4.0 * CMap5(vw_n(i, j, k)) + CMap5(vw_nm1(i, j, k))) * inv_dt;
       }
 }
 

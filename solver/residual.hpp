@@ -48,6 +48,11 @@ double cell_pressure_jump(const mesh::CellView& q, int i, int j, int k);
 void inviscid_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m, const GridMotion& gm,
                        const mesh::CellView& q, const mesh::CellView& res);
 
+// inviscid_residual and, if cfg.viscous, viscous_residual in one sweep (F - F_v per face; the
+// same residual to round-off): grad must hold the cell gradients with ghosts filled.
+void flux_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m, const GridMotion& gm,
+                   const mesh::CellView& q, const mesh::CellView& grad, const mesh::CellView& res);
+
 // Green-Gauss gradients of (u, v, w, T) on the interior cells (face values: two-cell averages).
 void cell_gradients(const mesh::BlockMetrics& m, const mesh::CellView& q,
                     const mesh::CellView& grad);
