@@ -15,6 +15,12 @@ option(FLAPWING_NATIVE "Optimise for the build machine (-march=native)" OFF)
 option(FLAPWING_TESTS "Build the test suite" ON)
 
 add_compile_options(-Wall -Wextra)
+# Math functions need not set errno (nothing reads it): sqrt becomes one instruction instead of
+# an instruction plus a branch to the library call for negative arguments. Results are the same
+# (IEEE sqrt either way); no value-changing optimisation (unlike -ffast-math).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-fno-math-errno)
+endif()
 # GCC 12 reports false -Wrestrict positives inside libstdc++ for string concatenation at -O2/-O3
 # (GCC bug 105329); they are not in our code.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
