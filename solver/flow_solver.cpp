@@ -81,16 +81,12 @@ void FlowSolver::assemble_residual() {
     }
     halo_.exchange(g);
   }
-  // Inviscid minus viscous fluxes in one sweep over the faces.
-  for (std::size_t l = 0; l < blocks_.size(); ++l) {
-    const GridMotion& gm = motion_ ? (*motion_)[l] : at_rest_[l];
-    flux_residual(cfg_, (*metrics_)[l], gm, blocks_[l].q.view(), blocks_[l].grad.view(),
-                  blocks_[l].res.view());
-  }
+  // Inviscid minus viscous fluxes and the physical time term in one sweep over the faces.
   for (std::size_t l = 0; l < blocks_.size(); ++l) {
     BlockFlow& b = blocks_[l];
-    time_residual(cfg_, levels_, (*metrics_)[l], b.q.view(), b.vw_n.view(), b.vw_nm1.view(),
-                  b.res.view());
+    const GridMotion& gm = motion_ ? (*motion_)[l] : at_rest_[l];
+    block_residual(cfg_, levels_, (*metrics_)[l], gm, b.q.view(), b.grad.view(), b.vw_n.view(),
+                   b.vw_nm1.view(), b.res.view());
     if (residual_hook) residual_hook(int(l), b.res.view());
   }
 }

@@ -19,13 +19,13 @@ using Map5 = Eigen::Map<Vec5>;
 // faces between planes k-1 and k. Every cell still receives its faces in the order of separate
 // sweeps per direction (low and high face of direction 0, then 1, then 2), so accumulated sums
 // are unchanged, while the planes a face reads stay in cache for all three directions.
-// plane(k) is called first for every cell plane k (e.g. to clear it: no face of an earlier
-// plane touches it).
-template <class Plane, class Fn>
-void for_each_face_by_plane(const mesh::Ijk& n, Plane&& plane, Fn&& fn) {
+// start(k) is called first for every cell plane k (e.g. to clear it: no face of an earlier
+// plane touches it), done(k) once the faces of plane k are complete.
+template <class Start, class Done, class Fn>
+void for_each_face_by_plane(const mesh::Ijk& n, Start&& start, Done&& done, Fn&& fn) {
   for (int k = 0; k <= n[2]; ++k) {
     if (k < n[2]) {
-      plane(k);
+      start(k);
       for (int j = 0; j < n[1]; ++j)
         for (int i = 0; i <= n[0]; ++i) fn(0, i, j, k);
       for (int j = 0; j <= n[1]; ++j)
@@ -33,12 +33,35 @@ void for_each_face_by_plane(const mesh::Ijk& n, Plane&& plane, Fn&& fn) {
     }
     for (int j = 0; j < n[1]; ++j)
       for (int i = 0; i < n[0]; ++i) fn(2, i, j, k);
+    if (k > 0) done(k - 1);  // its last faces were the direction-2 faces just done
   }
 }
 
 inline bool physical(const Vec5& q) { return q[kP] > 0.0 && q[kT] > 0.0; }
 
 void no_plane(int) {}
+
+// Adds the physical time derivative of V W (BDF1 or BDF2; eq. (1) first term) to plane k.
+void time_residual_plane(const kernels::Constants& kc, TimeLevels levels, double dt,
+                         const mesh::BlockMetrics& m, const mesh::CellView& q,
+                         const mesh::CellView& vw_n, const mesh::CellView& vw_nm1,
+                         const mesh::CellView& res, int k) {
+  const mesh::Ijk& n = m.cells;
+  const bool bdf1 = levels == TimeLevels::Bdf1;
+  const double inv_dt = (bdf1 ? 1.0 : 0.5) / dt;
+  for (int j = 0; j < n[1]; ++j)
+    for (int i = 0; i < n[0]; ++i) {
+      const CMap5 qc(q(i, j, k));
+      const double rho = qc[kP] / (kc.R * qc[kT]);
+      const double H = kc.cp * qc[kT] + 0.5 * velocity(qc).squaredNorm();
+      const Vec5 vw = m.volume(i, j, k, 0) * to_conservative(qc, rho, H);
+      if (bdf1)
+        Map5(res(i, j, k)) += (vw - CMap5(vw_n(i, j, k))) * inv_dt;
+      else
+        Map5(res(i, j, k)) +=
+            (3.0 * vw - 4.0 * CMap5(vw_n(i, j, k)) + CMap5(vw_nm1(i, j, k))) * inv_dt;
+    }
+}
 
 }  // namespace
 
@@ -89,9 +112,12 @@ namespace {
 
 // res = sum of the face fluxes F (Roe with MUSCL states) minus, with kViscous, the viscous
 // fluxes F_v (grad: cell gradients, ghosts filled), in one sweep: F - F_v per face.
+// With levels != Steady each finished plane also gets the time term (as time_residual).
 template <bool kViscous>
-void face_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m, const GridMotion& gm,
-                   const mesh::CellView& q, const mesh::CellView& grad, const mesh::CellView& res) {
+void face_residual(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMetrics& m,
+                   const GridMotion& gm, const mesh::CellView& q, const mesh::CellView& grad,
+                   const mesh::CellView& vw_n, const mesh::CellView& vw_nm1,
+                   const mesh::CellView& res) {
   const mesh::Ijk& n = m.cells;
   const kernels::Constants kc(cfg);
   const RoeSettings rs = cfg.roe;
@@ -110,7 +136,11 @@ void face_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m, const Gri
       for (int c = 0; c < 5 * n[0]; ++c) r[c] = 0.0;
     }
   };
-  for_each_face_by_plane(n, clear, [&](int d, int i, int j, int k) {
+  auto done = [&](int k) {
+    if (levels != TimeLevels::Steady)
+      time_residual_plane(kc, levels, cfg.dt, m, q, vw_n, vw_nm1, res, k);
+  };
+  for_each_face_by_plane(n, clear, done, [&](int d, int i, int j, int k) {
     const long s = strides[d];
     const long cr = q.cell(i, j, k), cl = cr - s;
     const CMap5 q0(q.data + cl * 5), q1(q.data + cr * 5);
@@ -145,15 +175,17 @@ void face_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m, const Gri
 
 void inviscid_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m, const GridMotion& gm,
                        const mesh::CellView& q, const mesh::CellView& res) {
-  face_residual<false>(cfg, m, gm, q, mesh::CellView{}, res);
+  face_residual<false>(cfg, TimeLevels::Steady, m, gm, q, {}, {}, {}, res);
 }
 
-void flux_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m, const GridMotion& gm,
-                   const mesh::CellView& q, const mesh::CellView& grad, const mesh::CellView& res) {
+void block_residual(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMetrics& m,
+                    const GridMotion& gm, const mesh::CellView& q, const mesh::CellView& grad,
+                    const mesh::CellView& vw_n, const mesh::CellView& vw_nm1,
+                    const mesh::CellView& res) {
   if (cfg.viscous)
-    face_residual<true>(cfg, m, gm, q, grad, res);
+    face_residual<true>(cfg, levels, m, gm, q, grad, vw_n, vw_nm1, res);
   else
-    face_residual<false>(cfg, m, gm, q, grad, res);
+    face_residual<false>(cfg, levels, m, gm, q, grad, vw_n, vw_nm1, res);
 }
 
 void cell_gradients(const mesh::BlockMetrics& m, const mesh::CellView& q,
@@ -211,7 +243,7 @@ void viscous_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m,
   const double* xc = m.centre.raw().data();
   const long strides[3] = {q.stride(0), q.stride(1), q.stride(2)};
   const long rstrides[3] = {res.stride(0), res.stride(1), res.stride(2)};
-  for_each_face_by_plane(n, no_plane, [&](int d, int i, int j, int k) {
+  for_each_face_by_plane(n, no_plane, no_plane, [&](int d, int i, int j, int k) {
     const long cr = q.cell(i, j, k), cl = cr - strides[d];
     const Vec3 dr(xc[3 * cr] - xc[3 * cl], xc[3 * cr + 1] - xc[3 * cl + 1],
                   xc[3 * cr + 2] - xc[3 * cl + 2]);
@@ -239,23 +271,9 @@ void time_residual(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMe
                    const mesh::CellView& q, const mesh::CellView& vw_n,
                    const mesh::CellView& vw_nm1, const mesh::CellView& res) {
   if (levels == TimeLevels::Steady) return;
-  const mesh::Ijk& n = m.cells;
   const kernels::Constants kc(cfg);
-  const bool bdf1 = levels == TimeLevels::Bdf1;
-  const double inv_dt = (bdf1 ? 1.0 : 0.5) / cfg.dt;
-  for (int k = 0; k < n[2]; ++k)
-    for (int j = 0; j < n[1]; ++j)
-      for (int i = 0; i < n[0]; ++i) {
-        const CMap5 qc(q(i, j, k));
-        const double rho = qc[kP] / (kc.R * qc[kT]);
-        const double H = kc.cp * qc[kT] + 0.5 * velocity(qc).squaredNorm();
-        const Vec5 vw = m.volume(i, j, k, 0) * to_conservative(qc, rho, H);
-        if (bdf1)
-          Map5(res(i, j, k)) += (vw - CMap5(vw_n(i, j, k))) * inv_dt;
-        else
-          Map5(res(i, j, k)) +=
-              (3.0 * vw - 4.0 * CMap5(vw_n(i, j, k)) + CMap5(vw_nm1(i, j, k))) * inv_dt;
-      }
+  for (int k = 0; k < m.cells[2]; ++k)
+    time_residual_plane(kc, levels, cfg.dt, m, q, vw_n, vw_nm1, res, k);
 }
 
 void local_time_steps(const FlowConfig& cfg, const mesh::BlockMetrics& m, const GridMotion& gm,

@@ -48,10 +48,14 @@ double cell_pressure_jump(const mesh::CellView& q, int i, int j, int k);
 void inviscid_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m, const GridMotion& gm,
                        const mesh::CellView& q, const mesh::CellView& res);
 
-// inviscid_residual and, if cfg.viscous, viscous_residual in one sweep (F - F_v per face; the
-// same residual to round-off): grad must hold the cell gradients with ghosts filled.
-void flux_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m, const GridMotion& gm,
-                   const mesh::CellView& q, const mesh::CellView& grad, const mesh::CellView& res);
+// The residual of a block in one sweep over the faces: inviscid_residual, then if cfg.viscous
+// viscous_residual (F - F_v per face: the same residual to round-off; grad must hold the cell
+// gradients with ghosts filled), then time_residual (added plane by plane once a plane's faces
+// are done: the same sums).
+void block_residual(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMetrics& m,
+                    const GridMotion& gm, const mesh::CellView& q, const mesh::CellView& grad,
+                    const mesh::CellView& vw_n, const mesh::CellView& vw_nm1,
+                    const mesh::CellView& res);
 
 // Green-Gauss gradients of (u, v, w, T) on the interior cells (face values: two-cell averages).
 void cell_gradients(const mesh::BlockMetrics& m, const mesh::CellView& q,
