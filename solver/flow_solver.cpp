@@ -115,18 +115,50 @@ ResidualNorms FlowSolver::residual() {
   return norms();
 }
 
+namespace {
+bool physical_state(const double* q) {
+  return q[kP] > 0.0 && q[kT] > 0.0 && std::isfinite(q[kP] + q[kU] + q[kV] + q[kW] + q[kT]);
+}
+}  // namespace
+
 void FlowSolver::update() {
-  for (BlockFlow& b : blocks_) {
+  // q += dq with the check of check_state in the same pass (the first bad cell in the same order).
+  std::string bad;
+  for (std::size_t l = 0; l < blocks_.size(); ++l) {
+    BlockFlow& b = blocks_[l];
     const mesh::Ijk& n = b.q.cells();
     for (int k = 0; k < n[2]; ++k)
-      for (int j = 0; j < n[1]; ++j)
-        for (int i = 0; i < n[0]; ++i) {
-          double* q = b.q(i, j, k);
-          const double* d = b.dq(i, j, k);
-          for (int v = 0; v < 5; ++v) q[v] += d[v];
-        }
+      for (int j = 0; j < n[1]; ++j) {
+        double* q = b.q(0, j, k);
+        const double* d = b.dq(0, j, k);
+        bool ok = true;
+        for (int c = 0; c < 5 * n[0]; ++c) q[c] += d[c];
+        for (int i = 0; i < n[0]; ++i) ok &= physical_state(q + 5 * i);
+        if (ok || !bad.empty()) continue;
+        for (int i = 0; i < n[0] && bad.empty(); ++i)
+          if (!physical_state(q + 5 * i)) bad = bad_state_message(l, i, j, k);
+      }
   }
-  check_state();
+  raise_if_bad(bad);
+}
+
+std::string FlowSolver::bad_state_message(std::size_t l, int i, int j, int k) const {
+  const double* q = blocks_[l].q(i, j, k);
+  const mesh::Block& piece = part_.pieces.blocks[part_.local[l]];
+  const double* x = (*metrics_)[l].centre(i, j, k);
+  std::ostringstream o;
+  o << "non-physical flow state in zone '"
+    << (piece.zone < int(zone_names.size()) ? zone_names[piece.zone] : piece.name) << "' cell ("
+    << i + piece.zone_offset[0] + 1 << ", " << j + piece.zone_offset[1] + 1 << ", "
+    << k + piece.zone_offset[2] + 1 << ") at (" << x[0] << ", " << x[1] << ", " << x[2]
+    << "): p = " << q[kP] << ", T = " << q[kT] << ", u = (" << q[kU] << ", " << q[kV] << ", "
+    << q[kW] << ")";
+  return o.str();
+}
+
+void FlowSolver::raise_if_bad(const std::string& bad) const {
+  const std::string first = comm_.first_message(bad, !bad.empty());
+  if (!first.empty()) throw RunError(first);
 }
 
 void FlowSolver::check_state() const {
@@ -136,24 +168,10 @@ void FlowSolver::check_state() const {
     const mesh::Ijk& n = b.q.cells();
     for (int k = 0; k < n[2] && bad.empty(); ++k)
       for (int j = 0; j < n[1] && bad.empty(); ++j)
-        for (int i = 0; i < n[0] && bad.empty(); ++i) {
-          const double* q = b.q(i, j, k);
-          if (q[kP] > 0.0 && q[kT] > 0.0 && std::isfinite(q[kP] + q[kU] + q[kV] + q[kW] + q[kT]))
-            continue;
-          const mesh::Block& piece = part_.pieces.blocks[part_.local[l]];
-          const double* x = (*metrics_)[l].centre(i, j, k);
-          std::ostringstream o;
-          o << "non-physical flow state in zone '"
-            << (piece.zone < int(zone_names.size()) ? zone_names[piece.zone] : piece.name)
-            << "' cell (" << i + piece.zone_offset[0] + 1 << ", " << j + piece.zone_offset[1] + 1
-            << ", " << k + piece.zone_offset[2] + 1 << ") at (" << x[0] << ", " << x[1] << ", "
-            << x[2] << "): p = " << q[kP] << ", T = " << q[kT] << ", u = (" << q[kU] << ", "
-            << q[kV] << ", " << q[kW] << ")";
-          bad = o.str();
-        }
+        for (int i = 0; i < n[0] && bad.empty(); ++i)
+          if (!physical_state(b.q(i, j, k))) bad = bad_state_message(l, i, j, k);
   }
-  const std::string first = comm_.first_message(bad, !bad.empty());
-  if (!first.empty()) throw RunError(first);
+  raise_if_bad(bad);
 }
 
 double FlowSolver::current_cfl() const {

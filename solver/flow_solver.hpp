@@ -77,8 +77,10 @@ class FlowSolver {
   void fill_ghosts();
   void assemble_residual();
   ResidualNorms norms() const;
-  void update();
+  void update();             // q += dq, then the check of check_state (one pass)
   void check_state() const;  // RunError naming the first non-physical cell
+  std::string bad_state_message(std::size_t l, int i, int j, int k) const;
+  void raise_if_bad(const std::string& bad) const;  // collective: the first rank's message
 
   const mesh::Partition& part_;
   const mesh::HaloExchange& halo_;
