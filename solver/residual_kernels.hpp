@@ -15,7 +15,7 @@ namespace flapwing::solver::kernels {
 // Constants of the gas model and of the Ur floors for one sweep (GasModel computes R and c_p
 // on every call).
 struct Constants {
-  double R, cp, gamma, gm1, inv_cp;
+  double R, cp, gamma, gm1, inv_cp, inv_R, inv_gR;  // inv_gR = 1/(gamma R)
   bool sutherland;
   double mu_const;     // mu* of the constant viscosity law
   double visc_radius;  // max(4/3, gamma/Pr) of viscous_spectral_radius
@@ -29,6 +29,8 @@ struct Constants {
         gamma(cfg.gas.gamma),
         gm1(cfg.gas.gamma - 1.0),
         inv_cp(1.0 / cp),
+        inv_R(1.0 / R),
+        inv_gR(1.0 / (gamma * R)),
         sutherland(cfg.gas.viscosity_law == ViscosityLaw::Sutherland),
         mu_const(viscosity(cfg.gas, 1.0)),
         visc_radius(std::max(4.0 / 3.0, cfg.gas.gamma / cfg.gas.prandtl)),
@@ -95,12 +97,12 @@ inline Vec5 roe_flux(const Constants& k, const RoeSettings& rs, const Vec5& qL, 
   const double dE = (rhoR * HR - qR[kP]) - (rhoL * HL - qL[kP]);
   const double dp = k.gm1 * (dE - u.dot(dm) + 0.5 * u2 * drho);
   const Vec3 du = (dm - u * drho) * inv_rho;
-  const double dT = (dp - k.R * T * drho) * inv_rho / k.R;
+  const double dT = (dp - k.R * T * drho) * inv_rho * k.inv_R;
   // Eigen-system of Gamma^-1 A (WeissSmithEigensystem) with Ur^2 (face_reference_velocity).
   const double inv_area = 1.0 / area;
   const Vec3 n = S * inv_area;
   const double U = u.dot(n) - vgn * inv_area;
-  const double c2 = k.gamma * k.R * T, inv_c2 = 1.0 / c2;
+  const double c2 = k.gamma * k.R * T, inv_c2 = k.inv_gR * inv_T;
   const double ur_2 = ur2(rs.precondition, c2, u2, U, floor2);
   const double b = std::min(1.0, ur_2 * inv_c2);
   const double alpha = 0.5 * (1.0 - b);
