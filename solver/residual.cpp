@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "solver/face_gradient.hpp"
+#include "solver/residual_kernels.hpp"
 #include "solver/viscous_flux.hpp"
 
 namespace flapwing::solver {
@@ -13,23 +14,54 @@ namespace {
 using CMap5 = Eigen::Map<const Vec5>;
 using Map5 = Eigen::Map<Vec5>;
 
-// Cell index offsets along direction d.
-inline mesh::Ijk step(int d) {
-  mesh::Ijk s{0, 0, 0};
-  s[d] = 1;
-  return s;
-}
-
-// Calls fn(i, j, k) for every face of direction d: index along d in [0, n_d], others cells.
-template <class Fn>
-void for_each_face(const mesh::Ijk& cells, int d, Fn&& fn) {
-  const int n0 = cells[0] + (d == 0), n1 = cells[1] + (d == 1), n2 = cells[2] + (d == 2);
-  for (int k = 0; k < n2; ++k)
-    for (int j = 0; j < n1; ++j)
-      for (int i = 0; i < n0; ++i) fn(i, j, k);
+// Calls fn(d, i, j, k) for every face (direction d: index along d in [0, n_d], others cells),
+// plane by plane in k: the faces of directions 0 and 1 in cell plane k, then the direction-2
+// faces between planes k-1 and k. Every cell still receives its faces in the order of separate
+// sweeps per direction (low and high face of direction 0, then 1, then 2), so accumulated sums
+// are unchanged, while the planes a face reads stay in cache for all three directions.
+// start(k) is called first for every cell plane k (e.g. to clear it: no face of an earlier
+// plane touches it), done(k) once the faces of plane k are complete.
+template <class Start, class Done, class Fn>
+void for_each_face_by_plane(const mesh::Ijk& n, Start&& start, Done&& done, Fn&& fn) {
+  for (int k = 0; k <= n[2]; ++k) {
+    if (k < n[2]) {
+      start(k);
+      for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i <= n[0]; ++i) fn(0, i, j, k);
+      for (int j = 0; j <= n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i) fn(1, i, j, k);
+    }
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) fn(2, i, j, k);
+    if (k > 0) done(k - 1);  // its last faces were the direction-2 faces just done
+  }
 }
 
 inline bool physical(const Vec5& q) { return q[kP] > 0.0 && q[kT] > 0.0; }
+
+void no_plane(int) {}
+
+// Adds the physical time derivative of V W (BDF1 or BDF2; eq. (1) first term) to plane k.
+void time_residual_plane(const kernels::Constants& kc, TimeLevels levels, double dt,
+                         const mesh::BlockMetrics& m, const mesh::CellView& q,
+                         const mesh::CellView& vw_n, const mesh::CellView& vw_nm1,
+                         const mesh::CellView& res, int k) {
+  const mesh::Ijk& n = m.cells;
+  const bool bdf1 = levels == TimeLevels::Bdf1;
+  const double inv_dt = (bdf1 ? 1.0 : 0.5) / dt;
+  for (int j = 0; j < n[1]; ++j)
+    for (int i = 0; i < n[0]; ++i) {
+      const CMap5 qc(q(i, j, k));
+      const double rho = qc[kP] / (kc.R * qc[kT]);
+      const double H = kc.cp * qc[kT] + 0.5 * velocity(qc).squaredNorm();
+      const Vec5 vw = m.volume(i, j, k, 0) * to_conservative(qc, rho, H);
+      if (bdf1)
+        Map5(res(i, j, k)) += (vw - CMap5(vw_n(i, j, k))) * inv_dt;
+      else
+        Map5(res(i, j, k)) +=
+            (3.0 * vw - 4.0 * CMap5(vw_n(i, j, k)) + CMap5(vw_nm1(i, j, k))) * inv_dt;
+    }
+}
 
 }  // namespace
 
@@ -76,78 +108,117 @@ double face_ur_floor(const FlowConfig& cfg, const Vec5& q, double area, double v
   return floor;
 }
 
+namespace {
+
+// res = sum of the face fluxes F (Roe with MUSCL states) minus, with kViscous, the viscous
+// fluxes F_v (grad: cell gradients, ghosts filled), in one sweep: F - F_v per face.
+// With levels != Steady each finished plane also gets the time term (as time_residual).
+template <bool kViscous>
+void face_residual(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMetrics& m,
+                   const GridMotion& gm, const mesh::CellView& q, const mesh::CellView& grad,
+                   const mesh::CellView& vw_n, const mesh::CellView& vw_nm1,
+                   const mesh::CellView& res) {
+  const mesh::Ijk& n = m.cells;
+  const kernels::Constants kc(cfg);
+  const RoeSettings rs = cfg.roe;
+  const MusclSettings ms = cfg.muscl;
+  const bool second_order = cfg.second_order;
+  const double* vol = m.volume.raw().data();
+  const double* xc = m.centre.raw().data();
+  const long strides[3] = {q.stride(0), q.stride(1), q.stride(2)};
+  const long rstrides[3] = {res.stride(0), res.stride(1), res.stride(2)};
+  const double* vgns[3] = {nullptr, nullptr, nullptr};
+  if (gm.moving())
+    for (int d = 0; d < 3; ++d) vgns[d] = gm.vgn[d].data();
+  auto clear = [&](int k) {
+    for (int j = 0; j < n[1]; ++j) {
+      double* r = res(0, j, k);
+      for (int c = 0; c < 5 * n[0]; ++c) r[c] = 0.0;
+    }
+  };
+  auto done = [&](int k) {
+    if (levels != TimeLevels::Steady)
+      time_residual_plane(kc, levels, cfg.dt, m, q, vw_n, vw_nm1, res, k);
+  };
+  for_each_face_by_plane(n, clear, done, [&](int d, int i, int j, int k) {
+    const long s = strides[d];
+    const long cr = q.cell(i, j, k), cl = cr - s;
+    const CMap5 q0(q.data + cl * 5), q1(q.data + cr * 5);
+    Vec5 qL = q0, qR = q1;
+    if (second_order) {
+      const auto lr = muscl(CMap5(q.data + (cl - s) * 5), q0, q1, CMap5(q.data + (cr + s) * 5), ms);
+      if (physical(lr.first) && physical(lr.second)) {
+        qL = lr.first;
+        qR = lr.second;
+      }
+    }
+    const long fi = m.face_index(d, i, j, k);
+    const Eigen::Map<const Vec3> S(m.s[d].data() + 3 * fi);
+    const double area = S.norm();
+    const double floor2 = kernels::ur_floor2(kc, cfg, 0.5 * (q0 + q1), area,
+                                             0.5 * (vol[cl] + vol[cr]), q1[kP] - q0[kP], false);
+    Vec5 f = kernels::roe_flux(kc, rs, qL, qR, S, area, vgns[d] ? vgns[d][fi] : 0.0, floor2);
+    if constexpr (kViscous) {
+      const Vec3 dr(xc[3 * cr] - xc[3 * cl], xc[3 * cr + 1] - xc[3 * cl + 1],
+                    xc[3 * cr + 2] - xc[3 * cl + 2]);
+      f -= kernels::viscous_flux(kc, grad.data + cl * kNumGradients,
+                                 grad.data + cr * kNumGradients, q0, q1, dr, S);
+    }
+    const long rr = res.cell(i, j, k);
+    const int t = (d == 0 ? i : (d == 1 ? j : k));
+    if (t > 0) Map5(res.data + (rr - rstrides[d]) * 5) += f;
+    if (t < n[d]) Map5(res.data + rr * 5) -= f;
+  });
+}
+
+}  // namespace
+
 void inviscid_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m, const GridMotion& gm,
                        const mesh::CellView& q, const mesh::CellView& res) {
-  const mesh::Ijk& n = m.cells;
-  for (int k = 0; k < n[2]; ++k)
-    for (int j = 0; j < n[1]; ++j)
-      for (int i = 0; i < n[0]; ++i) Map5(res(i, j, k)).setZero();
-  const PreconditionedRoe roe(cfg.gas, cfg.roe);
-  for (int d = 0; d < 3; ++d) {
-    const long s = q.stride(d);
-    const mesh::Ijk e = step(d);
-    for_each_face(n, d, [&](int i, int j, int k) {
-      const long cr = q.cell(i, j, k), cl = cr - s;
-      const CMap5 q0(q.data + cl * 5), q1(q.data + cr * 5);
-      Vec5 qL = q0, qR = q1;
-      if (cfg.second_order) {
-        const auto lr = muscl(CMap5(q.data + (cl - s) * 5), q0, q1, CMap5(q.data + (cr + s) * 5),
-                              cfg.muscl);
-        if (physical(lr.first) && physical(lr.second)) {
-          qL = lr.first;
-          qR = lr.second;
-        }
-      }
-      const Eigen::Map<const Vec3> S(m.face(d, i, j, k));
-      const double area = S.norm();
-      const double vol = 0.5 * (m.volume.raw()[cl] + m.volume.raw()[cr]);
-      const double floor =
-          dissipation_ur_floor(cfg, 0.5 * (q0 + q1), area, vol, q1[kP] - q0[kP]);
-      const Vec5 f = roe.flux(qL, qR, S, face_vgn(gm, m, d, i, j, k), floor);
-      const int t = (d == 0 ? i : (d == 1 ? j : k));
-      if (t > 0) Map5(res(i - e[0], j - e[1], k - e[2])) += f;
-      if (t < n[d]) Map5(res(i, j, k)) -= f;
-    });
-  }
+  face_residual<false>(cfg, TimeLevels::Steady, m, gm, q, {}, {}, {}, res);
+}
+
+void block_residual(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMetrics& m,
+                    const GridMotion& gm, const mesh::CellView& q, const mesh::CellView& grad,
+                    const mesh::CellView& vw_n, const mesh::CellView& vw_nm1,
+                    const mesh::CellView& res) {
+  if (cfg.viscous)
+    face_residual<true>(cfg, levels, m, gm, q, grad, vw_n, vw_nm1, res);
+  else
+    face_residual<false>(cfg, levels, m, gm, q, grad, vw_n, vw_nm1, res);
 }
 
 void cell_gradients(const mesh::BlockMetrics& m, const mesh::CellView& q,
                     const mesh::CellView& grad) {
+  // One pass over the cells, each gathering its six faces in the order of a face sweep per
+  // direction (low face -, high face +, directions 0, 1, 2), so the sums are the same
+  // floating-point operations as scattering face by face, and grad is written once.
   const mesh::Ijk& n = m.cells;
+  const long sq[3] = {q.stride(0), q.stride(1), q.stride(2)};
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)
       for (int i = 0; i < n[0]; ++i) {
-        double* g = grad(i, j, k);
-        for (int c = 0; c < kNumGradients; ++c) g[c] = 0.0;
-      }
-  for (int d = 0; d < 3; ++d) {
-    const mesh::Ijk e = step(d);
-    const long s = q.stride(d);
-    for_each_face(n, d, [&](int i, int j, int k) {
-      const long cr = q.cell(i, j, k), cl = cr - s;
-      const double* S = m.face(d, i, j, k);
-      double f[kNumGradients];
-      for (int v = 0; v < 4; ++v) {
-        const double qf = 0.5 * (q.data[cl * 5 + 1 + v] + q.data[cr * 5 + 1 + v]);
-        for (int x = 0; x < 3; ++x) f[3 * v + x] = qf * S[x];
-      }
-      const int t = (d == 0 ? i : (d == 1 ? j : k));
-      if (t > 0) {
-        double* g = grad(i - e[0], j - e[1], k - e[2]);
-        for (int c = 0; c < kNumGradients; ++c) g[c] += f[c];
-      }
-      if (t < n[d]) {
-        double* g = grad(i, j, k);
-        for (int c = 0; c < kNumGradients; ++c) g[c] -= f[c];
-      }
-    });
-  }
-  for (int k = 0; k < n[2]; ++k)
-    for (int j = 0; j < n[1]; ++j)
-      for (int i = 0; i < n[0]; ++i) {
+        const long c = q.cell(i, j, k);
+        double g[kNumGradients];
+        for (int v = 0; v < kNumGradients; ++v) g[v] = 0.0;
+        for (int d = 0; d < 3; ++d) {
+          const int up[3] = {i + (d == 0), j + (d == 1), k + (d == 2)};
+          const double* s_lo = m.face(d, i, j, k);
+          const double* s_hi = m.face(d, up[0], up[1], up[2]);
+          const double* qm = q.data + (c - sq[d]) * 5 + 1;
+          const double* q0 = q.data + c * 5 + 1;
+          const double* qp = q.data + (c + sq[d]) * 5 + 1;
+          for (int v = 0; v < 4; ++v) {
+            const double lo = 0.5 * (qm[v] + q0[v]), hi = 0.5 * (q0[v] + qp[v]);
+            for (int x = 0; x < 3; ++x) {
+              g[3 * v + x] -= lo * s_lo[x];
+              g[3 * v + x] += hi * s_hi[x];
+            }
+          }
+        }
         const double inv = 1.0 / m.volume(i, j, k, 0);
-        double* g = grad(i, j, k);
-        for (int c = 0; c < kNumGradients; ++c) g[c] *= inv;
+        double* out = grad(i, j, k);
+        for (int v = 0; v < kNumGradients; ++v) out[v] = g[v] * inv;
       }
 }
 
@@ -168,20 +239,23 @@ void viscous_residual(const FlowConfig& cfg, const mesh::BlockMetrics& m,
                       const mesh::CellView& q, const mesh::CellView& grad,
                       const mesh::CellView& res) {
   const mesh::Ijk& n = m.cells;
-  for (int d = 0; d < 3; ++d) {
-    const mesh::Ijk e = step(d);
-    const long s = q.stride(d);
-    for_each_face(n, d, [&](int i, int j, int k) {
-      const long cr = q.cell(i, j, k), cl = cr - s;
-      const PrimitiveGradient g = face_gradient(m, q, grad, cl, cr);
-      const Eigen::Map<const Vec3> S(m.face(d, i, j, k));
-      const Vec5 fv =
-          viscous_flux(cfg.gas, 0.5 * (CMap5(q.data + cl * 5) + CMap5(q.data + cr * 5)), g, S);
-      const int tt = (d == 0 ? i : (d == 1 ? j : k));
-      if (tt > 0) Map5(res(i - e[0], j - e[1], k - e[2])) -= fv;
-      if (tt < n[d]) Map5(res(i, j, k)) += fv;
-    });
-  }
+  const kernels::Constants kc(cfg);
+  const double* xc = m.centre.raw().data();
+  const long strides[3] = {q.stride(0), q.stride(1), q.stride(2)};
+  const long rstrides[3] = {res.stride(0), res.stride(1), res.stride(2)};
+  for_each_face_by_plane(n, no_plane, no_plane, [&](int d, int i, int j, int k) {
+    const long cr = q.cell(i, j, k), cl = cr - strides[d];
+    const Vec3 dr(xc[3 * cr] - xc[3 * cl], xc[3 * cr + 1] - xc[3 * cl + 1],
+                  xc[3 * cr + 2] - xc[3 * cl + 2]);
+    const Eigen::Map<const Vec3> S(m.s[d].data() + 3 * m.face_index(d, i, j, k));
+    const Vec5 fv = kernels::viscous_flux(kc, grad.data + cl * kNumGradients,
+                                          grad.data + cr * kNumGradients, CMap5(q.data + cl * 5),
+                                          CMap5(q.data + cr * 5), dr, S);
+    const long rr = res.cell(i, j, k);
+    const int tt = (d == 0 ? i : (d == 1 ? j : k));
+    if (tt > 0) Map5(res.data + (rr - rstrides[d]) * 5) -= fv;
+    if (tt < n[d]) Map5(res.data + rr * 5) += fv;
+  });
 }
 
 void volume_times_conservative(const FlowConfig& cfg, const mesh::BlockMetrics& m,
@@ -197,29 +271,36 @@ void time_residual(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMe
                    const mesh::CellView& q, const mesh::CellView& vw_n,
                    const mesh::CellView& vw_nm1, const mesh::CellView& res) {
   if (levels == TimeLevels::Steady) return;
-  const mesh::Ijk& n = m.cells;
-  const double dt = cfg.dt;
-  for (int k = 0; k < n[2]; ++k)
-    for (int j = 0; j < n[1]; ++j)
-      for (int i = 0; i < n[0]; ++i) {
-        const Vec5 vw = m.volume(i, j, k, 0) * to_conservative(cfg.gas, CMap5(q(i, j, k)));
-        if (levels == TimeLevels::Bdf1)
-          Map5(res(i, j, k)) += (vw - CMap5(vw_n(i, j, k))) / dt;
-        else
-          Map5(res(i, j, k)) +=
-              (3.0 * vw - 4.0 * CMap5(vw_n(i, j, k)) + CMap5(vw_nm1(i, j, k))) / (2.0 * dt);
-      }
+  const kernels::Constants kc(cfg);
+  for (int k = 0; k < m.cells[2]; ++k)
+    time_residual_plane(kc, levels, cfg.dt, m, q, vw_n, vw_nm1, res, k);
 }
 
 void local_time_steps(const FlowConfig& cfg, const mesh::BlockMetrics& m, const GridMotion& gm,
                       const mesh::CellView& q, const mesh::CellView& dtau) {
+  // Per cell: lambda = sum_d |S_d| (|u'| + c') (preconditioned_spectral_radius with the Ur of
+  // face_reference_velocity and the floor of face_ur_floor) + viscous_spectral_radius, at the
+  // mean S_d and vgn of the cell's two faces of direction d; the cell's scalars once.
   const mesh::Ijk& n = m.cells;
+  const kernels::Constants kc(cfg);
+  const bool precondition = cfg.roe.precondition, viscous = cfg.viscous;
+  const double cfl = cfg.cfl;
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)
       for (int i = 0; i < n[0]; ++i) {
         const CMap5 qc(q(i, j, k));
         const double vol = m.volume(i, j, k, 0);
         const double dp = cell_pressure_jump(q, i, j, k);
+        const Vec3 u = velocity(qc);
+        const double u2 = u.squaredNorm();
+        const double c2 = kc.gamma * kc.R * qc[kT], inv_c2 = 1.0 / c2;
+        const double rt = kc.R * qc[kT], inv_pv = 1.0 / (qc[kP] * vol);
+        const double mu = kc.mu(qc[kT]);
+        // (nu / dx)^2 = (nu |S| / V)^2 = (mu R T |S| / (p V))^2; 1/rho = R T / p.
+        const double nu_v = mu * rt * inv_pv;
+        const double floor2 =
+            std::max(std::max(kc.eps2, std::abs(dp) * rt * vol * inv_pv), kc.unsteady2);
+        const double visc = viscous ? kc.visc_radius * mu * rt * inv_pv : 0.0;
         double lambda = 0.0;
         for (int d = 0; d < 3; ++d) {
           mesh::Ijk hi{i, j, k};
@@ -228,15 +309,14 @@ void local_time_steps(const FlowConfig& cfg, const mesh::BlockMetrics& m, const 
           const Vec3 S = 0.5 * (s0 + s1);
           const double vgn =
               0.5 * (face_vgn(gm, m, d, i, j, k) + face_vgn(gm, m, d, hi[0], hi[1], hi[2]));
-          const double area = S.norm();
-          const double u_rel = velocity(qc).dot(S) / area - vgn / area;
-          const double ur = face_reference_velocity(cfg.gas, qc, u_rel,
-                                                    face_ur_floor(cfg, qc, area, vol, dp),
-                                                    cfg.roe.precondition);
-          lambda += preconditioned_spectral_radius(cfg.gas, qc, S, vgn, ur);
-          if (cfg.viscous) lambda += viscous_spectral_radius(cfg.gas, qc, S, vol);
+          const double s2 = S.squaredNorm(), area = std::sqrt(s2);
+          const double U = (u.dot(S) - vgn) / area;
+          double f2 = floor2;
+          if (viscous) f2 = std::max(f2, (nu_v * area) * (nu_v * area));
+          const double ur_2 = kernels::ur2(precondition, c2, u2, U, f2);
+          lambda += kernels::spectral_radius(area, U, ur_2, c2, inv_c2) + visc * s2;
         }
-        dtau(i, j, k, 0) = cfg.cfl * vol / lambda;
+        dtau(i, j, k, 0) = cfl * vol / lambda;
       }
 }
 
