@@ -9,6 +9,8 @@
 #                                     today: the preconditioned AF-ADI diverges, see the test)
 #   flow_flat_plate    [.solver-bug]  Blasius c_f with the default Ur floor (fails today)
 #   flow_mms           [.solver-bug]  NS orders at Re = 20 (pressure 1.38 today: viscous Ur floor)
+#   flow_mms           [.mms64] MMS orders on 16/32/64 cells per block, the 0.1 band
+#                               (~30 min CPU each; only with FLAPWING_VERIFY_MMS64=1)
 # (the [.solver-bug] ones only with FLAPWING_VERIFY_KNOWN_BUGS=1)
 # Usage: tools/verify_flow.sh [build-dir]   (default build-verify); FLAPWING_VERBOSE=1 for
 # residual histories. Expect ~10-15 min on one core.
@@ -31,6 +33,9 @@ run flow_cavity "[.long]"
 run flow_mms "[.long]"
 run flow_cylinder_mach "[.long]"
 run flow_diagonal_adi "[.long]"
+if [[ ${FLAPWING_VERIFY_MMS64:-0} == 1 ]]; then
+  run flow_mms "[.mms64]"
+fi
 if [[ ${FLAPWING_VERIFY_KNOWN_BUGS:-0} == 1 ]]; then
   run flow_cylinder_mach "[.solver-bug]"
   run flow_flat_plate "[.solver-bug]"

@@ -194,10 +194,10 @@ MmsResult run_mms(int n, bool viscous, int max_iter, double kappa, bool truncati
 // Observed orders of the converged solution error between successive grids (printed); on the
 // finest pair every variable within `tol` of 2.
 void check_orders(bool viscous, const std::vector<int>& ns, double kappa, double tol,
-                  double re = 20.0) {
+                  double re = 20.0, double min_drop = 9.0) {
   std::vector<MmsResult> r;
   for (int n : ns) r.push_back(run_mms(n, viscous, 2000, kappa, false, re));
-  for (std::size_t g = 0; g < r.size(); ++g) CHECK(r[g].drop >= 9.0);
+  for (std::size_t g = 0; g < r.size(); ++g) CHECK(r[g].drop >= min_drop);
   for (std::size_t g = 1; g < r.size(); ++g)
     for (int c = 0; c < 5; ++c) {
       const double order =
@@ -265,6 +265,21 @@ TEST_CASE("flow: MMS three grids 8-16-32 per block - Euler", "[.long][flow][mms]
 // u 2.02, v 2.02, w 2.09, T 1.88 (8/16: T 1.56). ~2 min.
 TEST_CASE("flow: MMS three grids 8-16-32 per block - Navier-Stokes", "[.long][flow][mms]") {
   check_orders(true, {8, 16, 32}, -1.0, 0.2, 200.0);
+}
+
+// The issue-4 criterion itself (within 0.1 of 2, L2, every variable, finest pair) on 16/32/64
+// cells per block (524,288 cells on the finest grid), kappa = -1. The 64 grid reaches 8.7
+// decades in the 2000 iterations (the iteration error is then ~1e-9 of the initial residual,
+// four decades below the discretisation error), so 8 decades are required here. Measured
+// (Euler, 2026-12-15): 32/64 p 2.097, u 1.911, v 1.916, w 2.034, T 1.982 (16/32: 2.084 1.884
+// 1.756 1.941 1.848); 81 min on a shared core (~30 min CPU). Tag [.mms64]: not in
+// tools/verify_flow.sh's default run (FLAPWING_VERIFY_MMS64=1 adds it).
+TEST_CASE("flow: MMS three grids 16-32-64 per block - Euler", "[.mms64][flow][mms]") {
+  check_orders(false, {16, 32, 64}, -1.0, 0.1, 20.0, 8.0);
+}
+
+TEST_CASE("flow: MMS three grids 16-32-64 per block - Navier-Stokes", "[.mms64][flow][mms]") {
+  check_orders(true, {16, 32, 64}, -1.0, 0.1, 200.0, 8.0);
 }
 
 // Re = 20: nu |S| / V = 0.4 / 0.8 / 1.6 on 8/16/32 cells per block exceeds |u|, so Ur (and with
