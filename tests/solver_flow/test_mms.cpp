@@ -272,7 +272,9 @@ TEST_CASE("flow: MMS three grids 8-16-32 per block - Navier-Stokes", "[.long][fl
 // decades in the 2000 iterations (the iteration error is then ~1e-9 of the initial residual,
 // four decades below the discretisation error), so 8 decades are required here. Measured
 // (Euler, 2026-12-15): 32/64 p 2.097, u 1.911, v 1.916, w 2.034, T 1.982 (16/32: 2.084 1.884
-// 1.756 1.941 1.848); 81 min on a shared core (~30 min CPU). Tag [.mms64]: not in
+// 1.756 1.941 1.848); 81 min on a shared core (~30 min CPU). Navier-Stokes at Re = 200:
+// 32/64 p 1.950, u 1.952, v 1.942, w 2.095, T 1.986 (16/32: 2.015 1.969 1.815 2.059 1.892),
+// 64 grid 8.78 decades, ~38 min on one core. Tag [.mms64]: not in
 // tools/verify_flow.sh's default run (FLAPWING_VERIFY_MMS64=1 adds it).
 TEST_CASE("flow: MMS three grids 16-32-64 per block - Euler", "[.mms64][flow][mms]") {
   check_orders(false, {16, 32, 64}, -1.0, 0.1, 20.0, 8.0);
