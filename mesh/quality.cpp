@@ -119,6 +119,42 @@ double GridQuality::max_stretching_any() const {
   return std::max({max_stretching[0], max_stretching[1], max_stretching[2]});
 }
 
+namespace {
+
+// Stretching across the interfaces of block b: the cells on both sides of each interface face,
+// their lengths normal to the interface (the donor's own direction on its side).
+void interface_stretching(const MultiBlock& mb, const Block& b, GridQuality& q) {
+  for (const Interface& itf : b.interfaces) {
+    const Block& d = mb.blocks[itf.donor];
+    if (!d.has_coordinates()) continue;
+    const int dir = face_dir(itf.face), ddir = face_dir(itf.donor_face);
+    const int t0 = (dir + 1) % 3, t1 = (dir + 2) % 3;
+    const NodeRange r = sorted(itf.range);
+    const IndexMap map = itf.index_map();
+    for (int c1 = r.lo[t1]; c1 < r.hi[t1]; ++c1)
+      for (int c0 = r.lo[t0]; c0 < r.hi[t0]; ++c0) {
+        Ijk c{0, 0, 0}, f2{0, 0, 0};  // this side's cell; the face centre in doubled indices
+        c[dir] = face_is_max(itf.face) ? b.cells[dir] - 1 : 0;
+        f2[dir] = 2 * r.lo[dir];
+        c[t0] = c0, f2[t0] = 2 * c0 + 1;
+        c[t1] = c1, f2[t1] = 2 * c1 + 1;
+        const Ijk g2 = map.map_doubled(f2);
+        Ijk e{0, 0, 0};  // the donor cell
+        for (int a = 0; a < 3; ++a) e[a] = (g2[a] - 1) / 2;
+        e[ddir] = face_is_max(itf.donor_face) ? d.cells[ddir] - 1 : 0;
+        const double la = cell_lengths(b, c)[dir], lb = cell_lengths(d, e)[ddir];
+        if (!(la > 0.0 && lb > 0.0)) continue;
+        const double s = std::max(la / lb, lb / la);
+        if (s > q.max_stretching[dir]) {
+          q.max_stretching[dir] = s;
+          q.max_stretching_at[dir] = {b.id, c};
+        }
+      }
+  }
+}
+
+}  // namespace
+
 GridQuality grid_quality(const MultiBlock& mb) {
   GridQuality q;
   q.min_volume = q.min_first_cell = std::numeric_limits<double>::infinity();
@@ -126,6 +162,7 @@ GridQuality grid_quality(const MultiBlock& mb) {
   for (const Block& b : mb.blocks) {
     if (!b.has_coordinates()) continue;
     q.cells += b.num_cells();
+    interface_stretching(mb, b, q);
     std::vector<V3> len(std::size_t(b.num_cells()));
     auto at = [&](int i, int j, int k) -> V3& {
       return len[(std::size_t(k) * b.cells[1] + j) * b.cells[0] + i];
@@ -149,8 +186,11 @@ GridQuality grid_quality(const MultiBlock& mb) {
             Ijk n{i, j, k};
             if (++n[d] >= b.cells[d]) continue;
             const double a = at(i, j, k)[d], c = at(n[0], n[1], n[2])[d];
-            if (a > 0.0 && c > 0.0)
-              q.max_stretching[d] = std::max(q.max_stretching[d], std::max(a / c, c / a));
+            if (!(a > 0.0 && c > 0.0)) continue;
+            if (const double r = std::max(a / c, c / a); r > q.max_stretching[d]) {
+              q.max_stretching[d] = r;
+              q.max_stretching_at[d] = {b.id, {i, j, k}};
+            }
           }
     for (const Patch& p : b.patches) {
       q.boundary_nodes += patch_nodes(p);
@@ -170,7 +210,13 @@ std::string GridQuality::report(const MultiBlock& mb) const {
   if (min_volume_at.block >= 0) s << cell_name(mb.blocks[min_volume_at.block], min_volume_at.cell);
   s << "), max " << max_volume << "\n";
   s << "max aspect ratio " << max_aspect_ratio << ", max stretching i/j/k " << max_stretching[0]
-    << " / " << max_stretching[1] << " / " << max_stretching[2] << "\n";
+    << " / " << max_stretching[1] << " / " << max_stretching[2]
+    << " (within blocks and across interfaces)\n";
+  for (int d = 0; d < 3; ++d)
+    if (max_stretching_at[d].block >= 0)
+      s << "  max stretching "
+        << "ijk"[d] << " at "
+        << cell_name(mb.blocks[max_stretching_at[d].block], max_stretching_at[d].cell) << "\n";
   s << "wall: first cell height " << min_first_cell << " .. " << max_first_cell
     << ", min orthogonality (cos) " << min_wall_orthogonality << "\n";
   return s.str();

@@ -20,8 +20,12 @@ struct GridQuality {
   CellRef min_volume_at;
   double max_aspect_ratio = 0.0;  // max over cells of (longest / shortest face-to-face length)
   // Max ratio of the face-to-face lengths of neighbouring cells along each index direction,
-  // within blocks, max(r, 1/r).
+  // max(r, 1/r): within blocks and across the 1-to-1 interfaces (block cuts and the cuts of a
+  // block onto itself such as the wake cut, in the direction normal to the interface), so that
+  // a jump of the spacing at a block junction counts. max_stretching_at: the first cell of the
+  // pair (for a pair across an interface: the cell on the side that owns the interface).
   double max_stretching[3] = {0.0, 0.0, 0.0};
+  CellRef max_stretching_at[3];
   // Min over wall faces of cos(angle) between the face normal and the line from the face
   // centre to the opposite face centre of the wall cell (1 = orthogonal).
   double min_wall_orthogonality = 1.0;

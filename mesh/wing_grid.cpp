@@ -31,22 +31,22 @@ const char* wing_level_name(WingLevel level) {
 }
 
 WingGridSpec wing_grid_spec(WingLevel level) {
-  WingGridSpec s;
+  WingGridSpec s;  // the coarse level
   switch (level) {
-    case WingLevel::Coarse:  // 56 x 54 x 9 = 27,216 cells, 8 blocks
+    case WingLevel::Coarse:  // 62 x 50 x (3 + 6) = 27,900 cells, 8 blocks
       break;
-    case WingLevel::Medium:  // 88 x 52 x 22 = 100,672 cells, 8 blocks
-      s.n_section = 28, s.n_wake = 16, s.n_normal = 52, s.n_span = 12, s.n_outboard = 10;
-      s.tip_spacing = 0.02;
+    case WingLevel::Medium:  // 80 x 50 x (8 + 17) = 100,000 cells, 8 blocks
+      s.n_section = 17, s.n_wake = 23, s.n_normal = 50, s.n_span = 8, s.n_outboard = 17;
+      s.le_spacing = 0.015, s.te_spacing = 0.06, s.tip_spacing = 0.2;
       break;
-    case WingLevel::Paper:  // 152 x 52 x 49 = 387,296 cells, 16 blocks
-      s.n_section = 44, s.n_wake = 32, s.n_normal = 52, s.n_span = 24, s.n_outboard = 25;
-      s.tip_spacing = 0.015;
+    case WingLevel::Paper:  // 162 x 56 x (18 + 25) = 390,096 cells, 16 blocks
+      s.n_section = 51, s.n_wake = 30, s.n_normal = 56, s.n_span = 18, s.n_outboard = 25;
+      s.le_spacing = 0.005, s.te_spacing = 0.02, s.tip_spacing = 0.05;
       s.normal_blocks = 2;
       break;
-    case WingLevel::Fine:  // 208 x 72 x 80 = 1,198,080 cells, 24 blocks
-      s.n_section = 64, s.n_wake = 40, s.n_normal = 72, s.n_span = 42, s.n_outboard = 38;
-      s.tip_spacing = 0.01;
+    case WingLevel::Fine:  // 328 x 64 x (26 + 31) = 1,196,544 cells, 24 blocks
+      s.n_section = 128, s.n_wake = 36, s.n_normal = 64, s.n_span = 26, s.n_outboard = 31;
+      s.le_spacing = 0.002, s.te_spacing = 0.01, s.tip_spacing = 0.02;
       s.normal_blocks = 2;
       s.span_blocks = 2;
       break;
@@ -62,13 +62,16 @@ void check_spec(const WingGridSpec& s) {
   };
   need(s.thickness > 0.0 && s.thickness <= 0.3, "thickness must be in (0, 0.3]");
   need(s.chord > 0.0 && s.semi_span > 0.0, "chord and semi_span must be positive");
+  need(s.wake_growth >= 1.0 && s.wake_growth <= 100.0, "wake_growth must be in [1, 100]");
   need(s.far_field >= 15.0, "far_field must be at least 15 chords");
   need(s.first_cell > 0.0 && s.first_cell < 0.05, "first_cell must be in (0, 0.05) chords");
-  need(s.te_clustering >= 0.0 && s.te_clustering < 1.0, "te_clustering must be in [0, 1)");
+  need(
+      s.le_spacing > 0.0 && s.te_spacing > 0.0 && (s.le_spacing + s.te_spacing) * s.n_section < 4.0,
+      "le_spacing and te_spacing must be positive and fit n_section");
   need(s.n_span >= 2 && s.n_outboard >= 2, "n_span and n_outboard must be at least 2");
   need(s.span_blocks >= 1 && s.n_span / s.span_blocks >= 2, "too many span blocks");
   need(s.normal_blocks >= 1 && s.n_normal / s.normal_blocks >= 2, "too many normal blocks");
-  const double tip = s.tip_length > 0.0 ? s.tip_length : s.thickness;
+  const double tip = s.tip_length > 0.0 ? s.tip_length : 2.0 * s.thickness;
   need(tip < s.semi_span / s.chord, "tip_length must be shorter than the span");
   need(s.tip_spacing > 0.0 && s.tip_spacing * s.n_span < s.semi_span / s.chord,
        "tip_spacing too large for n_span");
@@ -86,22 +89,26 @@ std::vector<double> span_stations(const WingGridSpec& s) {
   return y;
 }
 
-// Section thickness factor: 1 inboard, sqrt(1 - eta^2) over the rounded tip, 0 beyond it.
+// Section thickness factor: 1 inboard, cos(pi eta / 2) over the tip cap, 0 beyond it. The
+// cap joins the wing with zero slope and closes with the finite slope pi / (2 tip_length), so
+// that neighbouring stations of the cap differ little in shape and the spanwise cell lengths
+// stay smooth up to the tip (an elliptic cap, infinitely steep at the tip, cannot).
 double thickness_factor(double y, double b, double tip) {
   if (y >= b) return 0.0;
   const double eta = (y - (b - tip)) / tip;
-  return eta <= 0.0 ? 1.0 : std::sqrt(std::max(0.0, 1.0 - eta * eta));
+  return eta <= 0.0 ? 1.0 : std::cos(0.5 * M_PI * std::min(eta, 1.0));
 }
 
 Block wing_zone(const WingGridSpec& s) {
   const double b = s.semi_span / s.chord;
-  const double tip = s.tip_length > 0.0 ? s.tip_length : s.thickness;
+  const double tip = s.tip_length > 0.0 ? s.tip_length : 2.0 * s.thickness;
   const auto y = span_stations(s);
   SectionSpec sec;
   sec.thickness = s.thickness;
   sec.height = std::sqrt(1.0 + s.far_field);
   sec.first_cell = s.first_cell;
-  sec.te_clustering = s.te_clustering;
+  sec.le_spacing = s.le_spacing;
+  sec.te_spacing = s.te_spacing;
   sec.wake_growth = s.wake_growth;
   sec.n_section = s.n_section;
   sec.n_wake = s.n_wake;

@@ -55,12 +55,14 @@ cplx surface(const SectionSpec& sp, double s) {
 Wall upper_wall(const SectionSpec& sp, double x0) {
   Wall w;
   const double xi_te = std::sqrt(1.0 - x0);
-  const double a = sp.te_clustering;
-  // Section: xi = xi_te g(u), g(u) = (1 - a) u + a sin(pi u / 2): sine clustering towards the
-  // trailing edge blended with uniform spacing in zeta (whose image clusters at the LE).
+  // Section: Re zeta from 0 to xi_te by the two-sided distribution whose end spacings give the
+  // asked physical ones on the full section, where |dz/dzeta| = 2 |zeta| is 2 sqrt(x0) at the
+  // leading edge and 2 xi_te at the trailing edge; thinner stations (the tip) share it.
+  const double x1 = 0.5 * naca00_le_radius(sp.thickness), xi1 = std::sqrt(1.0 - x1);
+  const auto u = two_sided_points(1.0, sp.le_spacing / (2.0 * std::sqrt(x1) * xi1),
+                                  sp.te_spacing / (2.0 * xi1 * xi1), sp.n_section);
   for (int m = 0; m <= sp.n_section; ++m) {
-    const double u = double(m) / sp.n_section;
-    const double xi = xi_te * ((1.0 - a) * u + a * std::sin(0.5 * M_PI * u));
+    const double xi = xi_te * u[m];
     double lo = 0.0, hi = 1.0;  // Re sqrt(surface(s) - x0) increases with s
     for (int it = 0; it < 80; ++it) {
       const double mid = 0.5 * (lo + hi);
@@ -82,7 +84,7 @@ Wall upper_wall(const SectionSpec& sp, double x0) {
     const double x = 1.0 + xw[q];
     w.zeta.push_back({q == sp.n_wake ? sp.height : std::sqrt(x - x0), 0.0});
     w.x_phys.push_back(x);
-    w.first.push_back(sp.first_cell * (1.0 + xw[q] / sp.wake_growth));
+    w.first.push_back(sp.first_cell);  // set from the line lengths in make_section_grid
   }
   // Tilt of the wall normal, tapered to zero over the aft 40 % of the section so that the
   // lines do not cross at the trailing-edge kink; capped at 45 degrees.
@@ -110,6 +112,16 @@ SectionGrid make_section_grid(const SectionSpec& sp) {
   g.nj = sp.n_normal;
   g.xz.resize(std::size_t(g.ni + 1) * (g.nj + 1));
   const double H = sp.height;
+  // Wake-cut first cell: first_cell (L / L_te)^p along the wake, L the length of the grid line
+  // from the cut to the far field, so that it reaches wake_growth first_cell at the outflow.
+  // With the first cell proportional to a power of L, which varies slowly from line to line,
+  // neighbouring lines keep nearly the same distribution: no skew far from the cut (a first
+  // cell growing faster than the lines' lengths tilts the outer rows of cells).
+  auto line_length = [&](int m) {
+    return arc(w.zeta[m].real(), H) - arc(w.zeta[m].real(), w.zeta[m].imag());
+  };
+  const double l_te = line_length(sp.n_section), l_out = line_length(half);
+  const double p = std::log(sp.wake_growth) / std::log(l_out / l_te);
   const double decay = 0.1;  // height (in zeta) over which the lines turn from normal to vertical
   for (int m = 0; m <= half; ++m) {
     const double xi = w.zeta[m].real(), eta_w = w.zeta[m].imag();
@@ -117,8 +129,8 @@ SectionGrid make_section_grid(const SectionSpec& sp) {
     // First cell as asked, but never above half the uniform spacing (large first cells far
     // down the wake would otherwise make the spacing shrink outwards).
     const double length = arc(xi, H) - f0;
-    const auto s =
-        geometric_points(length, std::min(w.first[m], 0.5 * length / sp.n_normal), sp.n_normal);
+    const double first = m > sp.n_section ? w.first[m] * std::pow(length / l_te, p) : w.first[m];
+    const auto s = geometric_points(length, first, sp.n_normal);
     for (int j = 0; j <= sp.n_normal; ++j) {
       double d = (j == sp.n_normal) ? H - eta_w : arc_inverse(xi, f0 + s[j], eta_w, H) - eta_w;
       const double tf = w.tilt[m] * std::exp(-d / decay);

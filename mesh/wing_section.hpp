@@ -11,8 +11,10 @@ struct SectionSpec {
   double scale = 1.0;       // thickness factor tau in [0, 1] (0: the chord line)
   double height = 4.0;      // H: far field at |z - x0| >= H^2
   double first_cell = 5e-4;
-  double te_clustering = 0.8;
-  double wake_growth = 0.05;
+  // Chordwise spacing / c at the leading edge (arc length) and at the trailing edge of the
+  // full-thickness section (scale 1); every station takes the same distribution of Re zeta.
+  double le_spacing = 0.01, te_spacing = 0.03;
+  double wake_growth = 4.0;  // wake-cut first cell at the outflow / first_cell
   int n_section = 16, n_wake = 12, n_normal = 52;
 };
 
