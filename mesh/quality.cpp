@@ -93,8 +93,10 @@ void wall_faces(const Block& b, const Patch& p, GridQuality& q) {
       cell_face(b, c, d, hi ? 0 : 1, o, co, so);
       const V3 line{co[0] - cw[0], co[1] - cw[1], co[2] - cw[2]};
       const double orth = std::abs(dot(line, sw)) / (norm(line) * norm(sw));
+      if (orth < q.min_wall_orthogonality) q.min_wall_orthogonality_at = {b.id, c};
       q.min_wall_orthogonality = std::min(q.min_wall_orthogonality, orth);
       const double h = cell_volume(b, c[0], c[1], c[2]) / norm(sw);
+      if (h > q.max_first_cell) q.max_first_cell_at = {b.id, c};
       q.max_first_cell = std::max(q.max_first_cell, h);
       q.min_first_cell = std::min(q.min_first_cell, h);
     }
@@ -219,6 +221,13 @@ std::string GridQuality::report(const MultiBlock& mb) const {
         << cell_name(mb.blocks[max_stretching_at[d].block], max_stretching_at[d].cell) << "\n";
   s << "wall: first cell height " << min_first_cell << " .. " << max_first_cell
     << ", min orthogonality (cos) " << min_wall_orthogonality << "\n";
+  if (min_wall_orthogonality_at.block >= 0)
+    s << "  min orthogonality at "
+      << cell_name(mb.blocks[min_wall_orthogonality_at.block], min_wall_orthogonality_at.cell)
+      << "\n";
+  if (max_first_cell_at.block >= 0)
+    s << "  max first cell at "
+      << cell_name(mb.blocks[max_first_cell_at.block], max_first_cell_at.cell) << "\n";
   return s.str();
 }
 

@@ -29,7 +29,9 @@ struct GridQuality {
   // Min over wall faces of cos(angle) between the face normal and the line from the face
   // centre to the opposite face centre of the wall cell (1 = orthogonal).
   double min_wall_orthogonality = 1.0;
+  CellRef min_wall_orthogonality_at;
   double max_first_cell = 0.0, min_first_cell = 0.0;  // wall cell height V / A
+  CellRef max_first_cell_at;
 
   double max_stretching_any() const;
   std::string report(const MultiBlock& mb) const;  // a few lines of text

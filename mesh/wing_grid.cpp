@@ -33,20 +33,22 @@ const char* wing_level_name(WingLevel level) {
 WingGridSpec wing_grid_spec(WingLevel level) {
   WingGridSpec s;  // the coarse level
   switch (level) {
-    case WingLevel::Coarse:  // 62 x 50 x (3 + 6) = 27,900 cells, 8 blocks
+    case WingLevel::Coarse:  // 64 x 52 x (3 + 9) = 39,936 cells, 8 blocks
+      s.tip_length = 1.5;
       break;
-    case WingLevel::Medium:  // 80 x 50 x (8 + 17) = 100,000 cells, 8 blocks
-      s.n_section = 17, s.n_wake = 23, s.n_normal = 50, s.n_span = 8, s.n_outboard = 17;
-      s.le_spacing = 0.015, s.te_spacing = 0.06, s.tip_spacing = 0.2;
+    case WingLevel::Medium:  // 80 x 52 x (8 + 16) = 99,840 cells, 8 blocks
+      s.n_section = 17, s.n_wake = 23, s.n_normal = 52, s.n_span = 8, s.n_outboard = 16;
+      s.le_spacing = 0.015, s.te_spacing = 0.06, s.tip_spacing = 0.2, s.tip_length = 0.48;
       break;
     case WingLevel::Paper:  // 162 x 56 x (18 + 25) = 390,096 cells, 16 blocks
       s.n_section = 51, s.n_wake = 30, s.n_normal = 56, s.n_span = 18, s.n_outboard = 25;
-      s.le_spacing = 0.005, s.te_spacing = 0.02, s.tip_spacing = 0.05;
+      s.le_spacing = 0.005, s.te_spacing = 0.02, s.tip_spacing = 0.05, s.tip_length = 0.36;
       s.normal_blocks = 2;
       break;
     case WingLevel::Fine:  // 328 x 64 x (26 + 31) = 1,196,544 cells, 24 blocks
       s.n_section = 128, s.n_wake = 36, s.n_normal = 64, s.n_span = 26, s.n_outboard = 31;
-      s.le_spacing = 0.002, s.te_spacing = 0.01, s.tip_spacing = 0.02;
+      s.le_spacing = 0.002, s.te_spacing = 0.01, s.tip_spacing = 0.02, s.tip_length = 0.36;
+      s.first_cell = 4.6e-4;
       s.normal_blocks = 2;
       s.span_blocks = 2;
       break;

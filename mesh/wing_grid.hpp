@@ -56,22 +56,22 @@ WingLevel wing_level_from_name(const std::string& name);  // "coarse", ...; Inpu
 const char* wing_level_name(WingLevel level);
 
 struct WingGridSpec {
-  double thickness = 0.12;   // t/c of the NACA 00xx section
-  double chord = 0.1;        // c, m (Heathcote 2008)
-  double semi_span = 0.3;    // b, m
-  double far_field = 15.0;   // R / c: distance of the far field from the wing, >= 15
-  double first_cell = 5e-4;  // wall-normal first cell height / c
+  double thickness = 0.12;     // t/c of the NACA 00xx section
+  double chord = 0.1;          // c, m (Heathcote 2008)
+  double semi_span = 0.3;      // b, m
+  double far_field = 15.0;     // R / c: distance of the far field from the wing, >= 15
+  double first_cell = 4.8e-4;  // wall-normal first cell height / c
   // Spanwise length of the rounded tip / c; 0: t, so that the tip section at the thickest
   // station is a 2:1 half ellipse (t/2 high, t long), which keeps the wall-normal grid lines of
   // the last stations nearer the wall normal than a round (t/2) tip.
   double tip_length = 0.0;
-  double le_spacing = 0.03;  // chordwise spacing / c at the leading edge (arc length)
-  double te_spacing = 0.08;  // chordwise spacing / c at the trailing edge
+  double le_spacing = 0.04;  // chordwise spacing / c at the leading edge (arc length)
+  double te_spacing = 0.12;  // chordwise spacing / c at the trailing edge
   double wake_growth = 4.0;  // wake-cut first cell at the outflow / first_cell (smooth growth)
   // Cells: per side of the section (LE to TE), along each wake cut, wall to far field, along
   // the wing span and from the tip to the spanwise far field.
-  int n_section = 10, n_wake = 21, n_normal = 50, n_span = 3, n_outboard = 6;
-  double tip_spacing = 0.6;  // spanwise spacing at the tip / c (both sides)
+  int n_section = 14, n_wake = 18, n_normal = 52, n_span = 3, n_outboard = 9;
+  double tip_spacing = 0.9;  // spanwise spacing at the tip / c (both sides)
   int span_blocks = 1;       // blocks along the wing span
   int normal_blocks = 1;     // blocks wall to far field
 };

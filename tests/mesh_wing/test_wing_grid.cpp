@@ -1,5 +1,6 @@
 // Wing grid generator: topology, geometry of the section and the tip, clustering and quality.
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cmath>
 
 #include "mesh/naca.hpp"
@@ -63,7 +64,7 @@ TEST_CASE("wing grid: coarse level topology, closed tip, symmetry plane, quality
   const auto q = mesh::grid_quality(mb);
   INFO(q.report(mb));
   CHECK(mb.blocks.size() >= 8);
-  CHECK(q.cells == 62 * 50 * 9);
+  CHECK(q.cells == 64 * 52 * 12);
   CHECK(q.min_volume > 0.0);
   CHECK(q.max_first_cell < 1.01 * spec.first_cell * spec.chord);
   // Families and kinds present, wall only up to the tip, symmetry at y = 0.
@@ -101,84 +102,107 @@ TEST_CASE("wing grid: coarse level topology, closed tip, symmetry plane, quality
   CHECK(worst < 1e-15);
 }
 
-TEST_CASE("wing grid: medium level has about 100k cells and positive volumes", "[unit]") {
-  const auto mb = mesh::make_wing_grid(mesh::wing_grid_spec(mesh::WingLevel::Medium));
-  const auto q = mesh::grid_quality(mb);
-  INFO(q.report(mb));
-  CHECK(q.cells == 80 * 50 * 25);
-  CHECK(q.min_volume > 0.0);
-  CHECK(q.min_wall_orthogonality > 0.9);  // 0.96 with the cosine tip cap
-}
-
 namespace {
-// Max ratio of neighbouring face-to-face lengths along direction d within the blocks, over the
-// pairs of cells that keep away from the tip leading-edge line (the leading edge of the tip
-// station and of the stations beyond it, where the C-grid folds round a zero-thickness edge):
-// cells within `margin` cells of the leading edge in i and in the last `tip_cells` wing cells
-// or the outboard blocks are left out.
-double stretching_off_tip_le(const mesh::MultiBlock& mb, const mesh::WingGridSpec& s, int d,
-                             int margin, int tip_cells) {
-  auto length = [](const mesh::Block& b, int i, int j, int k, int dir) {
-    std::array<double, 3> c[2];
-    for (int side = 0; side < 2; ++side) {
-      c[side] = {0.0, 0.0, 0.0};
-      for (int a = 0; a < 2; ++a)
-        for (int e = 0; e < 2; ++e) {
-          mesh::Ijk p{i, j, k};
-          p[dir] += side;
-          p[(dir + 1) % 3] += a;
-          p[(dir + 2) % 3] += e;
-          for (int r = 0; r < 3; ++r) c[side][r] += 0.25 * b.node(p[0], p[1], p[2])[r];
+// Min over the wall faces inboard of the rounded tip (every node at y <= y_max) of the cosine
+// between the face normal and the line from the face centre to the opposite face centre of
+// the wall cell, as grid_quality measures it.
+double wall_orthogonality_inboard(const mesh::MultiBlock& mb, double y_max) {
+  using V = std::array<double, 3>;
+  auto diff = [](const double* a, const double* b) {
+    return V{a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+  };
+  double worst = 1.0;
+  for (const auto& b : mb.blocks)
+    for (const auto& p : b.patches) {
+      if (p.kind != mesh::BcKind::Wall) continue;
+      REQUIRE(p.face == mesh::Face::JMin);  // the generator's wall is the j = 0 face
+      for (int k = p.range.lo[2]; k < p.range.hi[2]; ++k)
+        for (int i = p.range.lo[0]; i < p.range.hi[0]; ++i) {
+          V c0{}, c1{};
+          bool inboard = true;
+          for (int a = 0; a < 2; ++a)
+            for (int e = 0; e < 2; ++e) {
+              const double *w = b.node(i + a, 0, k + e), *o = b.node(i + a, 1, k + e);
+              inboard = inboard && w[1] <= y_max;
+              for (int r = 0; r < 3; ++r) c0[r] += 0.25 * w[r], c1[r] += 0.25 * o[r];
+            }
+          if (!inboard) continue;
+          const V d1 = diff(b.node(i + 1, 0, k + 1), b.node(i, 0, k));
+          const V d2 = diff(b.node(i, 0, k + 1), b.node(i + 1, 0, k));
+          const V n{d1[1] * d2[2] - d1[2] * d2[1], d1[2] * d2[0] - d1[0] * d2[2],
+                    d1[0] * d2[1] - d1[1] * d2[0]};
+          const V l{c1[0] - c0[0], c1[1] - c0[1], c1[2] - c0[2]};
+          const double dot = n[0] * l[0] + n[1] * l[1] + n[2] * l[2];
+          worst = std::min(
+              worst, std::abs(dot) / (std::hypot(n[0], n[1], n[2]) * std::hypot(l[0], l[1], l[2])));
         }
     }
-    return std::hypot(c[1][0] - c[0][0], c[1][1] - c[0][1], c[1][2] - c[0][2]);
-  };
-  double worst = 0.0;
-  for (const auto& b : mb.blocks) {
-    const bool upper = b.name.rfind("wing_upper", 0) == 0,
-               lower = b.name.rfind("wing_lower", 0) == 0;
-    const bool outboard = b.name.find("outboard") != std::string::npos;
-    // Global k of the block's first cell: the span blocks split n_span evenly.
-    const int k0 =
-        outboard ? s.n_span : (b.name.find("_span2") != std::string::npos ? s.n_span / 2 : 0);
-    auto near_tip_le = [&](int i, int k) {
-      const bool near_le = (upper && i >= b.cells[0] - margin) || (lower && i < margin);
-      return near_le && k0 + k >= s.n_span - tip_cells;
-    };
-    for (int k = 0; k < b.cells[2]; ++k)
-      for (int j = 0; j < b.cells[1]; ++j)
-        for (int i = 0; i < b.cells[0]; ++i) {
-          mesh::Ijk n{i, j, k};
-          if (++n[d] >= b.cells[d]) continue;
-          if (near_tip_le(i, k) || near_tip_le(n[0], n[2])) continue;
-          const double a = length(b, i, j, k, d), c = length(b, n[0], n[1], n[2], d);
-          worst = std::max({worst, a / c, c / a});
-        }
-  }
   return worst;
 }
 }  // namespace
 
-TEST_CASE("wing grid: medium level stretching below 1.2 off the tip leading-edge line",
-          "[verification]") {
-  // Issue 5: smooth stretching, ratio of neighbouring cell sizes below 1.2 along i, j and k,
-  // within the blocks, except at the tip leading-edge line (see
-  // wing_grid.hpp: the C-grid folds round the zero-thickness edge of the closed tip and beyond
-  // it, where the conformal map is singular; there the ratio is bounded separately).
+TEST_CASE("wing grid: medium level has about 100k cells and positive volumes", "[unit]") {
   const auto spec = mesh::wing_grid_spec(mesh::WingLevel::Medium);
   const auto mb = mesh::make_wing_grid(spec);
   const auto q = mesh::grid_quality(mb);
   INFO(q.report(mb));
-  // Not yet reached along i: 1.50 in the wall row at the leading edge of the full sections.
-  CHECK(stretching_off_tip_le(mb, spec, 0, 3, 3) < 1.55);
-  for (int d = 1; d < 3; ++d) {
+  CHECK(q.cells == 80 * 52 * 24);
+  CHECK(q.min_volume > 0.0);
+  // Inboard of the rounded tip the lines leave the wall along its normal (conformal map, tilt
+  // at the wall): cos > 0.9. At the tip's leading edge the lines of the stations at and beyond
+  // the tip lean upstream from the start (wing_grid.hpp), and the last wing cells there reach
+  // cos 0.65 (was 0.96 with the fold).
+  const double y_cap = spec.semi_span - spec.tip_length * spec.chord;
+  CHECK(wall_orthogonality_inboard(mb, y_cap + 1e-12) > 0.9);
+  CHECK(q.min_wall_orthogonality > 0.6);
+}
+
+TEST_CASE("wing grid: medium level stretching below 1.2 everywhere", "[verification]") {
+  // Issue 5: smooth stretching, ratio of neighbouring face-to-face lengths below 1.2 along i,
+  // j and k, within the blocks and across every interface (block cuts, wake cut, the cut
+  // beyond the tip with its leading-edge fold), as grid_quality measures it.
+  const auto mb = mesh::make_wing_grid(mesh::wing_grid_spec(mesh::WingLevel::Medium));
+  const auto q = mesh::grid_quality(mb);
+  INFO(q.report(mb));
+  for (int d = 0; d < 3; ++d) {
     INFO("direction "
          << "ijk"[d]);
-    CHECK(stretching_off_tip_le(mb, spec, d, 3, 3) < 1.2);
+    CHECK(q.max_stretching[d] < 1.2);  // 1.195 / 1.195 / 1.183 measured
   }
-  CHECK(q.max_stretching[2] < 1.2);   // spanwise: everywhere, across the interfaces too
-  CHECK(q.max_stretching[0] < 3.0);   // 2.81 at the tip leading-edge line
-  CHECK(q.max_stretching[1] < 1.25);  // 1.22 there
+}
+
+TEST_CASE("wing grid: coarse level stretching and first cell", "[verification]") {
+  const auto spec = mesh::wing_grid_spec(mesh::WingLevel::Coarse);
+  const auto mb = mesh::make_wing_grid(spec);
+  const auto q = mesh::grid_quality(mb);
+  INFO(q.report(mb));
+  CHECK(q.max_stretching[1] < 1.2);  // 1.195
+  CHECK(q.max_stretching[2] < 1.2);  // 1.148
+  // Open (wing_grid.hpp): 1.219 in the wall row at the leading edge of the last wing cell,
+  // which spans 0.9 c from a full-thickness station to the closed tip.
+  CHECK(q.max_stretching[0] < 1.22);
+  // First cell <= 5e-4 c on every wall face (V / A; wall-normal target 4.8e-4 c).
+  CHECK(q.max_first_cell <= 5e-4 * spec.chord);
+}
+
+TEST_CASE("wing grid: paper level, 390k cells, stretching below 1.2, built in < 10 s",
+          "[verification]") {
+  const auto spec = mesh::wing_grid_spec(mesh::WingLevel::Paper);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto mb = mesh::make_wing_grid(spec);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto q = mesh::grid_quality(mb);
+  INFO(q.report(mb));
+  CHECK(q.cells == 162 * 56 * 43);  // Cho et al. (2016), sec. 5: 389,400 cells
+  CHECK(mb.blocks.size() >= 8);
+  CHECK(q.min_volume > 0.0);
+  for (int d = 0; d < 3; ++d) {
+    INFO("direction "
+         << "ijk"[d]);
+    CHECK(q.max_stretching[d] < 1.2);  // 1.192 / 1.178 / 1.172 measured
+  }
+  CHECK(q.max_first_cell <= 5e-4 * spec.chord);
+  CHECK(secs < 10.0);  // issue 5; 0.15 s measured
 }
 
 TEST_CASE("wing grid: partitions on 2 to 16 ranks within 10 % imbalance", "[unit]") {
