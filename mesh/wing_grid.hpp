@@ -10,41 +10,74 @@
 //    (i, j, k) is right-handed); j runs from the wall (or the cut) to the far field.
 //  - k runs from the root (y = 0) to the tip (y = b) and on to the spanwise far field
 //    (y = b + R). The tip is closed by a cap: the section thickness falls as cos(pi eta / 2)
-//    over the last `tip_length` (default 2 t) of the span and is zero at y = b; beyond the tip the
+//    over the last `tip_length` of the span (default 2 t; the levels: coarse 1.5 c, medium
+//    0.48 c, paper and fine 0.36 c) and is zero at y = b; beyond the tip the
 //    section is the chord line, so there the whole j = 0 face is a 1-to-1 cut onto itself (like the
 //    wake). No hole, no tip block, no zero-volume cell.
 //  - Each station is built by the conformal map z = zeta^2 + x0 (parabolic coordinates, the
 //    classical conformal C-grid construction; Thompson, Warsi & Mastin, Numerical Grid
 //    Generation, 1985, on conformal maps): x0 lies inside the leading edge (half the
-//    leading-edge radius), so the section plus wake unfold to a low bump over the real zeta
-//    axis; lines Im zeta = const are the C-lines, lines of constant i are vertical in zeta
-//    (parabolas in z), tilted at the wall to leave it along the normal; the map keeps angles,
-//    so the grid is orthogonal away from the wall too.
+//    leading-edge radius, x0 = 0 on the chord line), so the section plus wake unfold to a low
+//    bump over the real zeta axis. Far from the wall the lines of constant i are the vertical
+//    lines Re zeta = xi_far[m] (parabolas in z), xi_far a Vinokur two-sided distribution shared
+//    by every station, so the grid is orthogonal there and the same in every station.
+//  - The leading-edge fold. At the wall |dz/dzeta| = 2 |zeta| vanishes at the branch point
+//    zeta = 0, which is the leading edge of the chord line at and beyond the tip: spacings
+//    smooth in zeta there map to wall spacings 1, 3, 5, ... (x = xi^2), while the rows away
+//    from the wall need spacings smooth in zeta; one set of vertical lines cannot serve both.
+//    So (wing_section.cpp) the wall nodes take the arc lengths of the conformal ones with the
+//    first few (the same number on every station) replaced by one geometric progression from
+//    the leading edge, and each line moves from its wall node to xi_far[m] away from the wall:
+//    Re zeta = xi_far + (xi_wall - xi_far) exp(-t / L) (1 + n t / L), t the height above the
+//    wall in zeta, L = 0.75 times the first zeta spacing; n = sqrt(tau) (tau the thickness
+//    factor), so on the wing (n = 1) lines leave the wall along its normal (tilted at the
+//    wall as before) and at and beyond the tip (n = 0) they lean upstream from the start, which
+//    spreads the turn of the first line round the fold over many rows (a turn within a few
+//    rows makes the j lengths of the fold cells jump by up to 1 / cos 45 deg). Nodes sit at the
+//    asked physical distances along each line (its arc length sampled densely). Chosen over a
+//    separate O-type tip block because it keeps one C-H zone: the block splitting, families,
+//    the 1-to-1 wake and outboard cuts, the partitioner, the RBF deformation and the solver
+//    see the same topology as before. Price: at the tip's leading edge the wall lines are not
+//    normal (min orthogonality 0.5-0.75 in the last wing cell there; > 0.9 inboard of the cap).
 //  - Far field: the zeta rectangle |Re| <= H, Im <= H maps to points at |z - x0| >= H^2, so
 //    H^2 = 1 + R/c puts the far field at least R from every point of the wing (16 c upstream,
 //    15 c behind the trailing edge and beyond the tip for R = 15 c).
-//  - Clustering: first cell 5e-4 c at the wall (laminar Re = 30,000), geometric along each
-//    wall-normal line; chordwise Vinokur two-sided distribution of Re zeta with the asked
-//    leading- and trailing-edge spacings; wake: geometric in x from the trailing-edge spacing
-//    (matched) to the outflow, wake-cut first cell growing smoothly with the line length to
-//    wake_growth x first_cell; spanwise geometric from `tip_spacing` at the tip to the root and
-//    to the spanwise far field.
+//  - Clustering: first cell 4.8e-4 c (fine 4.6e-4 c) along each wall-normal line, geometric to
+//    the far field, so that the wall cells' V / A stays <= 5e-4 c everywhere (laminar
+//    Re = 30,000: Blasius delta99 = 5 x / sqrt(Re_x) is 0.0065 c at x = 0.05 c, 7 cells, and
+//    0.020 c at mid-chord, 13 cells); chordwise
+//    Vinokur two-sided distribution with the asked leading- and trailing-edge spacings (its
+//    zeta leading-edge spacing capped at 1.45 / n_section, binding on coarse only); wake:
+//    geometric in x from the trailing-edge spacing (matched) to the outflow, wake-cut first
+//    cell growing smoothly with the line length to wake_growth x first_cell; spanwise
+//    geometric from `tip_spacing` at the tip to the root and to the spanwise far field.
 //  - Blocks: cuts at both trailing edges and the leading edge (4 in i), at the tip (and
 //    optionally mid-span) in k, optionally mid-way in j.
-//  - Levels (i x j x (k_span + k_outboard); max stretching i/j/k measured within blocks and
-//    across interfaces by grid_quality):
-//      coarse 62 x 50 x (3 + 6) = 27,900 cells, 8 blocks, stretching 2.66 / 1.22 / 1.58
-//      medium 80 x 50 x (8 + 17) = 100,000, 8 blocks, 2.81 / 1.22 / 1.17
-//      paper 162 x 56 x (18 + 25) = 390,096, 16 blocks, 2.31 / 1.30 / 1.17
-//      fine 328 x 64 x (26 + 31) = 1,196,544, 24 blocks, 1.55 / 1.26 / 1.17
-//    Open (issue 5): the i and j maxima above 1.2 sit at the tip leading-edge line, where the
-//    C-grid folds round the zero-thickness edge of the closed tip and of the cut beyond it (the
-//    branch point of the conformal map: wall-row chordwise spacings grow like 1, 3, 5, ... in
-//    x = zeta^2 while the rows off the wall need smooth spacing in zeta; both cannot hold), and
-//    on the medium level also at the wall row of the full-section leading edge (1.50). Coarse:
-//    with the first cell 5e-4 c and the far field 15 c, ratio 1.2 needs about 50 cells wall to
-//    far field, 2 x 31 in i and at least 11 spanwise (1 c spacing on the wing); 25k cells leave
-//    9 spanwise cells, hence k 1.58.
+//  - Levels, as tools/flapwing-wing-grid reports them (i x j x (k_span + k_outboard); wall
+//    nodes counted per block; first cell = max V / A of the wall cells, chords; stretching =
+//    max ratio of neighbouring face-to-face lengths within blocks and across every interface;
+//    orthogonality = min cos at the wall; time on one core of the shared 2-core machine):
+//      level   cells (grid)                 blocks wall  first    stretching i / j / k  orth  AR
+//      time coarse  39,936 (64 x 52 x (3 + 9))    8     120   4.80e-4  1.219 / 1.195 / 1.148 0.73
+//      6116  0.02 s medium  99,840 (80 x 52 x (8 + 16))   8     324   4.80e-4  1.195 / 1.195
+//      / 1.183 0.65  5475  0.04 s paper   390,096 (162 x 56 x (18+25)) 16    1976   4.81e-4  1.192
+//      / 1.178 / 1.172 0.57  4873  0.13 s fine    1,196,544 (328 x 64 x (26+31)) 24
+//      7224   4.86e-4  1.165 / 1.157 / 1.169 0.51  4755  0.45 s
+//    Where the maxima sit (block, 1-based cell): coarse i wing_upper_span1 (13, 1, 3) = the
+//    wall row at the leading edge of the last wing cell, which spans 0.9 c from a
+//    full-thickness station to the closed tip; j wing_upper_span1 (14, 9, 2); k
+//    wake_upper_outboard (1, 1, 7). medium i wing_lower_span1 (1, 1, 8), j (1, 6, 6), both at
+//    the tip's leading edge; k wake_upper_outboard (1, 1, 12). paper i and j at the tip's
+//    leading edge, wing_lower_span1_layer1 (1, 1, 18) and (1, 1, 17); k
+//    wake_upper_outboard_layer1 (1, 1, 4). fine i wake_upper_outboard_layer1 (1, 1, 1) (wake
+//    outflow), j wing_upper_outboard_layer1 (128, 2, 1) (the fold beyond the tip), k
+//    wake_upper_outboard_layer1 (1, 1, 3). Wall nodes: Cho et al. (2016) give 29,000 "surface
+//    boundary nodes" for 389,400 cells; with a 15 c far field that cannot be wall nodes alone
+//    (13 cells per wall node); the paper level has 33,922 boundary nodes (all families).
+//    Open (issue 5): coarse i 1.219 > 1.2. With the first cell 5e-4 c and the far field 15 c,
+//    ratio 1.2 needs at least 49 cells wall to far field, about 2 x 32 in i and 12 spanwise,
+//    so "about 25k cells" cannot have ratio < 1.2 (coarse is 39,936); the last 2 % need more
+//    stations in the tip cap (measured: 1.208 with 4 + 10 spanwise, 46,592 cells).
 #include <string>
 
 #include "mesh/block.hpp"
@@ -61,9 +94,9 @@ struct WingGridSpec {
   double semi_span = 0.3;      // b, m
   double far_field = 15.0;     // R / c: distance of the far field from the wing, >= 15
   double first_cell = 4.8e-4;  // wall-normal first cell height / c
-  // Spanwise length of the rounded tip / c; 0: t, so that the tip section at the thickest
-  // station is a 2:1 half ellipse (t/2 high, t long), which keeps the wall-normal grid lines of
-  // the last stations nearer the wall normal than a round (t/2) tip.
+  // Spanwise length of the rounded tip / c; 0: 2 t. The levels take longer caps (see above):
+  // spread over more stations, the closing changes the leading edge less from one station to
+  // the next, which keeps the stretching there below 1.2.
   double tip_length = 0.0;
   double le_spacing = 0.04;  // chordwise spacing / c at the leading edge (arc length)
   double te_spacing = 0.12;  // chordwise spacing / c at the trailing edge

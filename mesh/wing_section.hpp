@@ -12,7 +12,8 @@ struct SectionSpec {
   double height = 4.0;      // H: far field at |z - x0| >= H^2
   double first_cell = 5e-4;
   // Chordwise spacing / c at the leading edge (arc length) and at the trailing edge of the
-  // full-thickness section (scale 1); every station takes the same distribution of Re zeta.
+  // full-thickness section (scale 1); every station takes the same distribution of Re zeta
+  // away from the wall (wing_grid.hpp: the leading-edge fold).
   double le_spacing = 0.01, te_spacing = 0.03;
   double wake_growth = 4.0;  // wake-cut first cell at the outflow / first_cell
   int n_section = 16, n_wake = 12, n_normal = 52;
