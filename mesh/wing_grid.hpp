@@ -10,8 +10,8 @@
 //    (i, j, k) is right-handed); j runs from the wall (or the cut) to the far field.
 //  - k runs from the root (y = 0) to the tip (y = b) and on to the spanwise far field
 //    (y = b + R). The tip is closed by a cap: the section thickness falls as cos(pi eta / 2)
-//    over the last `tip_length` of the span (default 2 t; the levels: coarse 1.5 c, medium
-//    0.48 c, paper and fine 0.36 c) and is zero at y = b; beyond the tip the
+//    over the last `tip_length` of the span (default and coarse 2 t = 0.24 c, medium 0.48 c,
+//    paper and fine 0.36 c) and is zero at y = b; beyond the tip the
 //    section is the chord line, so there the whole j = 0 face is a 1-to-1 cut onto itself (like the
 //    wake). No hole, no tip block, no zero-volume cell.
 //  - Each station is built by the conformal map z = zeta^2 + x0 (parabolic coordinates, the
@@ -38,7 +38,7 @@
 //    separate O-type tip block because it keeps one C-H zone: the block splitting, families,
 //    the 1-to-1 wake and outboard cuts, the partitioner, the RBF deformation and the solver
 //    see the same topology as before. Price: at the tip's leading edge the wall lines are not
-//    normal (min orthogonality 0.5-0.75 in the last wing cell there; > 0.9 inboard of the cap).
+//    normal (min orthogonality 0.5-0.8 in the last wing cell there; > 0.9 inboard of the cap).
 //  - Far field: the zeta rectangle |Re| <= H, Im <= H maps to points at |z - x0| >= H^2, so
 //    H^2 = 1 + R/c puts the far field at least R from every point of the wing (16 c upstream,
 //    15 c behind the trailing edge and beyond the tip for R = 15 c).
@@ -53,31 +53,37 @@
 //    geometric from `tip_spacing` at the tip to the root and to the spanwise far field.
 //  - Blocks: cuts at both trailing edges and the leading edge (4 in i), at the tip (and
 //    optionally mid-span) in k, optionally mid-way in j.
-//  - Levels, as tools/flapwing-wing-grid reports them (i x j x (k_span + k_outboard); wall
-//    nodes counted per block; first cell = max V / A of the wall cells, chords; stretching =
-//    max ratio of neighbouring face-to-face lengths within blocks and across every interface;
-//    orthogonality = min cos at the wall; time on one core of the shared 2-core machine):
-//      level   cells (grid)                 blocks wall  first    stretching i / j / k  orth  AR
-//      time coarse  39,936 (64 x 52 x (3 + 9))    8     120   4.80e-4  1.219 / 1.195 / 1.148 0.73
-//      6116  0.02 s medium  99,840 (80 x 52 x (8 + 16))   8     324   4.80e-4  1.195 / 1.195
-//      / 1.183 0.65  5475  0.04 s paper   390,096 (162 x 56 x (18+25)) 16    1976   4.81e-4  1.192
-//      / 1.178 / 1.172 0.57  4873  0.13 s fine    1,196,544 (328 x 64 x (26+31)) 24
-//      7224   4.86e-4  1.165 / 1.157 / 1.169 0.51  4755  0.45 s
-//    Where the maxima sit (block, 1-based cell): coarse i wing_upper_span1 (13, 1, 3) = the
+//  - Levels, as tools/flapwing-wing-grid reports them: cells = i x j x (k_span + k_outboard);
+//    wall = wall nodes counted per block; first = max V / A of the wall cells / c; stretching
+//    = max ratio of neighbouring face-to-face lengths within blocks and across every interface
+//    (i / j / k); orth = min cos at the wall; AR = max aspect ratio; time = generation on one
+//    core of the shared 2-core machine.
+//      coarse     39,936 = 64 x 52 x (3 + 9), 8 blocks, wall 120, first 4.80e-4,
+//                 stretching 1.240 / 1.194 / 1.148, orth 0.78, AR 6116, 0.02 s
+//      medium     99,840 = 80 x 52 x (8 + 16), 8 blocks, wall 324, first 4.80e-4,
+//                 stretching 1.195 / 1.195 / 1.183, orth 0.65, AR 5475, 0.04 s
+//      paper     390,096 = 162 x 56 x (18 + 25), 16 blocks, wall 1976, first 4.81e-4,
+//                 stretching 1.192 / 1.178 / 1.172, orth 0.57, AR 4873, 0.13 s
+//      fine    1,196,544 = 328 x 64 x (26 + 31), 24 blocks, wall 7224, first 4.86e-4,
+//                 stretching 1.165 / 1.157 / 1.169, orth 0.51, AR 4755, 0.45 s
+//    Where the maxima sit (block, 1-based cell): coarse i wing_upper_span1 (13, 1, 3), the
 //    wall row at the leading edge of the last wing cell, which spans 0.9 c from a
-//    full-thickness station to the closed tip; j wing_upper_span1 (14, 9, 2); k
+//    full-thickness station to the closed tip; j wing_upper_span1 (14, 8, 1); k
 //    wake_upper_outboard (1, 1, 7). medium i wing_lower_span1 (1, 1, 8), j (1, 6, 6), both at
 //    the tip's leading edge; k wake_upper_outboard (1, 1, 12). paper i and j at the tip's
 //    leading edge, wing_lower_span1_layer1 (1, 1, 18) and (1, 1, 17); k
 //    wake_upper_outboard_layer1 (1, 1, 4). fine i wake_upper_outboard_layer1 (1, 1, 1) (wake
 //    outflow), j wing_upper_outboard_layer1 (128, 2, 1) (the fold beyond the tip), k
-//    wake_upper_outboard_layer1 (1, 1, 3). Wall nodes: Cho et al. (2016) give 29,000 "surface
-//    boundary nodes" for 389,400 cells; with a 15 c far field that cannot be wall nodes alone
-//    (13 cells per wall node); the paper level has 33,922 boundary nodes (all families).
-//    Open (issue 5): coarse i 1.219 > 1.2. With the first cell 5e-4 c and the far field 15 c,
+//    wake_upper_outboard_layer1 (1, 1, 3). The min orthogonality sits at the tip's leading
+//    edge on every level. Wall nodes: Cho et al. (2016) give 29,000 "surface boundary nodes"
+//    for 389,400 cells; with a 15 c far field that cannot be wall nodes alone (13 cells per
+//    wall node); the paper level has 33,922 boundary nodes (all families, per block).
+//    Open (issue 5): coarse i 1.240 > 1.2. With the first cell 5e-4 c and the far field 15 c,
 //    ratio 1.2 needs at least 49 cells wall to far field, about 2 x 32 in i and 12 spanwise,
-//    so "about 25k cells" cannot have ratio < 1.2 (coarse is 39,936); the last 2 % need more
-//    stations in the tip cap (measured: 1.208 with 4 + 10 spanwise, 46,592 cells).
+//    so "about 25k cells" cannot have ratio < 1.2 (coarse is 39,936). The maximum is in the
+//    0.9 c long last wing cell at the leading edge (a full station next to the closed tip): a
+//    1.5 c cap gives 1.219, 4 + 10 spanwise cells and a 1.4 c cap 1.208 (46,592 cells), but
+//    such caps thin the wing over half its span, so the coarse level keeps the 0.24 c cap.
 #include <string>
 
 #include "mesh/block.hpp"

@@ -156,11 +156,13 @@ Wall upper_wall(const SectionSpec& sp, double x0) {
   return w;
 }
 
-// A grid line from wall node m to the far field, zeta(t) = (X(t), Im zeta_wall + t): it leaves
-// the wall along the normal (slope `tilt`, fading over `decay`) and turns from the wall node's
-// Re zeta to the smooth far-field one over the height `blend` (Gaussian, so that it still
-// leaves the wall normally). Sampled densely with its physical arc length (chords of
-// z = zeta^2 + x0), so that nodes at given distances from the wall can be placed on it.
+// A grid line from wall node m to the far field, zeta(t) = (X(t), Im zeta_wall + t), t the
+// height above the wall node in zeta: it leaves the wall along the normal (slope `tilt`,
+// fading over `decay`) and turns from the wall node's Re zeta to the smooth far-field one as
+// exp(-t / blend) (1 + normal t / blend): normal = 1 leaves the wall along its normal, 0
+// leans upstream from the start (see wing_grid.hpp, the leading-edge fold). Sampled densely
+// with its physical arc length (chords of z = zeta^2 + x0), so that nodes at given distances
+// from the wall can be placed on it.
 struct GridLine {
   std::vector<double> t, arc;
   double xi_wall = 0, xi_far = 0, eta_wall = 0, tilt = 0, decay = 1, blend = 1, normal = 1;
@@ -182,10 +184,10 @@ GridLine grid_line(const Wall& w, int m, double height, double decay, double ble
   GridLine l;
   l.xi_wall = w.zeta[m].real(), l.xi_far = w.xi_far[m], l.eta_wall = w.zeta[m].imag();
   l.tilt = w.tilt[m], l.decay = decay, l.blend = blend;
-  l.normal = std::sqrt(w.scale);
+  l.normal = std::sqrt(w.scale);  // the wing (1) to the chord line at and beyond the tip (0)
   const double top = height - l.eta_wall;
   const int q_max = 1200;
-  const double a = 14.0;  // samples geometric in t: the first at 1e-6 top, ratio 1.012
+  const double a = 14.0;  // samples geometric in t: the first at 1e-8 top, ratio 1.012
   l.t.resize(q_max + 1);
   l.arc.assign(q_max + 1, 0.0);
   for (int q = 0; q <= q_max; ++q) l.t[q] = top * std::expm1(a * q / q_max) / std::expm1(a);
