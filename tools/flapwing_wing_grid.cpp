@@ -63,6 +63,17 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--first-cell", cli.first_cell, "wall-normal first cell / c")
       ->capture_default_str();
+  // Grid shape (grid studies): each replaces the level's value only when given.
+  app.add_option("--le-spacing", cli.le_spacing, "chordwise spacing at the leading edge / c");
+  app.add_option("--te-spacing", cli.te_spacing, "chordwise spacing at the trailing edge / c");
+  app.add_option("--tip-spacing", cli.tip_spacing, "spanwise spacing at the tip / c");
+  app.add_option("--tip-length", cli.tip_length, "spanwise length of the tip cap / c");
+  app.add_option("--wake-growth", cli.wake_growth, "wake-cut first cell at the outflow / first");
+  app.add_option("--n-section", cli.n_section, "cells per side of the section");
+  app.add_option("--n-wake", cli.n_wake, "cells along each wake cut");
+  app.add_option("--n-normal", cli.n_normal, "cells wall to far field");
+  app.add_option("--n-span", cli.n_span, "cells along the wing span");
+  app.add_option("--n-outboard", cli.n_outboard, "cells from the tip to the spanwise far field");
   app.add_option("--plot3d", plot3d, "also write the grid as formatted multi-block Plot3D");
   app.add_flag("--no-case", no_case, "only build the grid and print its quality");
   CLI11_PARSE(app, argc, argv);
@@ -75,6 +86,16 @@ int main(int argc, char** argv) {
     if (app.count("--semi-span")) spec.semi_span = cli.semi_span;
     if (app.count("--far-field")) spec.far_field = cli.far_field;
     if (app.count("--first-cell")) spec.first_cell = cli.first_cell;
+    if (app.count("--le-spacing")) spec.le_spacing = cli.le_spacing;
+    if (app.count("--te-spacing")) spec.te_spacing = cli.te_spacing;
+    if (app.count("--tip-spacing")) spec.tip_spacing = cli.tip_spacing;
+    if (app.count("--tip-length")) spec.tip_length = cli.tip_length;
+    if (app.count("--wake-growth")) spec.wake_growth = cli.wake_growth;
+    if (app.count("--n-section")) spec.n_section = cli.n_section;
+    if (app.count("--n-wake")) spec.n_wake = cli.n_wake;
+    if (app.count("--n-normal")) spec.n_normal = cli.n_normal;
+    if (app.count("--n-span")) spec.n_span = cli.n_span;
+    if (app.count("--n-outboard")) spec.n_outboard = cli.n_outboard;
     // Settings first: a bad --set fails before any work.
     std::string text = heathcote_settings(spec, level), source = "flapwing-wing-grid";
     if (!settings_file.empty()) {
