@@ -33,7 +33,7 @@ const char* wing_level_name(WingLevel level) {
 WingGridSpec wing_grid_spec(WingLevel level) {
   WingGridSpec s;  // the coarse level
   switch (level) {
-    case WingLevel::Coarse:  // 64 x 52 x (3 + 9) = 39,936 cells, 8 blocks
+    case WingLevel::Coarse:  // 76 x 52 x (3 + 9) = 47,424 cells, 8 blocks
       break;
     case WingLevel::Medium:  // 80 x 52 x (8 + 16) = 99,840 cells, 8 blocks
       s.n_section = 17, s.n_wake = 23, s.n_normal = 52, s.n_span = 8, s.n_outboard = 16;

@@ -58,17 +58,17 @@
 //    = max ratio of neighbouring face-to-face lengths within blocks and across every interface
 //    (i / j / k); orth = min cos at the wall; AR = max aspect ratio; time = generation on one
 //    core of the shared 2-core machine.
-//      coarse     39,936 = 64 x 52 x (3 + 9), 8 blocks, wall 120, first 4.80e-4,
-//                 stretching 1.240 / 1.194 / 1.148, orth 0.78, AR 6116, 0.02 s
+//      coarse     47,424 = 76 x 52 x (3 + 9), 8 blocks, wall 168, first 4.80e-4,
+//                 stretching 1.265 / 1.193 / 1.148, orth 0.84, AR 6139, 0.02 s
 //      medium     99,840 = 80 x 52 x (8 + 16), 8 blocks, wall 324, first 4.80e-4,
 //                 stretching 1.195 / 1.195 / 1.183, orth 0.65, AR 5475, 0.04 s
 //      paper     390,096 = 162 x 56 x (18 + 25), 16 blocks, wall 1976, first 4.81e-4,
 //                 stretching 1.192 / 1.178 / 1.172, orth 0.57, AR 4873, 0.13 s
 //      fine    1,196,544 = 328 x 64 x (26 + 31), 24 blocks, wall 7224, first 4.86e-4,
 //                 stretching 1.165 / 1.157 / 1.169, orth 0.51, AR 4755, 0.45 s
-//    Where the maxima sit (block, 1-based cell): coarse i wing_upper_span1 (13, 1, 3), the
+//    Where the maxima sit (block, 1-based cell): coarse i wing_upper_span1 (19, 1, 3), the
 //    wall row at the leading edge of the last wing cell, which spans 0.9 c from a
-//    full-thickness station to the closed tip; j wing_upper_span1 (14, 8, 1); k
+//    full-thickness station to the closed tip; j wing_lower_outboard (1, 12, 1); k
 //    wake_upper_outboard (1, 1, 7). medium i wing_lower_span1 (1, 1, 8), j (1, 6, 6), both at
 //    the tip's leading edge; k wake_upper_outboard (1, 1, 12). paper i and j at the tip's
 //    leading edge, wing_lower_span1_layer1 (1, 1, 18) and (1, 1, 17); k
@@ -78,12 +78,20 @@
 //    edge on every level. Wall nodes: Cho et al. (2016) give 29,000 "surface boundary nodes"
 //    for 389,400 cells; with a 15 c far field that cannot be wall nodes alone (13 cells per
 //    wall node); the paper level has 33,922 boundary nodes (all families, per block).
-//    Open (issue 5): coarse i 1.240 > 1.2. With the first cell 5e-4 c and the far field 15 c,
+//    Leading-edge spacing and thrust: the wall spacing at the leading edge (root station,
+//    arc length) is 0.017 c on coarse (20 cells per side), 0.030 c on medium. With 14 cells
+//    per side (0.032 c; trailing edge 0.117 c) the coarse grid gave the default case
+//    (examples/heathcote-flexible, one period) mean C_T 0.131 instead of 0.204 on the former
+//    27k grid (0.018 c at the leading edge): the leading-edge suction is under-resolved
+//    (heathcote-flexible README).
+//    Open (issue 5): coarse i 1.265 > 1.2. With the first cell 5e-4 c and the far field 15 c,
 //    ratio 1.2 needs at least 49 cells wall to far field, about 2 x 32 in i and 12 spanwise,
-//    so "about 25k cells" cannot have ratio < 1.2 (coarse is 39,936). The maximum is in the
-//    0.9 c long last wing cell at the leading edge (a full station next to the closed tip): a
-//    1.5 c cap gives 1.219, 4 + 10 spanwise cells and a 1.4 c cap 1.208 (46,592 cells), but
-//    such caps thin the wing over half its span, so the coarse level keeps the 0.24 c cap.
+//    so "about 25k cells" cannot have ratio < 1.2 (coarse is 47,424). The maximum is in the
+//    0.9 c long last wing cell at the leading edge (a full station next to the closed tip);
+//    longer caps lower it (14 cells per side: 1.5 c cap 1.219) but thin the wing over half
+//    its span, so the coarse level keeps the 0.24 c cap. Medium: 0.030 c at the leading edge
+//    (the former medium grid had 0.010 c); 20 to 24 cells per side give 0.021 to 0.016 c but
+//    i 1.22 to 1.24 at the tip's leading edge, so medium keeps 17 (its thrust is not measured).
 #include <string>
 
 #include "mesh/block.hpp"
@@ -109,7 +117,7 @@ struct WingGridSpec {
   double wake_growth = 4.0;  // wake-cut first cell at the outflow / first_cell (smooth growth)
   // Cells: per side of the section (LE to TE), along each wake cut, wall to far field, along
   // the wing span and from the tip to the spanwise far field.
-  int n_section = 14, n_wake = 18, n_normal = 52, n_span = 3, n_outboard = 9;
+  int n_section = 20, n_wake = 18, n_normal = 52, n_span = 3, n_outboard = 9;
   double tip_spacing = 0.9;  // spanwise spacing at the tip / c (both sides)
   int span_blocks = 1;       // blocks along the wing span
   int normal_blocks = 1;     // blocks wall to far field

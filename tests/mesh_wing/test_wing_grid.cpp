@@ -64,7 +64,7 @@ TEST_CASE("wing grid: coarse level topology, closed tip, symmetry plane, quality
   const auto q = mesh::grid_quality(mb);
   INFO(q.report(mb));
   CHECK(mb.blocks.size() >= 8);
-  CHECK(q.cells == 64 * 52 * 12);
+  CHECK(q.cells == 76 * 52 * 12);
   CHECK(q.min_volume > 0.0);
   CHECK(q.max_first_cell < 1.01 * spec.first_cell * spec.chord);
   // Families and kinds present, wall only up to the tip, symmetry at y = 0.
@@ -176,11 +176,13 @@ TEST_CASE("wing grid: coarse level stretching and first cell", "[verification]")
   const auto mb = mesh::make_wing_grid(spec);
   const auto q = mesh::grid_quality(mb);
   INFO(q.report(mb));
-  CHECK(q.max_stretching[1] < 1.2);  // 1.194
+  CHECK(q.max_stretching[1] < 1.2);  // 1.193
   CHECK(q.max_stretching[2] < 1.2);  // 1.148
-  // Open (wing_grid.hpp): 1.240 in the wall row at the leading edge of the last wing cell,
-  // which spans 0.9 c from a full-thickness station to the closed tip (2.66 with the fold).
-  CHECK(q.max_stretching[0] < 1.25);
+  // Open (wing_grid.hpp): 1.265 in the wall row at the leading edge of the last wing cell,
+  // which spans 0.9 c from a full-thickness station to the closed tip (2.66 with the fold;
+  // 1.240 with 14 instead of 20 cells per side, whose 0.032 c leading-edge spacing halved the
+  // thrust of the default case).
+  CHECK(q.max_stretching[0] < 1.27);
   // First cell <= 5e-4 c on every wall face (V / A; wall-normal target 4.8e-4 c).
   CHECK(q.max_first_cell <= 5e-4 * spec.chord);
 }
