@@ -57,15 +57,15 @@
 //    wall = wall nodes counted per block; first = max V / A of the wall cells / c; stretching
 //    = max ratio of neighbouring face-to-face lengths within blocks and across every interface
 //    (i / j / k); orth = min cos at the wall; AR = max aspect ratio; time = generation on one
-//    core of the shared 2-core machine.
+//    core of the shared 2-core machine (bench_mesh_levels at load average ~10).
 //      coarse     47,424 = 76 x 52 x (3 + 9), 8 blocks, wall 168, first 4.80e-4,
-//                 stretching 1.265 / 1.193 / 1.148, orth 0.84, AR 6139, 0.02 s
+//                 stretching 1.265 / 1.193 / 1.148, orth 0.84, AR 6139, 0.07 s
 //      medium     99,840 = 80 x 52 x (8 + 16), 8 blocks, wall 324, first 4.80e-4,
-//                 stretching 1.195 / 1.195 / 1.183, orth 0.65, AR 5475, 0.04 s
+//                 stretching 1.195 / 1.195 / 1.183, orth 0.65, AR 5475, 0.09 s
 //      paper     390,096 = 162 x 56 x (18 + 25), 16 blocks, wall 1976, first 4.81e-4,
-//                 stretching 1.192 / 1.178 / 1.172, orth 0.57, AR 4873, 0.13 s
+//                 stretching 1.192 / 1.178 / 1.172, orth 0.57, AR 4873, 0.34 s
 //      fine    1,196,544 = 328 x 64 x (26 + 31), 24 blocks, wall 7224, first 4.86e-4,
-//                 stretching 1.165 / 1.157 / 1.169, orth 0.51, AR 4755, 0.45 s
+//                 stretching 1.165 / 1.158 / 1.169, orth 0.52, AR 4961, 1.05 s
 //    Where the maxima sit (block, 1-based cell): coarse i wing_upper_span1 (19, 1, 3), the
 //    wall row at the leading edge of the last wing cell, which spans 0.9 c from a
 //    full-thickness station to the closed tip; j wing_lower_outboard (1, 12, 1); k
