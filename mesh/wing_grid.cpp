@@ -35,9 +35,9 @@ WingGridSpec wing_grid_spec(WingLevel level) {
   switch (level) {
     case WingLevel::Coarse:  // 76 x 52 x (3 + 9) = 47,424 cells, 8 blocks
       break;
-    case WingLevel::Medium:  // 80 x 52 x (8 + 16) = 99,840 cells, 8 blocks
-      s.n_section = 17, s.n_wake = 23, s.n_normal = 52, s.n_span = 8, s.n_outboard = 16;
-      s.le_spacing = 0.015, s.te_spacing = 0.06, s.tip_spacing = 0.2, s.tip_length = 0.48;
+    case WingLevel::Medium:  // 94 x 52 x (8 + 16) = 117,312 cells, 8 blocks
+      s.n_section = 24, s.n_wake = 23, s.n_normal = 52, s.n_span = 8, s.n_outboard = 16;
+      s.le_spacing = 0.015, s.te_spacing = 0.06, s.tip_spacing = 0.2, s.tip_length = 0.8;
       break;
     case WingLevel::Paper:  // 162 x 56 x (18 + 25) = 390,096 cells, 16 blocks
       s.n_section = 51, s.n_wake = 30, s.n_normal = 56, s.n_span = 18, s.n_outboard = 25;

@@ -10,7 +10,7 @@
 //    (i, j, k) is right-handed); j runs from the wall (or the cut) to the far field.
 //  - k runs from the root (y = 0) to the tip (y = b) and on to the spanwise far field
 //    (y = b + R). The tip is closed by a cap: the section thickness falls as cos(pi eta / 2)
-//    over the last `tip_length` of the span (default and coarse 2 t = 0.24 c, medium 0.48 c,
+//    over the last `tip_length` of the span (default and coarse 2 t = 0.24 c, medium 0.8 c,
 //    paper and fine 0.36 c) and is zero at y = b; beyond the tip the
 //    section is the chord line, so there the whole j = 0 face is a 1-to-1 cut onto itself (like the
 //    wake). No hole, no tip block, no zero-volume cell.
@@ -57,11 +57,11 @@
 //    wall = wall nodes counted per block; first = max V / A of the wall cells / c; stretching
 //    = max ratio of neighbouring face-to-face lengths within blocks and across every interface
 //    (i / j / k); orth = min cos at the wall; AR = max aspect ratio; time = generation on one
-//    core of the shared 2-core machine (bench_mesh_levels at load average ~10).
+//    core of the shared 2-core machine (bench_mesh_levels at load average 4 to 10).
 //      coarse     47,424 = 76 x 52 x (3 + 9), 8 blocks, wall 168, first 4.80e-4,
 //                 stretching 1.265 / 1.193 / 1.148, orth 0.84, AR 6139, 0.07 s
-//      medium     99,840 = 80 x 52 x (8 + 16), 8 blocks, wall 324, first 4.80e-4,
-//                 stretching 1.195 / 1.195 / 1.183, orth 0.65, AR 5475, 0.09 s
+//      medium    117,312 = 94 x 52 x (8 + 16), 8 blocks, wall 450, first 4.80e-4,
+//                 stretching 1.183 / 1.193 / 1.183, orth 0.61, AR 5480, 0.05 s
 //      paper     390,096 = 162 x 56 x (18 + 25), 16 blocks, wall 1976, first 4.81e-4,
 //                 stretching 1.192 / 1.178 / 1.172, orth 0.57, AR 4873, 0.34 s
 //      fine    1,196,544 = 328 x 64 x (26 + 31), 24 blocks, wall 7224, first 4.86e-4,
@@ -69,8 +69,8 @@
 //    Where the maxima sit (block, 1-based cell): coarse i wing_upper_span1 (19, 1, 3), the
 //    wall row at the leading edge of the last wing cell, which spans 0.9 c from a
 //    full-thickness station to the closed tip; j wing_lower_outboard (1, 12, 1); k
-//    wake_upper_outboard (1, 1, 7). medium i wing_lower_span1 (1, 1, 8), j (1, 6, 6), both at
-//    the tip's leading edge; k wake_upper_outboard (1, 1, 12). paper i and j at the tip's
+//    wake_upper_outboard (1, 1, 7). medium i wing_upper_outboard (23, 14, 1) (beyond the tip's
+//    leading edge), j wing_lower_span1 (1, 3, 7); k wake_upper_outboard (1, 1, 12). paper i and j at the tip's
 //    leading edge, wing_lower_span1_layer1 (1, 1, 18) and (1, 1, 17); k
 //    wake_upper_outboard_layer1 (1, 1, 4). fine i wake_upper_outboard_layer1 (1, 1, 1) (wake
 //    outflow), j wing_upper_outboard_layer1 (128, 2, 1) (the fold beyond the tip), k
@@ -79,7 +79,7 @@
 //    for 389,400 cells; with a 15 c far field that cannot be wall nodes alone (13 cells per
 //    wall node); the paper level has 33,922 boundary nodes (all families, per block).
 //    Leading-edge spacing and thrust: the wall spacing at the leading edge (root station,
-//    arc length) is 0.017 c on coarse (20 cells per side), 0.030 c on medium. With 14 cells
+//    arc length) is 0.017 c on coarse (20 cells per side), 0.016 c on medium (24). With 14 cells
 //    per side (0.032 c; trailing edge 0.117 c) the coarse grid gave the default case
 //    (examples/heathcote-flexible, one period) mean C_T 0.131 instead of 0.204 on the former
 //    27k grid (0.018 c at the leading edge): the leading-edge suction is under-resolved
@@ -89,9 +89,12 @@
 //    so "about 25k cells" cannot have ratio < 1.2 (coarse is 47,424). The maximum is in the
 //    0.9 c long last wing cell at the leading edge (a full station next to the closed tip);
 //    longer caps lower it (14 cells per side: 1.5 c cap 1.219) but thin the wing over half
-//    its span, so the coarse level keeps the 0.24 c cap. Medium: 0.030 c at the leading edge
-//    (the former medium grid had 0.010 c); 20 to 24 cells per side give 0.021 to 0.016 c but
-//    i 1.22 to 1.24 at the tip's leading edge, so medium keeps 17 (its thrust is not measured).
+//    its span, so the coarse level keeps the 0.24 c cap. Medium had 17 cells per side (0.030 c
+//    at the leading edge, 99,840 cells; the former medium grid 0.010 c): C_T at t/T = 0.3 was
+//    0.311 against 0.519 on the former medium grid (first 12 steps, mean 0.081 against
+//    0.163). 24 cells per side (0.016 c) and a 0.8 c cap (the 0.48 c cap gives i 1.223), 117,312
+//    cells: 0.393 (mean 0.124); open: the rest, as on coarse, with the tip spacing (0.2 c against
+//    0.02 c: the tip lags more).
 #include <string>
 
 #include "mesh/block.hpp"

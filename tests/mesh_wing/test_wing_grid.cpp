@@ -146,12 +146,12 @@ TEST_CASE("wing grid: medium level has about 100k cells and positive volumes", "
   const auto mb = mesh::make_wing_grid(spec);
   const auto q = mesh::grid_quality(mb);
   INFO(q.report(mb));
-  CHECK(q.cells == 80 * 52 * 24);
+  CHECK(q.cells == 94 * 52 * 24);
   CHECK(q.min_volume > 0.0);
   // Inboard of the rounded tip the lines leave the wall along its normal (conformal map, tilt
   // at the wall): cos > 0.9. At the tip's leading edge the lines of the stations at and beyond
   // the tip lean upstream from the start (wing_grid.hpp), and the last wing cells there reach
-  // cos 0.65 (was 0.96 with the fold).
+  // cos 0.61 (was 0.96 with the fold; 0.65 with the 0.48 c cap and 17 cells per side).
   const double y_cap = spec.semi_span - spec.tip_length * spec.chord;
   CHECK(wall_orthogonality_inboard(mb, y_cap + 1e-12) > 0.9);
   CHECK(q.min_wall_orthogonality > 0.6);
@@ -167,7 +167,7 @@ TEST_CASE("wing grid: medium level stretching below 1.2 everywhere", "[verificat
   for (int d = 0; d < 3; ++d) {
     INFO("direction "
          << "ijk"[d]);
-    CHECK(q.max_stretching[d] < 1.2);  // 1.195 / 1.195 / 1.183 measured
+    CHECK(q.max_stretching[d] < 1.2);  // 1.183 / 1.193 / 1.183 measured
   }
 }
 
