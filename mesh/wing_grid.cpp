@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <map>
+#include <sstream>
 
 #include "mesh/error.hpp"
 #include "mesh/wing_blocks.hpp"
@@ -33,21 +34,23 @@ const char* wing_level_name(WingLevel level) {
 WingGridSpec wing_grid_spec(WingLevel level) {
   WingGridSpec s;  // the coarse level
   switch (level) {
-    case WingLevel::Coarse:  // 76 x 52 x (3 + 9) = 47,424 cells, 8 blocks
+    case WingLevel::Coarse:  // 78 x 52 x (6 + 13) = 77,064 cells, 8 blocks
+      s.tip_length = 1.2;
       break;
-    case WingLevel::Medium:  // 94 x 52 x (8 + 16) = 117,312 cells, 8 blocks
-      s.n_section = 24, s.n_wake = 23, s.n_normal = 52, s.n_span = 8, s.n_outboard = 16;
-      s.le_spacing = 0.015, s.te_spacing = 0.06, s.tip_spacing = 0.2, s.tip_length = 0.8;
+    case WingLevel::Medium:  // 104 x 52 x (8 + 16) = 129,792 cells, 8 blocks
+      s.n_section = 30, s.n_wake = 22, s.n_normal = 52, s.n_span = 8, s.n_outboard = 16;
+      s.le_spacing = 0.008, s.te_spacing = 0.06, s.tip_spacing = 0.2, s.tip_length = 1.0;
+      s.fold_blend = 0.75;
       break;
     case WingLevel::Paper:  // 162 x 56 x (18 + 25) = 390,096 cells, 16 blocks
       s.n_section = 51, s.n_wake = 30, s.n_normal = 56, s.n_span = 18, s.n_outboard = 25;
       s.le_spacing = 0.005, s.te_spacing = 0.02, s.tip_spacing = 0.05, s.tip_length = 0.36;
-      s.normal_blocks = 2;
+      s.fold_blend = 0.75, s.normal_blocks = 2;
       break;
     case WingLevel::Fine:  // 328 x 64 x (26 + 31) = 1,196,544 cells, 24 blocks
       s.n_section = 128, s.n_wake = 36, s.n_normal = 64, s.n_span = 26, s.n_outboard = 31;
       s.le_spacing = 0.002, s.te_spacing = 0.01, s.tip_spacing = 0.02, s.tip_length = 0.36;
-      s.first_cell = 4.6e-4;
+      s.first_cell = 4.6e-4, s.fold_blend = 0.75;
       s.normal_blocks = 2;
       s.span_blocks = 2;
       break;
@@ -57,6 +60,12 @@ WingGridSpec wing_grid_spec(WingLevel level) {
 
 namespace {
 
+std::string num(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
 void check_spec(const WingGridSpec& s) {
   auto need = [](bool ok, const std::string& what) {
     if (!ok) throw InputError("wing grid: " + what);
@@ -64,6 +73,8 @@ void check_spec(const WingGridSpec& s) {
   need(s.thickness > 0.0 && s.thickness <= 0.3, "thickness must be in (0, 0.3]");
   need(s.chord > 0.0 && s.semi_span > 0.0, "chord and semi_span must be positive");
   need(s.wake_growth >= 1.0 && s.wake_growth <= 100.0, "wake_growth must be in [1, 100]");
+  need(s.fold_blend >= 0.1 && s.fold_blend <= 10.0,
+       "fold_blend = " + num(s.fold_blend) + " must be in [0.1, 10]");
   need(s.far_field >= 15.0, "far_field must be at least 15 chords");
   need(s.first_cell > 0.0 && s.first_cell < 0.05, "first_cell must be in (0, 0.05) chords");
   need(
@@ -75,7 +86,8 @@ void check_spec(const WingGridSpec& s) {
   const double tip = s.tip_length > 0.0 ? s.tip_length : 2.0 * s.thickness;
   need(tip < s.semi_span / s.chord, "tip_length must be shorter than the span");
   need(s.tip_spacing > 0.0 && s.tip_spacing * s.n_span < s.semi_span / s.chord,
-       "tip_spacing too large for n_span");
+       "tip_spacing = " + num(s.tip_spacing) + " c too large for n_span = " +
+           std::to_string(s.n_span) + " cells on the " + num(s.semi_span / s.chord) + " c span");
 }
 
 // Spanwise stations (chords): geometric towards the tip from both sides.
@@ -111,6 +123,7 @@ Block wing_zone(const WingGridSpec& s) {
   sec.le_spacing = s.le_spacing;
   sec.te_spacing = s.te_spacing;
   sec.wake_growth = s.wake_growth;
+  sec.fold_blend = s.fold_blend;
   sec.n_section = s.n_section;
   sec.n_wake = s.n_wake;
   sec.n_normal = s.n_normal;

@@ -10,7 +10,7 @@
 //    (i, j, k) is right-handed); j runs from the wall (or the cut) to the far field.
 //  - k runs from the root (y = 0) to the tip (y = b) and on to the spanwise far field
 //    (y = b + R). The tip is closed by a cap: the section thickness falls as cos(pi eta / 2)
-//    over the last `tip_length` of the span (default and coarse 2 t = 0.24 c, medium 0.8 c,
+//    over the last `tip_length` of the span (default 2 t = 0.24 c; coarse 1.2 c, medium 1.0 c,
 //    paper and fine 0.36 c) and is zero at y = b; beyond the tip the
 //    section is the chord line, so there the whole j = 0 face is a 1-to-1 cut onto itself (like the
 //    wake). No hole, no tip block, no zero-volume cell.
@@ -54,47 +54,45 @@
 //  - Blocks: cuts at both trailing edges and the leading edge (4 in i), at the tip (and
 //    optionally mid-span) in k, optionally mid-way in j.
 //  - Levels, as tools/flapwing-wing-grid reports them: cells = i x j x (k_span + k_outboard);
-//    wall = wall nodes counted per block; first = max V / A of the wall cells / c; stretching
-//    = max ratio of neighbouring face-to-face lengths within blocks and across every interface
-//    (i / j / k); orth = min cos at the wall; AR = max aspect ratio; time = generation on one
-//    core of the shared 2-core machine (bench_mesh_levels at load average 4 to 10).
-//      coarse     47,424 = 76 x 52 x (3 + 9), 8 blocks, wall 168, first 4.80e-4,
-//                 stretching 1.265 / 1.193 / 1.148, orth 0.84, AR 6139, 0.07 s
-//      medium    117,312 = 94 x 52 x (8 + 16), 8 blocks, wall 450, first 4.80e-4,
-//                 stretching 1.183 / 1.193 / 1.183, orth 0.61, AR 5480, 0.05 s
-//      paper     390,096 = 162 x 56 x (18 + 25), 16 blocks, wall 1976, first 4.81e-4,
-//                 stretching 1.192 / 1.178 / 1.172, orth 0.57, AR 4873, 0.34 s
-//      fine    1,196,544 = 328 x 64 x (26 + 31), 24 blocks, wall 7224, first 4.86e-4,
-//                 stretching 1.165 / 1.158 / 1.169, orth 0.52, AR 4961, 1.05 s
-//    Where the maxima sit (block, 1-based cell): coarse i wing_upper_span1 (19, 1, 3), the
-//    wall row at the leading edge of the last wing cell, which spans 0.9 c from a
-//    full-thickness station to the closed tip; j wing_lower_outboard (1, 12, 1); k
-//    wake_upper_outboard (1, 1, 7). medium i wing_upper_outboard (23, 14, 1) (beyond the tip's
-//    leading edge), j wing_lower_span1 (1, 3, 7); k wake_upper_outboard (1, 1, 12). paper i and j at the tip's
-//    leading edge, wing_lower_span1_layer1 (1, 1, 18) and (1, 1, 17); k
-//    wake_upper_outboard_layer1 (1, 1, 4). fine i wake_upper_outboard_layer1 (1, 1, 1) (wake
-//    outflow), j wing_upper_outboard_layer1 (128, 2, 1) (the fold beyond the tip), k
-//    wake_upper_outboard_layer1 (1, 1, 3). The min orthogonality sits at the tip's leading
-//    edge on every level. Wall nodes: Cho et al. (2016) give 29,000 "surface boundary nodes"
-//    for 389,400 cells; with a 15 c far field that cannot be wall nodes alone (13 cells per
-//    wall node); the paper level has 33,922 boundary nodes (all families, per block).
-//    Leading-edge spacing and thrust: the wall spacing at the leading edge (root station,
-//    arc length) is 0.017 c on coarse (20 cells per side), 0.016 c on medium (24). With 14 cells
-//    per side (0.032 c; trailing edge 0.117 c) the coarse grid gave the default case
-//    (examples/heathcote-flexible, one period) mean C_T 0.131 instead of 0.204 on the former
-//    27k grid (0.018 c at the leading edge): the leading-edge suction is under-resolved
-//    (heathcote-flexible README).
-//    Open (issue 5): coarse i 1.265 > 1.2. With the first cell 5e-4 c and the far field 15 c,
-//    ratio 1.2 needs at least 49 cells wall to far field, about 2 x 32 in i and 12 spanwise,
-//    so "about 25k cells" cannot have ratio < 1.2 (coarse is 47,424). The maximum is in the
-//    0.9 c long last wing cell at the leading edge (a full station next to the closed tip);
-//    longer caps lower it (14 cells per side: 1.5 c cap 1.219) but thin the wing over half
-//    its span, so the coarse level keeps the 0.24 c cap. Medium had 17 cells per side (0.030 c
-//    at the leading edge, 99,840 cells; the former medium grid 0.010 c): C_T at t/T = 0.3 was
-//    0.311 against 0.519 on the former medium grid (first 12 steps, mean 0.081 against
-//    0.163). 24 cells per side (0.016 c) and a 0.8 c cap (the 0.48 c cap gives i 1.223), 117,312
-//    cells: 0.393 (mean 0.124); open: the rest, as on coarse, with the tip spacing (0.2 c against
-//    0.02 c: the tip lags more).
+//    wall = wall nodes counted per block; LE = wall spacing at the leading edge of the root
+//    station / c; stretching = max ratio of neighbouring face-to-face lengths within blocks and
+//    across every interface (i / j / k); orth = min cos at the wall; AR = max aspect ratio.
+//      coarse     77,064 = 78 x 52 x (6 + 13), 8 blocks, wall 294, LE 0.0170, tip 0.35 c,
+//                 cap 1.2 c, stretching 1.197 / 1.194 / 1.182, orth 0.61, AR 5679
+//      medium    129,792 = 104 x 52 x (8 + 16), 8 blocks, wall 558, LE 0.0099, tip 0.2 c,
+//                 cap 1.0 c, stretching 1.195 / 1.194 / 1.183, orth 0.61, AR 5482
+//      paper     390,096 = 162 x 56 x (18 + 25), 16 blocks, wall 1976, LE 0.0055, tip 0.05 c,
+//                 cap 0.36 c, stretching 1.192 / 1.178 / 1.172, orth 0.57, AR 4873
+//      fine    1,196,544 = 328 x 64 x (26 + 31), 24 blocks, wall 7224, LE 0.0019, tip 0.02 c,
+//                 cap 0.36 c, stretching 1.165 / 1.158 / 1.169, orth 0.52, AR 4961
+//    First cell (max V / A of the wall cells) 4.80e-4 c (fine 4.86e-4 c) on every level.
+//    Generation: 0.03 / 0.04 / 0.09 / 0.34 s (grid only, one core of the shared machine).
+//    Where the maxima sit (block, 1-based cell): coarse i wing_lower_span1 (1, 1, 6) and
+//    medium i wing_upper_span1 (29, 1, 8), the wall cells at the leading edge of the last wing
+//    layer, where the cap closes (see below); j next to them; k at the wake outflow. Paper i and
+//    j at the tip's leading edge; fine i at the wake outflow, j in the fold beyond the tip. The
+//    min orthogonality sits at the tip's leading edge on every level. Wall nodes: Cho et al.
+//    (2016) give 29,000 "surface boundary nodes" for 389,400 cells; with a 15 c far field that
+//    cannot be wall nodes alone (13 cells per wall node); the paper level has 33,922 boundary
+//    nodes (all families, per block).
+//    Why coarse has 77k cells, not "about 25k": with the first cell 5e-4 c, the far field 15 c
+//    and every ratio < 1.2, the wall-normal direction needs >= 49 cells, each side of the
+//    section and each wake cut ~20 (the leading edge must be ~0.017 c or finer: 0.032 c halved
+//    the default case's thrust), so a spanwise layer has ~4,000 cells; spanwise the grid must
+//    grow at <= 1.2 from the tip spacing to the 3 c root and the 15 c far field, and the
+//    closing of the cap must span >= 3-4 spanwise cells (a cap closed within one cell gives
+//    1.265 at the leading edge: the former 47,424-cell coarse level with a 0.24 c cap in a
+//    0.9 c cell). 0.35 c tip spacing with a 1.2 c cap and 6 + 13 layers is the cheapest
+//    combination found with every ratio < 1.2 (sweep over tip spacing 0.25-0.5 c, cap
+//    0.8-1.8 c, 4-7 + 13-18 layers). The long cap thins the wing over its outer 40 % (thickness
+//    x 0.71 at 0.6 c from the tip), which costs some thrust: it is the CI and quick-start grid;
+//    medium and up are for numbers (examples/heathcote-flexible/README.md).
+//    fold_blend (the turn of the lines round the leading-edge fold, in first zeta spacings):
+//    0.75 on every level but coarse, whose 20 cells per side give 1.212 in the fold rows beyond
+//    the tip with 0.75 and 1.193 with 0.5 (0.5 raises paper's i to 1.202).
+//    Leading-edge spacing and thrust (default case, C_T at t/T = 0.3): 0.032 c 0.243, 0.017 c
+//    0.335 (47k) / 0.345 (77k), 0.016 c 0.393 (117k), 0.0099 c (this medium) and paper: see
+//    the example's README.
 #include <string>
 
 #include "mesh/block.hpp"
@@ -118,12 +116,15 @@ struct WingGridSpec {
   double le_spacing = 0.04;  // chordwise spacing / c at the leading edge (arc length)
   double te_spacing = 0.12;  // chordwise spacing / c at the trailing edge
   double wake_growth = 4.0;  // wake-cut first cell at the outflow / first_cell (smooth growth)
+  // Turn of the grid lines round the leading-edge fold, in first zeta spacings (wing_section.hpp);
+  // shorter turns keep the coarse level's fold rows beyond the tip below 1.2.
+  double fold_blend = 0.5;
   // Cells: per side of the section (LE to TE), along each wake cut, wall to far field, along
   // the wing span and from the tip to the spanwise far field.
-  int n_section = 20, n_wake = 18, n_normal = 52, n_span = 3, n_outboard = 9;
-  double tip_spacing = 0.9;  // spanwise spacing at the tip / c (both sides)
-  int span_blocks = 1;       // blocks along the wing span
-  int normal_blocks = 1;     // blocks wall to far field
+  int n_section = 20, n_wake = 19, n_normal = 52, n_span = 6, n_outboard = 13;
+  double tip_spacing = 0.35;  // spanwise spacing at the tip / c (both sides)
+  int span_blocks = 1;        // blocks along the wing span
+  int normal_blocks = 1;      // blocks wall to far field
 };
 
 // The spec of a named resolution level (Heathcote chord and span): cells, wall nodes and the

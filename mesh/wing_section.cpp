@@ -213,7 +213,7 @@ SectionGrid make_section_grid(const SectionSpec& sp) {
   g.nj = sp.n_normal;
   g.xz.resize(std::size_t(g.ni + 1) * (g.nj + 1));
   const double decay = 0.1;  // height (in zeta) over which the lines turn from normal to vertical
-  const double blend = 0.75 * (w.xi_far[1] - w.xi_far[0]);
+  const double blend = sp.fold_blend * (w.xi_far[1] - w.xi_far[0]);
   std::vector<GridLine> lines;
   for (int m = 0; m <= half; ++m) lines.push_back(grid_line(w, m, sp.height, decay, blend));
   // Wake-cut first cell: first_cell (L / L_te)^p along the wake, L the length of the grid line

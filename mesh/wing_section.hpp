@@ -16,6 +16,9 @@ struct SectionSpec {
   // away from the wall (wing_grid.hpp: the leading-edge fold).
   double le_spacing = 0.01, te_spacing = 0.03;
   double wake_growth = 4.0;  // wake-cut first cell at the outflow / first_cell
+  // Height (in zeta) over which a grid line turns from its wall node to its far-field Re zeta,
+  // per first zeta spacing at the leading edge (wing_grid.hpp: the leading-edge fold).
+  double fold_blend = 0.75;
   int n_section = 16, n_wake = 12, n_normal = 52;
 };
 

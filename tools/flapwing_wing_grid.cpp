@@ -69,6 +69,8 @@ int main(int argc, char** argv) {
   app.add_option("--tip-spacing", cli.tip_spacing, "spanwise spacing at the tip / c");
   app.add_option("--tip-length", cli.tip_length, "spanwise length of the tip cap / c");
   app.add_option("--wake-growth", cli.wake_growth, "wake-cut first cell at the outflow / first");
+  app.add_option("--fold-blend", cli.fold_blend,
+                 "turn of the grid lines round the leading-edge fold / first zeta spacing");
   app.add_option("--n-section", cli.n_section, "cells per side of the section");
   app.add_option("--n-wake", cli.n_wake, "cells along each wake cut");
   app.add_option("--n-normal", cli.n_normal, "cells wall to far field");
@@ -91,6 +93,7 @@ int main(int argc, char** argv) {
     if (app.count("--tip-spacing")) spec.tip_spacing = cli.tip_spacing;
     if (app.count("--tip-length")) spec.tip_length = cli.tip_length;
     if (app.count("--wake-growth")) spec.wake_growth = cli.wake_growth;
+    if (app.count("--fold-blend")) spec.fold_blend = cli.fold_blend;
     if (app.count("--n-section")) spec.n_section = cli.n_section;
     if (app.count("--n-wake")) spec.n_wake = cli.n_wake;
     if (app.count("--n-normal")) spec.n_normal = cli.n_normal;

@@ -55,7 +55,7 @@ TEST_CASE("wing case: flapwing-wing-grid output reads back and passes cgnscheck"
   const std::string tool = std::string(FLAPWING_BINARY_DIR) + "/tools/flapwing-wing-grid";
   REQUIRE(run(tool + " --level coarse -o " + file.string() + " --set case.title=ci", out) == 0);
   INFO(out);
-  CHECK_THAT(out, Catch::Matchers::Contains("cells 47424 in 8 blocks"));
+  CHECK_THAT(out, Catch::Matchers::Contains("cells 77064 in 8 blocks"));
   const io::CaseFile c = io::read_case(file.string());
   const auto ref = mesh::make_wing_grid(mesh::wing_grid_spec(mesh::WingLevel::Coarse));
   REQUIRE(c.grid.blocks.size() == ref.blocks.size());

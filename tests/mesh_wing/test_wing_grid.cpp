@@ -1,5 +1,6 @@
 // Wing grid generator: topology, geometry of the section and the tip, clustering and quality.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -64,7 +65,8 @@ TEST_CASE("wing grid: coarse level topology, closed tip, symmetry plane, quality
   const auto q = mesh::grid_quality(mb);
   INFO(q.report(mb));
   CHECK(mb.blocks.size() >= 8);
-  CHECK(q.cells == 76 * 52 * 12);
+  // 77,064: the fewest cells found with every ratio < 1.2 (wing_grid.hpp).
+  CHECK(q.cells == 78 * 52 * (6 + 13));
   CHECK(q.min_volume > 0.0);
   CHECK(q.max_first_cell < 1.01 * spec.first_cell * spec.chord);
   // Families and kinds present, wall only up to the tip, symmetry at y = 0.
@@ -141,12 +143,12 @@ double wall_orthogonality_inboard(const mesh::MultiBlock& mb, double y_max) {
 }
 }  // namespace
 
-TEST_CASE("wing grid: medium level has about 100k cells and positive volumes", "[unit]") {
+TEST_CASE("wing grid: medium level cell count and positive volumes", "[unit]") {
   const auto spec = mesh::wing_grid_spec(mesh::WingLevel::Medium);
   const auto mb = mesh::make_wing_grid(spec);
   const auto q = mesh::grid_quality(mb);
   INFO(q.report(mb));
-  CHECK(q.cells == 94 * 52 * 24);
+  CHECK(q.cells == 104 * 52 * (8 + 16));  // 129,792
   CHECK(q.min_volume > 0.0);
   // Inboard of the rounded tip the lines leave the wall along its normal (conformal map, tilt
   // at the wall): cos > 0.9. At the tip's leading edge the lines of the stations at and beyond
@@ -157,32 +159,52 @@ TEST_CASE("wing grid: medium level has about 100k cells and positive volumes", "
   CHECK(q.min_wall_orthogonality > 0.6);
 }
 
+// Wall spacing at the leading edge of the root station / c: the last wall node of the upper
+// wing block (i runs from the trailing edge over the upper side to the leading edge).
+double leading_edge_spacing(const mesh::MultiBlock& mb, const mesh::WingGridSpec& spec) {
+  const auto b = std::find_if(mb.blocks.begin(), mb.blocks.end(), [](const mesh::Block& blk) {
+    return blk.name.rfind("wing_upper_span1", 0) == 0;
+  });
+  REQUIRE(b != mb.blocks.end());
+  const int ni = b->cells[0];
+  const double *a = b->node(ni, 0, 0), *c = b->node(ni - 1, 0, 0);
+  CHECK(a[0] == Approx(0.0).margin(1e-12));  // the leading edge
+  return std::hypot(a[0] - c[0], a[2] - c[2]) / spec.chord;
+}
+
 TEST_CASE("wing grid: medium level stretching below 1.2 everywhere", "[verification]") {
   // Issue 5: smooth stretching, ratio of neighbouring face-to-face lengths below 1.2 along i,
   // j and k, within the blocks and across every interface (block cuts, wake cut, the cut
   // beyond the tip with its leading-edge fold), as grid_quality measures it.
-  const auto mb = mesh::make_wing_grid(mesh::wing_grid_spec(mesh::WingLevel::Medium));
+  const auto spec = mesh::wing_grid_spec(mesh::WingLevel::Medium);
+  const auto mb = mesh::make_wing_grid(spec);
   const auto q = mesh::grid_quality(mb);
   INFO(q.report(mb));
   for (int d = 0; d < 3; ++d) {
     INFO("direction "
          << "ijk"[d]);
-    CHECK(q.max_stretching[d] < 1.2);  // 1.183 / 1.193 / 1.183 measured
+    CHECK(q.max_stretching[d] < 1.2);  // 1.195 / 1.194 / 1.183 measured
   }
+  // The leading edge decides the thrust of the default case (heathcote-flexible README: 0.016 c
+  // gave C_T 0.393 at t/T = 0.3 against 0.519 with 0.010 c): 0.0099 c measured.
+  CHECK(leading_edge_spacing(mb, spec) < 0.0105);
 }
 
-TEST_CASE("wing grid: coarse level stretching and first cell", "[verification]") {
+TEST_CASE("wing grid: coarse level stretching below 1.2 and first cell", "[verification]") {
   const auto spec = mesh::wing_grid_spec(mesh::WingLevel::Coarse);
   const auto mb = mesh::make_wing_grid(spec);
   const auto q = mesh::grid_quality(mb);
   INFO(q.report(mb));
-  CHECK(q.max_stretching[1] < 1.2);  // 1.193
-  CHECK(q.max_stretching[2] < 1.2);  // 1.148
-  // Open (wing_grid.hpp): 1.265 in the wall row at the leading edge of the last wing cell,
-  // which spans 0.9 c from a full-thickness station to the closed tip (2.66 with the fold;
-  // 1.240 with 14 instead of 20 cells per side, whose 0.032 c leading-edge spacing halved the
-  // thrust of the default case).
-  CHECK(q.max_stretching[0] < 1.27);
+  // 1.197 / 1.194 / 1.182 measured. The i maximum is the closing of the tip cap (the last wing
+  // cells at the leading edge); it needs the cap to span >= 3-4 spanwise cells (1.2 c cap,
+  // 0.35 c tip spacing; with the former 0.24 c cap in one 0.9 c cell: 1.265). fold_blend 0.5
+  // keeps the fold rows beyond the tip at 1.193 (0.75: 1.212).
+  for (int d = 0; d < 3; ++d) {
+    INFO("direction "
+         << "ijk"[d]);
+    CHECK(q.max_stretching[d] < 1.2);
+  }
+  CHECK(leading_edge_spacing(mb, spec) < 0.018);  // 0.0170 c measured (20 cells per side)
   // First cell <= 5e-4 c on every wall face (V / A; wall-normal target 4.8e-4 c).
   CHECK(q.max_first_cell <= 5e-4 * spec.chord);
 }
@@ -217,4 +239,13 @@ TEST_CASE("wing grid: partitions on 2 to 16 ranks within 10 % imbalance", "[unit
     CHECK(part.imbalance <= 0.10 + 1e-12);
     REQUIRE_NOTHROW(mesh::validate_topology(part.pieces, "pieces"));
   }
+}
+
+TEST_CASE("wing grid: a bad spec names the value it rejects", "[unit]") {
+  auto spec = mesh::wing_grid_spec(mesh::WingLevel::Coarse);
+  spec.fold_blend = 0.0;
+  CHECK_THROWS_WITH(mesh::make_wing_grid(spec), Catch::Matchers::Contains("fold_blend"));
+  spec = mesh::wing_grid_spec(mesh::WingLevel::Coarse);
+  spec.tip_spacing = 1.0;  // 6 cells of >= 1 c do not fit the 3 c span
+  CHECK_THROWS_WITH(mesh::make_wing_grid(spec), Catch::Matchers::Contains("tip_spacing"));
 }
