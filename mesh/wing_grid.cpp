@@ -37,9 +37,9 @@ WingGridSpec wing_grid_spec(WingLevel level) {
     case WingLevel::Coarse:  // 78 x 52 x (6 + 13) = 77,064 cells, 8 blocks
       s.tip_length = 1.2;
       break;
-    case WingLevel::Medium:  // 104 x 52 x (8 + 16) = 129,792 cells, 8 blocks
-      s.n_section = 30, s.n_wake = 22, s.n_normal = 52, s.n_span = 8, s.n_outboard = 16;
-      s.le_spacing = 0.008, s.te_spacing = 0.06, s.tip_spacing = 0.2, s.tip_length = 1.0;
+    case WingLevel::Medium:  // 104 x 52 x (10 + 18) = 151,424 cells, 8 blocks
+      s.n_section = 30, s.n_wake = 22, s.n_normal = 52, s.n_span = 10, s.n_outboard = 18;
+      s.le_spacing = 0.008, s.te_spacing = 0.06, s.tip_spacing = 0.12, s.tip_length = 0.6;
       s.fold_blend = 0.75;
       break;
     case WingLevel::Paper:  // 162 x 56 x (18 + 25) = 390,096 cells, 16 blocks

@@ -10,7 +10,7 @@
 //    (i, j, k) is right-handed); j runs from the wall (or the cut) to the far field.
 //  - k runs from the root (y = 0) to the tip (y = b) and on to the spanwise far field
 //    (y = b + R). The tip is closed by a cap: the section thickness falls as cos(pi eta / 2)
-//    over the last `tip_length` of the span (default 2 t = 0.24 c; coarse 1.2 c, medium 1.0 c,
+//    over the last `tip_length` of the span (default 2 t = 0.24 c; coarse 1.2 c, medium 0.6 c,
 //    paper and fine 0.36 c) and is zero at y = b; beyond the tip the
 //    section is the chord line, so there the whole j = 0 face is a 1-to-1 cut onto itself (like the
 //    wake). No hole, no tip block, no zero-volume cell.
@@ -59,8 +59,8 @@
 //    across every interface (i / j / k); orth = min cos at the wall; AR = max aspect ratio.
 //      coarse     77,064 = 78 x 52 x (6 + 13), 8 blocks, wall 294, LE 0.0170, tip 0.35 c,
 //                 cap 1.2 c, stretching 1.197 / 1.194 / 1.182, orth 0.61, AR 5679
-//      medium    129,792 = 104 x 52 x (8 + 16), 8 blocks, wall 558, LE 0.0099, tip 0.2 c,
-//                 cap 1.0 c, stretching 1.195 / 1.194 / 1.183, orth 0.61, AR 5482
+//      medium    151,424 = 104 x 52 x (10 + 18), 8 blocks, wall 682, LE 0.0099, tip 0.12 c,
+//                 cap 0.6 c, stretching 1.195 / 1.194 / 1.198, orth 0.61, AR 5671
 //      paper     390,096 = 162 x 56 x (18 + 25), 16 blocks, wall 1976, LE 0.0055, tip 0.05 c,
 //                 cap 0.36 c, stretching 1.192 / 1.178 / 1.172, orth 0.57, AR 4873
 //      fine    1,196,544 = 328 x 64 x (26 + 31), 24 blocks, wall 7224, LE 0.0019, tip 0.02 c,
@@ -68,7 +68,7 @@
 //    First cell (max V / A of the wall cells) 4.80e-4 c (fine 4.86e-4 c) on every level.
 //    Generation: 0.03 / 0.04 / 0.09 / 0.34 s (grid only, one core of the shared machine).
 //    Where the maxima sit (block, 1-based cell): coarse i wing_lower_span1 (1, 1, 6) and
-//    medium i wing_upper_span1 (29, 1, 8), the wall cells at the leading edge of the last wing
+//    medium i wing_upper_span1 (29, 1, 10), the wall cells at the leading edge of the last wing
 //    layer, where the cap closes (see below); j next to them; k at the wake outflow. Paper i and
 //    j at the tip's leading edge; fine i at the wake outflow, j in the fold beyond the tip. The
 //    min orthogonality sits at the tip's leading edge on every level. Wall nodes: Cho et al.
@@ -84,15 +84,17 @@
 //    1.265 at the leading edge: the former 47,424-cell coarse level with a 0.24 c cap in a
 //    0.9 c cell). 0.35 c tip spacing with a 1.2 c cap and 6 + 13 layers is the cheapest
 //    combination found with every ratio < 1.2 (sweep over tip spacing 0.25-0.5 c, cap
-//    0.8-1.8 c, 4-7 + 13-18 layers). The long cap thins the wing over its outer 40 % (thickness
+//    0.8-1.8 c, 4-7 + 13-18 layers). Medium likewise: the cheapest with a 0.01 c leading edge
+//    is 129,792 cells (0.2 c tip spacing, 1.0 c cap, 8 + 16), but its long cap costs 10 % of the
+//    default case's thrust at t/T = 0.3 (0.440 against 0.487 with the 0.6 c cap of this level). The long cap thins the wing over its outer 40 % (thickness
 //    x 0.71 at 0.6 c from the tip), which costs some thrust: it is the CI and quick-start grid;
 //    medium and up are for numbers (examples/heathcote-flexible/README.md).
 //    fold_blend (the turn of the lines round the leading-edge fold, in first zeta spacings):
 //    0.75 on every level but coarse, whose 20 cells per side give 1.212 in the fold rows beyond
 //    the tip with 0.75 and 1.193 with 0.5 (0.5 raises paper's i to 1.202).
 //    Leading-edge spacing and thrust (default case, C_T at t/T = 0.3): 0.032 c 0.243, 0.017 c
-//    0.335 (47k) / 0.345 (77k), 0.016 c 0.393 (117k), 0.0099 c (this medium) and paper: see
-//    the example's README.
+//    0.335 (47k) / 0.345 (77k), 0.016 c 0.393 (117k), 0.0099 c 0.440 (130k, 1.0 c cap) / 0.487
+//    (this medium), paper 0.547 (examples/heathcote-flexible/README.md).
 #include <string>
 
 #include "mesh/block.hpp"

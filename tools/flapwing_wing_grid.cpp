@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
   bool no_case = false;
   flapwing::mesh::WingGridSpec cli;
   app.add_option("--level", level,
-                 "coarse (~77k cells), medium (~130k), paper (~390k), fine (~1.2M)")
+                 "coarse (~77k cells), medium (~151k), paper (~390k), fine (~1.2M)")
       ->capture_default_str();
   app.add_option("-o,--output", output, "case file to write")->capture_default_str();
   app.add_option("--settings", settings_file,

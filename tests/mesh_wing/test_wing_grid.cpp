@@ -148,7 +148,7 @@ TEST_CASE("wing grid: medium level cell count and positive volumes", "[unit]") {
   const auto mb = mesh::make_wing_grid(spec);
   const auto q = mesh::grid_quality(mb);
   INFO(q.report(mb));
-  CHECK(q.cells == 104 * 52 * (8 + 16));  // 129,792
+  CHECK(q.cells == 104 * 52 * (10 + 18));  // 151,424
   CHECK(q.min_volume > 0.0);
   // Inboard of the rounded tip the lines leave the wall along its normal (conformal map, tilt
   // at the wall): cos > 0.9. At the tip's leading edge the lines of the stations at and beyond
@@ -183,7 +183,7 @@ TEST_CASE("wing grid: medium level stretching below 1.2 everywhere", "[verificat
   for (int d = 0; d < 3; ++d) {
     INFO("direction "
          << "ijk"[d]);
-    CHECK(q.max_stretching[d] < 1.2);  // 1.195 / 1.194 / 1.183 measured
+    CHECK(q.max_stretching[d] < 1.2);  // 1.195 / 1.194 / 1.198 measured
   }
   // The leading edge decides the thrust of the default case (heathcote-flexible README: 0.016 c
   // gave C_T 0.393 at t/T = 0.3 against 0.519 with 0.010 c): 0.0099 c measured.
