@@ -5,6 +5,7 @@
 //                     [tolerance = 1e-3] [support radius m = 0.5] [interior: rbf | tfi]
 #include <chrono>
 #include <cstdio>
+#include <exception>
 #include <cstdlib>
 #include <ctime>
 #include <string>
@@ -22,7 +23,7 @@ double now() {
 }
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run(int argc, char** argv) {
   const std::string level = argc > 1 ? argv[1] : "paper";
   const double tip = argc > 2 ? std::atof(argv[2]) : 0.5;
   const double twist = argc > 3 ? std::atof(argv[3]) : 5.0;
@@ -65,4 +66,13 @@ int main(int argc, char** argv) {
   }
   std::printf("set-up (wall nodes, roles) %.3f s\n", t_setup);
   return 0;
+}
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {  // bad level name or option: say which, no abort
+    std::fprintf(stderr, "%s: error: %s\n", argv[0], e.what());
+    return 1;
+  }
 }
