@@ -7,6 +7,7 @@
 #include "solver/diagonal_adi.hpp"
 #include "solver/flux_jacobian.hpp"
 #include "solver/jacobian_kernels.hpp"
+#include "solver/jacobian_lanes.hpp"
 #include "solver/residual.hpp"
 #include "solver/viscous_flux.hpp"
 
@@ -22,14 +23,21 @@ struct LineCell {
   double rhs[5];
 };
 
-// The block rows of block5::kLanes lines solved together: the row being eliminated ([D | r | U]
+// The scalar type of the block Thomas solve: float, four lines per SSE packet (the Jacobians are
+// assembled and N x formed in double; the right-hand side -R is double, so the converged
+// solution does not depend on the precision of the approximate factorisation).
+using Real = float;
+constexpr int kL = block5::lanes_of<Real>;
+static_assert(kL == kernels::kFaceLanes);
+
+// The block rows of kL lines solved together: the row being eliminated ([D | r | U]
 // and its lower block J_L) and, per cell, the eliminated block row
 // [D^-1 U | D^-1 (r + J_L x_prev)] of the forward sweep of the block Thomas algorithm, whose
 // last column becomes the solution in the back substitution.
 struct LaneLines {
-  block5::LaneRow row;
-  block5::LaneBlock lower;
-  std::vector<block5::LaneEliminated> e;
+  block5::LaneRowT<Real> row;
+  block5::LaneBlockT<Real> lower;
+  std::vector<block5::LaneEliminatedT<Real>> e;
 };
 
 // One cell of a line of the diagonal operator (solve_diagonal): its characteristic
@@ -47,7 +55,7 @@ struct DiagonalCell {
 };
 
 struct AfAdiWork {
-  std::vector<LineCell> line[block5::kLanes];
+  std::vector<LineCell> line[kL];
   LaneLines lanes;
   std::vector<DiagonalCell> dline;
   std::vector<double> sigma;      // viscous coefficient per face of a line (diagonal operator)
@@ -89,38 +97,6 @@ void cell_thetas(const FlowConfig& cfg, const mesh::BlockMetrics& m, const mesh:
       }
 }
 
-// Stores a complete block row (diagonal block, right-hand side, upper block) and its lower
-// block -jl_prev as lane w of lanes (and of every lane when all is set: a line without a
-// partner fills the others, which are solved and discarded).
-void store_row(LaneLines& lanes, int w, bool all, const block5::AugmentedRow& row,
-               const kernels::Block5& jl_prev) {
-  for (int v = all ? 0 : w; v < (all ? block5::kLanes : w + 1); ++v)
-    for (int i = 0; i < 5; ++i) {
-      for (int j = 0; j < 11; ++j) lanes.row.a[i][j][v] = row.a[i][j];
-      for (int j = 0; j < 5; ++j) lanes.lower.a[i][j][v] = jl_prev.a[i][j];
-    }
-}
-
-// The diagonal block of a new row, N - J_R of its left face, with the cell's right-hand side.
-void start_row(block5::AugmentedRow& row, const LineCell& cell, const kernels::Block5& jr) {
-  for (int i = 0; i < 5; ++i) {
-    for (int j = 0; j < 5; ++j) row.a[i][j] = cell.n.a[i][j] - jr.a[i][j];
-    row.a[i][5] = cell.rhs[i];
-    row.a[i][11] = 0.0;
-  }
-}
-// Completes the row with J_L of its right face (diagonal) and J_R (upper block, or zero).
-void finish_row(block5::AugmentedRow& row, const kernels::Block5& jl, const kernels::Block5* jr) {
-  for (int i = 0; i < 5; ++i) {
-    for (int j = 0; j < 5; ++j) row.a[i][j] += jl.a[i][j];
-    for (int j = 0; j < 5; ++j) row.a[i][6 + j] = jr ? jr->a[i][j] : 0.0;
-  }
-}
-// row's diagonal block += sign m (m row-major 5x5 as an Eigen matrix).
-void add_to_diagonal(block5::AugmentedRow& row, const Mat5& m, double sign) {
-  for (int i = 0; i < 5; ++i)
-    for (int j = 0; j < 5; ++j) row.a[i][j] += sign * m(i, j);
-}
 Mat5 to_mat5(const kernels::Block5& b) {
   Mat5 m;
   for (int i = 0; i < 5; ++i)
@@ -409,16 +385,13 @@ struct BlockSweep {
   int d;
 };
 
-// One line being assembled, cells c[d] = 0..len-1 (c: the line's other two indices): N + d J
-// with the first-order upwind J_L, J_R per face (solver/jacobian_kernels.hpp), the block row
-// of the cell before the current face and the J_L of the previous face.
+// One line of a group, cells c[d] = 0..len-1 (c: the line's other two indices): its cells' N,
+// states and right-hand sides (prepare_line).
 struct BlockLine {
   mesh::Ijk c{};
   const double* theta = nullptr;  // Theta of the line's first cell
   long theta_stride = 0;
   LineCell* line;
-  block5::AugmentedRow row{};
-  kernels::Block5 jl{}, jr{}, jl_prev{};
 };
 
 // The cells of the line: state, N and right-hand side.
@@ -453,61 +426,91 @@ void prepare_line(const BlockSweep& bs, BlockLine& bl) {
   }
 }
 
-// Face f = 0..len of the line (between cells f-1 and f): its Jacobians complete the block row
-// of cell f-1, which is stored as lane w of lanes (f > 0), and start that of cell f. Flux
-// F_f ~ J_L dQ_L + J_R dQ_R: +F into cell f-1, -F into cell f, so lower(f) = -J_L,
-// diag(f-1) += J_L, upper(f-1) = J_R, diag(f) -= J_R.
-void line_face(const BlockSweep& bs, BlockLine& bl, int f, LaneLines& lanes, int w, bool all) {
+// The face f = 0..len of a line (between cells f-1 and f): its left and right cells in q, S,
+// the grid flux and the mean volume.
+struct LineFace {
+  long cl, cr;
+  const double* S;
+  double vgn, vol;
+};
+LineFace line_face(const BlockSweep& bs, const BlockLine& bl, int f) {
   const mesh::BlockMetrics& m = bs.m;
-  const int d = bs.d, len = m.cells[d];
-  const bool viscous = bs.cfg.viscous && bs.cfg.implicit_viscous;
   mesh::Ijk c = bl.c;
-  c[d] = f;
-  const long cr = bs.q.cell(c[0], c[1], c[2]), cl = cr - bs.q.stride(d);
-  const double *ql = bs.q.data + cl * 5, *qr = bs.q.data + cr * 5;
-  const double* S = m.face(d, c[0], c[1], c[2]);
-  const double vgn = face_vgn(bs.gm, m, d, c[0], c[1], c[2]);
-  const double vol = 0.5 * (m.volume.raw()[cl] + m.volume.raw()[cr]);
-  const LineCell* line = bl.line;
-  if (f > 0 && f < len) {
-    kernels::face_jacobians(bs.kc, bs.cfg, ql, qr, line[f - 1].state, line[f].state, S, vgn, vol,
-                            viscous, bl.jl, bl.jr);
-    finish_row(bl.row, bl.jl, &bl.jr);
-    store_row(lanes, w, all, bl.row, bl.jl_prev);
-    start_row(bl.row, line[f], bl.jr);
-    bl.jl_prev = bl.jl;
-    return;
-  }
-  // Block boundary: a ghost state couples back to the interior cell; interfaces are
-  // explicit. (The state of the ghost-side cell is computed here, not kept.)
+  c[bs.d] = f;
+  const long cr = bs.q.cell(c[0], c[1], c[2]), cl = cr - bs.q.stride(bs.d);
+  return {cl, cr, m.face(bs.d, c[0], c[1], c[2]), face_vgn(bs.gm, m, bs.d, c[0], c[1], c[2]),
+          0.5 * (m.volume.raw()[cl] + m.volume.raw()[cr])};
+}
+
+// A block boundary face f = 0 or len of a line: J_L, J_R with the ghost-side cell's state
+// (computed here, not kept) and g, the ghost state's coupling back to the interior cell, to be
+// added to its diagonal block: -J_L dQ_g/dQ_i at f = 0, +J_R dQ_g/dQ_i at f = len (zero at
+// interfaces, which are explicit).
+void end_face(const BlockSweep& bs, const BlockLine& bl, int f, kernels::Block5& jl,
+                   kernels::Block5& jr, kernels::Block5& g) {
+  const int d = bs.d, len = bs.m.cells[d];
+  const bool viscous = bs.cfg.viscous && bs.cfg.implicit_viscous;
+  const LineFace lf = line_face(bs, bl, f);
+  const double *ql = bs.q.data + lf.cl * 5, *qr = bs.q.data + lf.cr * 5;
   const kernels::CellState gs = kernels::cell_state(bs.kc, f == 0 ? ql : qr);
   if (f == 0)
-    kernels::face_jacobians(bs.kc, bs.cfg, ql, qr, gs, line[0].state, S, vgn, vol, viscous,
-                            bl.jl, bl.jr);
+    kernels::face_jacobians(bs.kc, bs.cfg, ql, qr, gs, bl.line[0].state, lf.S, lf.vgn, lf.vol,
+                            viscous, jl, jr);
   else
-    kernels::face_jacobians(bs.kc, bs.cfg, ql, qr, line[len - 1].state, gs, S, vgn, vol,
-                            viscous, bl.jl, bl.jr);
+    kernels::face_jacobians(bs.kc, bs.cfg, ql, qr, bl.line[len - 1].state, gs, lf.S, lf.vgn,
+                            lf.vol, viscous, jl, jr);
   const int t0 = d == 0 ? 1 : 0, t1 = d == 2 ? 1 : 2;
   const mesh::Face face = mesh::make_face(d, f == len);
-  const Beyond kind = bs.bmap.at(face, c[t0], c[t1]);
-  if (f == 0)
-    start_row(bl.row, line[0], bl.jr);
-  else
-    finish_row(bl.row, bl.jl, nullptr);
-  if (kind != Beyond::Interface) {
-    const BoundaryFace bf = boundary_face(m, bs.gm, face, c);
-    const Vec5 qi = CMap5(f == 0 ? qr : ql);
-    const Mat5 jg = ghost_state_jacobian(bs.cfg, kind, qi, bf,
-                                         face_ur_floor(bs.cfg, qi, bf.S_out.norm(), vol));
-    if (f == 0)
-      add_to_diagonal(bl.row, to_mat5(bl.jl) * jg, -1.0);
-    else
-      add_to_diagonal(bl.row, to_mat5(bl.jr) * jg, 1.0);
+  const Beyond kind = bs.bmap.at(face, bl.c[t0], bl.c[t1]);
+  g = kernels::Block5{};
+  if (kind == Beyond::Interface) return;
+  mesh::Ijk c = bl.c;
+  c[d] = f;
+  const BoundaryFace bf = solver::boundary_face(bs.m, bs.gm, face, c);
+  const Vec5 qi = CMap5(f == 0 ? qr : ql);
+  const Mat5 jg = ghost_state_jacobian(bs.cfg, kind, qi, bf,
+                                       face_ur_floor(bs.cfg, qi, bf.S_out.norm(), lf.vol));
+  const Mat5 t = f == 0 ? Mat5(-(to_mat5(jl) * jg)) : Mat5(to_mat5(jr) * jg);
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) g.a[i][j] = t(i, j);
+}
+
+// The lane rows of the group (solver/block5_lanes.hpp, float; lanes.row.a[i][j] is one packet).
+// Starts the row of cell t of every lane: D = N_t - J_R, r = the cell's right-hand side; src[l]
+// is the line of lane l, jr the J_R of the face before the cell.
+void start_lane_row(LaneLines& lanes, const BlockLine* lines, const int* src, int t,
+                    const kernels::v4f (&jr)[5][5]) {
+  auto& a = lanes.row.a;
+  for (int l = 0; l < kL; ++l) {
+    const LineCell& lc = lines[src[l]].line[t];
+    for (int i = 0; i < 5; ++i) {
+      for (int j = 0; j < 5; ++j) a[i][j][l] = Real(lc.n.a[i][j]);
+      a[i][5][l] = Real(lc.rhs[i]);
+    }
   }
-  if (f == len)
-    store_row(lanes, w, all, bl.row, bl.jl_prev);
-  else
-    bl.jl_prev = bl.jl;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) kernels::store4(a[i][j], kernels::load4(a[i][j]) - jr[i][j]);
+}
+// Completes the rows of the lanes with J_L of their right face (diagonal) and J_R (upper).
+void finish_lane_row(LaneLines& lanes, const kernels::v4f (&jl)[5][5],
+                     const kernels::v4f (&jr)[5][5]) {
+  auto& a = lanes.row.a;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) {
+      kernels::store4(a[i][j], kernels::load4(a[i][j]) + jl[i][j]);
+      kernels::store4(a[i][6 + j], jr[i][j]);
+    }
+}
+// The lower block of the next row: J_L of the face before it.
+void copy_lower(LaneLines& lanes, const kernels::v4f (&jl)[5][5]) {
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) kernels::store4(lanes.lower.a[i][j], jl[i][j]);
+}
+// Lane-packed copy of a double block per lane (b[l] for lane l).
+void pack_blocks(const kernels::Block5* b, const int* src, kernels::v4f (&out)[5][5]) {
+  for (int l = 0; l < kL; ++l)
+    for (int i = 0; i < 5; ++i)
+      for (int j = 0; j < 5; ++j) out[i][j][l] = Real(b[src[l]].a[i][j]);
 }
 
 // dq <- N x for the next factor (d < 2), x itself after the last, for the line in lane w.
@@ -515,7 +518,7 @@ void store_solution(const BlockSweep& bs, const BlockLine& bl, const LaneLines& 
   mesh::Ijk c = bl.c;
   for (int t = 0; t < bs.m.cells[bs.d]; ++t) {
     c[bs.d] = t;
-    const block5::LaneEliminated& e = lanes.e[t];
+    const block5::LaneEliminatedT<Real>& e = lanes.e[t];
     double* out = bs.dq(c[0], c[1], c[2]);
     for (int i = 0; i < 5; ++i) {
       if (bs.d == 2) {
@@ -523,13 +526,13 @@ void store_solution(const BlockSweep& bs, const BlockLine& bl, const LaneLines& 
         continue;
       }
       double y = 0.0;
-      for (int j = 0; j < 5; ++j) y += bl.line[t].n.a[i][j] * e.e[j][5][w];
+      for (int j = 0; j < 5; ++j) y += bl.line[t].n.a[i][j] * double(e.e[j][5][w]);
       out[i] = y;
     }
   }
 }
 
-// The block operator: the three factors in turn, block5::kLanes neighbouring lines (c0,
+// The block operator: the three factors in turn, kL neighbouring lines (c0,
 // c0 + 1, ...) at a time, each group assembled face by face and solved by the block Thomas
 // algorithm (Pulliam & Chaussee 1981): the forward sweep eliminates cell f-1 of all lanes as
 // soon as face f completed their block rows (Schur update with the lower block, elimination
@@ -539,6 +542,8 @@ void solve_block(const FlowConfig& cfg, double a0, const mesh::BlockMetrics& m,
                  const mesh::CellView& dtau, const mesh::CellView& dq, AfAdiWork& w) {
   const mesh::Ijk& n = m.cells;
   const kernels::Constants kc(cfg);
+  const kernels::LaneConstants lk(kc, cfg.roe);
+  const bool viscous = cfg.viscous && cfg.implicit_viscous;
   LaneLines& lanes = w.lanes;
   for (int d = 0; d < 3; ++d) {
     const BlockSweep bs{cfg, kc, a0, m, gm, bmap, q, dtau, dq, d};
@@ -546,10 +551,9 @@ void solve_block(const FlowConfig& cfg, double a0, const mesh::BlockMetrics& m,
     w.size_line(len);
     const long ts[3] = {1, long(n[0]), long(n[0]) * n[1]};  // strides of w.theta
     for (int c1 = 0; c1 < n[t1]; ++c1)
-      for (int c0 = 0; c0 < n[t0]; c0 += block5::kLanes) {
-        const int count = std::min(block5::kLanes, n[t0] - c0);
-        const bool all = count < block5::kLanes;
-        BlockLine lines[block5::kLanes];
+      for (int c0 = 0; c0 < n[t0]; c0 += kL) {
+        const int count = std::min(kL, n[t0] - c0);
+        BlockLine lines[kL];
         for (int l = 0; l < count; ++l) {
           lines[l].c = {0, 0, 0};
           lines[l].c[t0] = c0 + l;
@@ -559,11 +563,47 @@ void solve_block(const FlowConfig& cfg, double a0, const mesh::BlockMetrics& m,
           lines[l].line = w.line[l].data();
           prepare_line(bs, lines[l]);
         }
+        int src[kL];  // the line of each lane (a group short of lines repeats its last)
+        for (int l = 0; l < kL; ++l) src[l] = std::min(l, count - 1);
+        kernels::v4f jl[5][5], jr[5][5];
         for (int f = 0; f <= len; ++f) {
-          for (int l = 0; l < count; ++l) line_face(bs, lines[l], f, lanes, l, all);
-          if (f == 0) continue;
+          if (f == 0 || f == len) {
+            kernels::Block5 bjl[kL], bjr[kL], bg[kL];
+            for (int l = 0; l < count; ++l) end_face(bs, lines[l], f, bjl[l], bjr[l], bg[l]);
+            kernels::v4f g[5][5];
+            pack_blocks(bjl, src, jl);
+            pack_blocks(bjr, src, jr);
+            pack_blocks(bg, src, g);
+            if (f == 0) {
+              start_lane_row(lanes, lines, src, 0, jr);
+            } else {
+              const kernels::v4f zero[5][5] = {};
+              finish_lane_row(lanes, jl, zero);
+            }
+            for (int i = 0; i < 5; ++i)
+              for (int j = 0; j < 5; ++j)
+                kernels::store4(lanes.row.a[i][j], kernels::load4(lanes.row.a[i][j]) + g[i][j]);
+          } else {
+            kernels::FaceLanes in;
+            for (int l = 0; l < kL; ++l) {
+              const BlockLine& bl = lines[src[l]];
+              const LineFace lf = line_face(bs, bl, f);
+              kernels::set_face_lane(in, l, kc, q.data + lf.cl * 5, q.data + lf.cr * 5,
+                                     bl.line[f - 1].state, bl.line[f].state, lf.S, lf.vgn,
+                                     lf.vol);
+            }
+            kernels::face_jacobians(lk, cfg, in, viscous, jl, jr);
+            finish_lane_row(lanes, jl, jr);
+          }
+          if (f == 0) {
+            copy_lower(lanes, jl);
+            continue;
+          }
           if (f > 1) block5::schur_update(lanes.row, lanes.lower, lanes.e[f - 2]);
           block5::eliminate_row_or_pivot(lanes.row, lanes.e[f - 1]);
+          if (f == len) break;
+          copy_lower(lanes, jl);
+          start_lane_row(lanes, lines, src, f, jr);
         }
         for (int t = len - 2; t >= 0; --t) block5::back_substitute(lanes.e[t], lanes.e[t + 1]);
         for (int l = 0; l < count; ++l) store_solution(bs, lines[l], lanes, l);

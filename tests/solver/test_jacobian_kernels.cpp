@@ -1,12 +1,14 @@
 // The closed-form kernels of the AF-ADI block operator (solver/jacobian_kernels.hpp) agree with
 // the layer-1 point functions they replace to round-off: the face Jacobians
 // J_L = (A(Q_L) + D)/2 + N_v and J_R = (A(Q_R) - D)/2 - N_v with D at the mean state and the
-// Roe dissipation's Ur, and the time term N = c_tau Gamma + c_t dW/dQ.
+// Roe dissipation's Ur, and the time term N = c_tau Gamma + c_t dW/dQ; the single-precision
+// four-face kernels (solver/jacobian_lanes.hpp) agree with the double ones to float round-off.
 #include <catch2/catch.hpp>
 #include <random>
 
 #include "solver/flux_jacobian.hpp"
 #include "solver/jacobian_kernels.hpp"
+#include "solver/jacobian_lanes.hpp"
 #include "solver/residual.hpp"
 #include "solver/viscous_flux.hpp"
 #include "tests/solver/random_states.hpp"
@@ -109,4 +111,67 @@ TEST_CASE("jacobian kernels: time term N = c_tau Gamma + c_t dW/dQ", "[solver][k
                                   weiss_smith_theta(cfg.gas, q, ur), c_tau, c_t, m);
       CHECK(block_err(m, ref) < 1e-14);
     }
+}
+
+TEST_CASE("jacobian kernels: four faces in float lanes against face_jacobians",
+          "[solver][kernels]") {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  double worst = 0.0;
+  for (double mach : {0.02, 0.3, 1.5})
+    for (bool precondition : {true, false})
+      for (double fix_conv : {0.0, 0.1})
+        for (bool viscous : {true, false})
+          for (DissipationFloors floors : {DissipationFloors::Steady, DissipationFloors::Inviscid,
+                                           DissipationFloors::Preconditioner})
+            for (int n = 0; n < 12; ++n) {
+              FlowConfig cfg;
+              cfg.dissipation_floors = floors;
+              cfg.gas = gas_at(mach);
+              cfg.gas.reynolds = 50.0;
+              if (n % 3 == 0) cfg.gas.viscosity_law = ViscosityLaw::Sutherland;
+              cfg.viscous = viscous;
+              cfg.ur_epsilon = 1e-3;
+              cfg.unsteady = true;
+              cfg.dt = 0.05;
+              cfg.roe.precondition = precondition;
+              cfg.roe.entropy_fix_convective = fix_conv;
+              const kernels::Constants kc(cfg);
+              const kernels::LaneConstants lk(kc, cfg.roe);
+              kernels::FaceLanes in;
+              kernels::Block5 ref_l[kernels::kFaceLanes], ref_r[kernels::kFaceLanes];
+              double scale[kernels::kFaceLanes];
+              for (int l = 0; l < kernels::kFaceLanes; ++l) {
+                const Vec5 ql = random_state(rng, cfg.gas, (n + l) % 3 == 0 ? 0.01 : 1.5);
+                Vec5 qr = random_state(rng, cfg.gas, 1.5);
+                if ((n + l) % 2 == 0) qr = ql + 1e-3 * (qr - ql);
+                const Vec3 S = random_vector(rng, 2.0);
+                const double vgn = (n + l) % 4 == 0 ? 0.0 : 0.3 * (u01(rng) - 0.5) * S.norm();
+                const double vol = 1e-3 + u01(rng);
+                const kernels::CellState sl = kernels::cell_state(kc, ql.data()),
+                                         sr = kernels::cell_state(kc, qr.data());
+                kernels::face_jacobians(kc, cfg, ql.data(), qr.data(), sl, sr, S.data(), vgn, vol,
+                                        viscous, ref_l[l], ref_r[l]);
+                kernels::set_face_lane(in, l, kc, ql.data(), qr.data(), sl, sr, S.data(), vgn,
+                                       vol);
+                // Relative to the terms (A(Q_L)/2, A(Q_R)/2, P), as above.
+                kernels::Block5 al, ar;
+                kernels::half_flux_jacobian(kc, sl, S.data(), vgn, al);
+                kernels::half_flux_jacobian(kc, sr, S.data(), vgn, ar);
+                scale[l] = 0.0;
+                for (int i = 0; i < 5; ++i)
+                  for (int j = 0; j < 5; ++j)
+                    scale[l] = std::max({scale[l], std::abs(al.a[i][j]), std::abs(ar.a[i][j]),
+                                         std::abs(ref_l[l].a[i][j] - al.a[i][j])});
+              }
+              kernels::v4f jl[5][5], jr[5][5];
+              kernels::face_jacobians(lk, cfg, in, viscous, jl, jr);
+              for (int l = 0; l < kernels::kFaceLanes; ++l)
+                for (int i = 0; i < 5; ++i)
+                  for (int j = 0; j < 5; ++j)
+                    worst = std::max({worst, std::abs(jl[i][j][l] - ref_l[l].a[i][j]) / scale[l],
+                                      std::abs(jr[i][j][l] - ref_r[l].a[i][j]) / scale[l]});
+            }
+  INFO("worst " << worst);
+  CHECK(worst < 4e-6);  // float: 2^-24 = 6e-8 per rounding; measured 8.0e-7
 }
