@@ -2,12 +2,14 @@
 // The kernels of solver/block5.hpp for lanes_of<T> independent block-tridiagonal systems at
 // once (neighbouring grid lines of one direction, same length), each entry stored as one
 // 16-byte SIMD packet of lanes (2 doubles or 4 floats): every operation of the single-system
-// kernels becomes one whole packet over the lanes (the compiler vectorises the innermost lane
-// loops) instead of partial packets along six-wide rows with shuffles and spills. Each lane
+// kernels becomes one operation on a whole packet over the lanes (GCC/Clang vector types)
+// instead of partial packets along six-wide rows with shuffles and spills. Each lane
 // sees exactly the operations of the single-system kernels in the same order, so the results
 // are bitwise those of block5::schur_update / eliminate_row / back_substitute of the same T
 // (tested in tests/solver/test_block5_lanes.cpp); a lane whose pivots are too small is solved
 // by block5::pivoted_eliminate_row on its own.
+#include <cstring>
+
 #include "solver/block5.hpp"
 
 namespace flapwing::solver::block5 {
@@ -35,14 +37,57 @@ using LaneRow = LaneRowT<double>;
 using LaneBlock = LaneBlockT<double>;
 using LaneEliminated = LaneEliminatedT<double>;
 
+// One entry of all lanes as a GCC/Clang vector (16 bytes), loaded from and stored to the lane
+// arrays; the kernels below are written on these packets so that each operation is one SIMD
+// instruction whatever the compiler's loop vectoriser does.
+template <class T>
+struct Packet;
+template <>
+struct Packet<double> {
+  using type = double __attribute__((vector_size(16)));
+};
+template <>
+struct Packet<float> {
+  using type = float __attribute__((vector_size(16)));
+};
+template <class T>
+using packet_t = typename Packet<T>::type;
+template <class T>
+inline packet_t<T> pload(const T* p) {
+  packet_t<T> v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+template <class T>
+inline void pstore(T* p, packet_t<T> v) {
+  std::memcpy(p, &v, sizeof v);
+}
+// std::abs and std::max(a, b) = (a < b ? b : a) per lane (the same values, -0 aside).
+template <class P>
+inline P pabs(P x) {
+  return x < 0 ? -x : x;
+}
+template <class P>
+inline P pmax(P a, P b) {
+  return a < b ? b : a;
+}
+
 // [D | r] += L [U' | r'] per lane (schur_update).
 template <class T>
 inline void schur_update(LaneRowT<T>& row, const LaneBlockT<T>& jl, const LaneEliminatedT<T>& prev) {
-  constexpr int L = lanes_of<T>;
-  for (int i = 0; i < 5; ++i)
-    for (int k = 0; k < 5; ++k)
-      for (int j = 0; j < 6; ++j)
-        for (int w = 0; w < L; ++w) row.a[i][j][w] += jl.a[i][k][w] * prev.e[k][j][w];
+  using P = packet_t<T>;
+  P e[5][6];
+  for (int k = 0; k < 5; ++k)
+    for (int j = 0; j < 6; ++j) e[k][j] = pload(prev.e[k][j]);
+  for (int i = 0; i < 5; ++i) {
+    P a[6];
+    for (int j = 0; j < 6; ++j) a[j] = pload(row.a[i][j]);
+    for (int k = 0; k < 5; ++k) {
+      const P l = pload(jl.a[i][k]);
+      for (int j = 0; j < 6; ++j) a[j] += l * e[k][j];
+    }
+    for (int j = 0; j < 6; ++j) pstore(row.a[i][j], a[j]);
+  }
 }
 
 // eliminate_row per lane; ok[w] = false where a pivot of lane w is not above
@@ -50,53 +95,42 @@ inline void schur_update(LaneRowT<T>& row, const LaneBlockT<T>& jl, const LaneEl
 template <class T>
 inline void eliminate_row(const LaneRowT<T>& row, LaneEliminatedT<T>& out,
                           bool (&ok)[lanes_of<T>]) {
-  constexpr int L = lanes_of<T>;
-  T d[5][5][L];
-  T col_max[5][L] = {};
+  using P = packet_t<T>;
+  P d[5][5];
+  P col_max[5] = {};
   for (int i = 0; i < 5; ++i)
-    for (int j = 0; j < 5; ++j)
-      for (int w = 0; w < L; ++w) {
-        d[i][j][w] = row.a[i][j][w];
-        col_max[j][w] = std::max(col_max[j][w], std::abs(d[i][j][w]));
-      }
-  T tiny[L];
-  for (int w = 0; w < L; ++w) {
-    tiny[w] = pivot_tolerance<T> *
-              std::max({col_max[0][w], col_max[1][w], col_max[2][w], col_max[3][w], col_max[4][w]});
-    ok[w] = true;
-  }
-  T inv[5][L], l[5][5][L];
+    for (int j = 0; j < 5; ++j) {
+      d[i][j] = pload(row.a[i][j]);
+      col_max[j] = pmax(col_max[j], pabs(d[i][j]));
+    }
+  const P tiny = pivot_tolerance<T> *
+                 pmax(pmax(pmax(pmax(col_max[0], col_max[1]), col_max[2]), col_max[3]), col_max[4]);
+  auto okm = pabs(d[0][0]) > tiny;
+  P inv[5], l[5][5];
   for (int k = 0; k < 5; ++k) {
-    for (int w = 0; w < L; ++w) {
-      ok[w] = ok[w] && std::abs(d[k][k][w]) > tiny[w];
-      inv[k][w] = T(1) / d[k][k][w];
-    }
+    if (k > 0) okm &= pabs(d[k][k]) > tiny;
+    inv[k] = T(1) / d[k][k];
     for (int i = k + 1; i < 5; ++i) {
-      for (int w = 0; w < L; ++w) l[i][k][w] = d[i][k][w] * inv[k][w];
-      for (int j = k + 1; j < 5; ++j)
-        for (int w = 0; w < L; ++w) d[i][j][w] -= l[i][k][w] * d[k][j][w];
+      l[i][k] = d[i][k] * inv[k];
+      for (int j = k + 1; j < 5; ++j) d[i][j] -= l[i][k] * d[k][j];
     }
   }
-  T x[5][6][L];  // [r | U], then L^-1 [r | U], then the solution
+  for (int w = 0; w < lanes_of<T>; ++w) ok[w] = okm[w] != 0;
+  P x[5][6];  // [r | U], then L^-1 [r | U], then the solution
   for (int i = 0; i < 5; ++i)
-    for (int j = 0; j < 6; ++j)
-      for (int w = 0; w < L; ++w) x[i][j][w] = row.a[i][5 + j][w];
+    for (int j = 0; j < 6; ++j) x[i][j] = pload(row.a[i][5 + j]);
   for (int k = 0; k < 4; ++k)
     for (int i = k + 1; i < 5; ++i)
-      for (int j = 0; j < 6; ++j)
-        for (int w = 0; w < L; ++w) x[i][j][w] -= l[i][k][w] * x[k][j][w];
+      for (int j = 0; j < 6; ++j) x[i][j] -= l[i][k] * x[k][j];
   for (int i = 4; i >= 0; --i) {
     for (int k = i + 1; k < 5; ++k)
-      for (int j = 0; j < 6; ++j)
-        for (int w = 0; w < L; ++w) x[i][j][w] -= d[i][k][w] * x[k][j][w];
-    for (int j = 0; j < 6; ++j)
-      for (int w = 0; w < L; ++w) x[i][j][w] *= inv[i][w];
+      for (int j = 0; j < 6; ++j) x[i][j] -= d[i][k] * x[k][j];
+    for (int j = 0; j < 6; ++j) x[i][j] *= inv[i];
   }
-  for (int i = 0; i < 5; ++i)
-    for (int w = 0; w < L; ++w) {
-      for (int j = 0; j < 5; ++j) out.e[i][j][w] = x[i][1 + j][w];
-      out.e[i][5][w] = x[i][0][w];
-    }
+  for (int i = 0; i < 5; ++i) {
+    for (int j = 0; j < 5; ++j) pstore(out.e[i][j], x[i][1 + j]);
+    pstore(out.e[i][5], x[i][0]);
+  }
 }
 
 // eliminate_row for all lanes, lanes with too small pivots by pivoted_eliminate_row.
@@ -122,13 +156,14 @@ inline void eliminate_row_or_pivot(const LaneRowT<T>& row, LaneEliminatedT<T>& o
 // back_substitute per lane: x_t = r'_t - U'_t x_{t+1} in the r' column.
 template <class T>
 inline void back_substitute(LaneEliminatedT<T>& cur, const LaneEliminatedT<T>& next) {
-  constexpr int L = lanes_of<T>;
-  for (int i = 0; i < 5; ++i)
-    for (int w = 0; w < L; ++w) {
-      T s = cur.e[i][5][w];
-      for (int k = 0; k < 5; ++k) s -= cur.e[i][k][w] * next.e[k][5][w];
-      cur.e[i][5][w] = s;
-    }
+  using P = packet_t<T>;
+  P xn[5];
+  for (int k = 0; k < 5; ++k) xn[k] = pload(next.e[k][5]);
+  for (int i = 0; i < 5; ++i) {
+    P s = pload(cur.e[i][5]);
+    for (int k = 0; k < 5; ++k) s -= pload(cur.e[i][k]) * xn[k];
+    pstore(cur.e[i][5], s);
+  }
 }
 
 }  // namespace flapwing::solver::block5
