@@ -481,15 +481,13 @@ void end_face(const BlockSweep& bs, const BlockLine& bl, int f, kernels::Block5&
 void start_lane_row(LaneLines& lanes, const BlockLine* lines, const int* src, int t,
                     const kernels::v4f (&jr)[5][5]) {
   auto& a = lanes.row.a;
-  for (int l = 0; l < kL; ++l) {
-    const LineCell& lc = lines[src[l]].line[t];
-    for (int i = 0; i < 5; ++i) {
-      for (int j = 0; j < 5; ++j) a[i][j][l] = Real(lc.n.a[i][j]);
-      a[i][5][l] = Real(lc.rhs[i]);
-    }
+  const LineCell* lc[kL];
+  for (int l = 0; l < kL; ++l) lc[l] = &lines[src[l]].line[t];
+  for (int i = 0; i < 5; ++i) {
+    for (int j = 0; j < 5; ++j)
+      kernels::store4(a[i][j], kernels::pack4([&](int l) { return lc[l]->n.a[i][j]; }) - jr[i][j]);
+    kernels::store4(a[i][5], kernels::pack4([&](int l) { return lc[l]->rhs[i]; }));
   }
-  for (int i = 0; i < 5; ++i)
-    for (int j = 0; j < 5; ++j) kernels::store4(a[i][j], kernels::load4(a[i][j]) - jr[i][j]);
 }
 // Completes the rows of the lanes with J_L of their right face (diagonal) and J_R (upper).
 void finish_lane_row(LaneLines& lanes, const kernels::v4f (&jl)[5][5],
@@ -508,9 +506,9 @@ void copy_lower(LaneLines& lanes, const kernels::v4f (&jl)[5][5]) {
 }
 // Lane-packed copy of a double block per lane (b[l] for lane l).
 void pack_blocks(const kernels::Block5* b, const int* src, kernels::v4f (&out)[5][5]) {
-  for (int l = 0; l < kL; ++l)
-    for (int i = 0; i < 5; ++i)
-      for (int j = 0; j < 5; ++j) out[i][j][l] = Real(b[src[l]].a[i][j]);
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j)
+      out[i][j] = kernels::pack4([&](int l) { return b[src[l]].a[i][j]; });
 }
 
 // dq <- N x for the next factor (d < 2), x itself after the last, for the line in lane w.
@@ -584,14 +582,22 @@ void solve_block(const FlowConfig& cfg, double a0, const mesh::BlockMetrics& m,
               for (int j = 0; j < 5; ++j)
                 kernels::store4(lanes.row.a[i][j], kernels::load4(lanes.row.a[i][j]) + g[i][j]);
           } else {
-            kernels::FaceLanes in;
+            const double *ql[kL], *qr[kL], *S[kL];
+            const kernels::CellState *sl[kL], *sr[kL];
+            double vgn[kL], vol[kL];
             for (int l = 0; l < kL; ++l) {
               const BlockLine& bl = lines[src[l]];
               const LineFace lf = line_face(bs, bl, f);
-              kernels::set_face_lane(in, l, kc, q.data + lf.cl * 5, q.data + lf.cr * 5,
-                                     bl.line[f - 1].state, bl.line[f].state, lf.S, lf.vgn,
-                                     lf.vol);
+              ql[l] = q.data + lf.cl * 5;
+              qr[l] = q.data + lf.cr * 5;
+              S[l] = lf.S;
+              vgn[l] = lf.vgn;
+              vol[l] = lf.vol;
+              sl[l] = &bl.line[f - 1].state;
+              sr[l] = &bl.line[f].state;
             }
+            kernels::FaceLanes in;
+            kernels::set_faces(in, kc, ql, qr, sl, sr, S, vgn, vol);
             kernels::face_jacobians(lk, cfg, in, viscous, jl, jr);
             finish_lane_row(lanes, jl, jr);
           }

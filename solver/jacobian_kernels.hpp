@@ -18,7 +18,7 @@ struct Block5 {
 };
 
 // A cell state with the thermodynamic quantities the Jacobians need: rho = p/(R T),
-// rho_p = rho/p, rho_T = -rho/T, H = c_p T + |u|^2/2.
+// rho_p = rho/p = 1/(R T), rho_T = -rho/T, H = c_p T + |u|^2/2.
 struct CellState {
   double p, u[3], T, rho, rho_p, rho_T, H;
 };
@@ -27,9 +27,10 @@ inline CellState cell_state(const Constants& k, const double* q) {
   s.p = q[kP];
   for (int a = 0; a < 3; ++a) s.u[a] = q[kU + a];
   s.T = q[kT];
-  s.rho = s.p / (k.R * s.T);
-  s.rho_p = s.rho / s.p;
-  s.rho_T = -s.rho / s.T;
+  const double inv_T = 1.0 / s.T;  // one division
+  s.rho_p = k.inv_R * inv_T;
+  s.rho = s.p * s.rho_p;
+  s.rho_T = -s.rho * inv_T;
   s.H = k.cp * s.T + 0.5 * (s.u[0] * s.u[0] + s.u[1] * s.u[1] + s.u[2] * s.u[2]);
   return s;
 }

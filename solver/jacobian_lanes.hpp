@@ -73,26 +73,35 @@ struct FaceLanes {
   LaneCellState sl, sr;
 };
 
-// Lane l of the inputs from one face (the arguments of face_jacobians and mu = k.mu(T_f)).
-inline void set_face_lane(FaceLanes& in, int l, const Constants& k, const double* ql,
-                          const double* qr, const CellState& sl, const CellState& sr,
-                          const double* S, double vgn, double vol) {
-  for (int v = 0; v < 5; ++v) in.qf[v][l] = float(0.5 * (ql[v] + qr[v]));
-  in.dp[l] = float(qr[kP] - ql[kP]);
-  for (int a = 0; a < 3; ++a) in.S[a][l] = float(S[a]);
-  in.vgn[l] = float(vgn);
-  in.vol[l] = float(vol);
-  in.mu[l] = float(k.mu(0.5 * (ql[kT] + qr[kT])));
-  LaneCellState* out[2] = {&in.sl, &in.sr};
-  const CellState* s[2] = {&sl, &sr};
+// Four doubles as one packet of floats (built in registers: writing the lanes one by one to
+// memory and loading the packet stalls store forwarding).
+template <class F>
+inline v4f pack4(F&& f) {
+  return v4f{float(f(0)), float(f(1)), float(f(2)), float(f(3))};
+}
+
+// The inputs of four faces, lane l from the arguments of face_jacobians: ql[l], qr[l], the cell
+// states sl[l], sr[l], S[l], vgn[l], vol[l] (and mu = k.mu(T_f)).
+inline void set_faces(FaceLanes& in, const Constants& k, const double* const* ql,
+                      const double* const* qr, const CellState* const* sl,
+                      const CellState* const* sr, const double* const* S, const double* vgn,
+                      const double* vol) {
+  for (int v = 0; v < 5; ++v) in.qf[v] = pack4([&](int l) { return 0.5 * (ql[l][v] + qr[l][v]); });
+  in.dp = pack4([&](int l) { return qr[l][kP] - ql[l][kP]; });
+  for (int a = 0; a < 3; ++a) in.S[a] = pack4([&](int l) { return S[l][a]; });
+  in.vgn = pack4([&](int l) { return vgn[l]; });
+  in.vol = pack4([&](int l) { return vol[l]; });
+  in.mu = pack4([&](int l) { return k.mu(0.5 * (ql[l][kT] + qr[l][kT])); });
   for (int e = 0; e < 2; ++e) {
-    out[e]->p[l] = float(s[e]->p);
-    for (int a = 0; a < 3; ++a) out[e]->u[a][l] = float(s[e]->u[a]);
-    out[e]->T[l] = float(s[e]->T);
-    out[e]->rho[l] = float(s[e]->rho);
-    out[e]->rho_p[l] = float(s[e]->rho_p);
-    out[e]->rho_T[l] = float(s[e]->rho_T);
-    out[e]->H[l] = float(s[e]->H);
+    const CellState* const* s = e == 0 ? sl : sr;
+    LaneCellState& out = e == 0 ? in.sl : in.sr;
+    out.p = pack4([&](int l) { return s[l]->p; });
+    for (int a = 0; a < 3; ++a) out.u[a] = pack4([&](int l) { return s[l]->u[a]; });
+    out.T = pack4([&](int l) { return s[l]->T; });
+    out.rho = pack4([&](int l) { return s[l]->rho; });
+    out.rho_p = pack4([&](int l) { return s[l]->rho_p; });
+    out.rho_T = pack4([&](int l) { return s[l]->rho_T; });
+    out.H = pack4([&](int l) { return s[l]->H; });
   }
 }
 

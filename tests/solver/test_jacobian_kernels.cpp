@@ -138,32 +138,45 @@ TEST_CASE("jacobian kernels: four faces in float lanes against face_jacobians",
               cfg.roe.entropy_fix_convective = fix_conv;
               const kernels::Constants kc(cfg);
               const kernels::LaneConstants lk(kc, cfg.roe);
-              kernels::FaceLanes in;
+              Vec5 ql[kernels::kFaceLanes], qr[kernels::kFaceLanes];
+              Vec3 S[kernels::kFaceLanes];
+              kernels::CellState sl[kernels::kFaceLanes], sr[kernels::kFaceLanes];
+              double vgn[kernels::kFaceLanes], vol[kernels::kFaceLanes];
               kernels::Block5 ref_l[kernels::kFaceLanes], ref_r[kernels::kFaceLanes];
               double scale[kernels::kFaceLanes];
               for (int l = 0; l < kernels::kFaceLanes; ++l) {
-                const Vec5 ql = random_state(rng, cfg.gas, (n + l) % 3 == 0 ? 0.01 : 1.5);
-                Vec5 qr = random_state(rng, cfg.gas, 1.5);
-                if ((n + l) % 2 == 0) qr = ql + 1e-3 * (qr - ql);
-                const Vec3 S = random_vector(rng, 2.0);
-                const double vgn = (n + l) % 4 == 0 ? 0.0 : 0.3 * (u01(rng) - 0.5) * S.norm();
-                const double vol = 1e-3 + u01(rng);
-                const kernels::CellState sl = kernels::cell_state(kc, ql.data()),
-                                         sr = kernels::cell_state(kc, qr.data());
-                kernels::face_jacobians(kc, cfg, ql.data(), qr.data(), sl, sr, S.data(), vgn, vol,
-                                        viscous, ref_l[l], ref_r[l]);
-                kernels::set_face_lane(in, l, kc, ql.data(), qr.data(), sl, sr, S.data(), vgn,
-                                       vol);
+                ql[l] = random_state(rng, cfg.gas, (n + l) % 3 == 0 ? 0.01 : 1.5);
+                qr[l] = random_state(rng, cfg.gas, 1.5);
+                if ((n + l) % 2 == 0) qr[l] = ql[l] + 1e-3 * (qr[l] - ql[l]);
+                S[l] = random_vector(rng, 2.0);
+                vgn[l] = (n + l) % 4 == 0 ? 0.0 : 0.3 * (u01(rng) - 0.5) * S[l].norm();
+                vol[l] = 1e-3 + u01(rng);
+                sl[l] = kernels::cell_state(kc, ql[l].data());
+                sr[l] = kernels::cell_state(kc, qr[l].data());
+                kernels::face_jacobians(kc, cfg, ql[l].data(), qr[l].data(), sl[l], sr[l],
+                                        S[l].data(), vgn[l], vol[l], viscous, ref_l[l], ref_r[l]);
                 // Relative to the terms (A(Q_L)/2, A(Q_R)/2, P), as above.
                 kernels::Block5 al, ar;
-                kernels::half_flux_jacobian(kc, sl, S.data(), vgn, al);
-                kernels::half_flux_jacobian(kc, sr, S.data(), vgn, ar);
+                kernels::half_flux_jacobian(kc, sl[l], S[l].data(), vgn[l], al);
+                kernels::half_flux_jacobian(kc, sr[l], S[l].data(), vgn[l], ar);
                 scale[l] = 0.0;
                 for (int i = 0; i < 5; ++i)
                   for (int j = 0; j < 5; ++j)
                     scale[l] = std::max({scale[l], std::abs(al.a[i][j]), std::abs(ar.a[i][j]),
                                          std::abs(ref_l[l].a[i][j] - al.a[i][j])});
               }
+              const double *pl[kernels::kFaceLanes], *pr[kernels::kFaceLanes],
+                  *ps[kernels::kFaceLanes];
+              const kernels::CellState *psl[kernels::kFaceLanes], *psr[kernels::kFaceLanes];
+              for (int l = 0; l < kernels::kFaceLanes; ++l) {
+                pl[l] = ql[l].data();
+                pr[l] = qr[l].data();
+                ps[l] = S[l].data();
+                psl[l] = &sl[l];
+                psr[l] = &sr[l];
+              }
+              kernels::FaceLanes in;
+              kernels::set_faces(in, kc, pl, pr, psl, psr, ps, vgn, vol);
               kernels::v4f jl[5][5], jr[5][5];
               kernels::face_jacobians(lk, cfg, in, viscous, jl, jr);
               for (int l = 0; l < kernels::kFaceLanes; ++l)
