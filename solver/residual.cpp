@@ -5,6 +5,7 @@
 
 #include "solver/face_gradient.hpp"
 #include "solver/residual_kernels.hpp"
+#include "solver/residual_lanes.hpp"
 #include "solver/viscous_flux.hpp"
 
 namespace flapwing::solver {
@@ -149,38 +150,73 @@ void face_residual(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMe
       for (int c = 0; c < 5 * n[0]; ++c) r[c] = 0.0;
     }
   };
+  // The faces are computed in pairs (kernels::roe_flux2, bitwise roe_flux per lane) and
+  // scattered in their order of the sweep, so every cell receives the same sums as face by face.
+  struct Pending {
+    Vec5 qL, qR, fv;
+    const double* S;
+    double area, vgn, floor2;
+    long lo, hi;  // the residual cells (rr - stride, rr) or -1
+  };
+  Pending pend[2];
+  int np = 0;
+  auto flush = [&]() {
+    if (np == 0) return;
+    if (np == 1) pend[1] = pend[0];  // a lone face fills both lanes
+    const Vec5 qL[2] = {pend[0].qL, pend[1].qL}, qR[2] = {pend[0].qR, pend[1].qR};
+    const double* S[2] = {pend[0].S, pend[1].S};
+    const double area[2] = {pend[0].area, pend[1].area}, vgn[2] = {pend[0].vgn, pend[1].vgn};
+    const double floor2[2] = {pend[0].floor2, pend[1].floor2};
+    Vec5 f[2];
+    kernels::roe_flux2(kc, rs, qL, qR, S, area, vgn, floor2, f);
+    for (int l = 0; l < np; ++l) {
+      if constexpr (kViscous) f[l] -= pend[l].fv;
+      if (pend[l].lo >= 0) Map5(res.data + pend[l].lo * 5) += f[l];
+      if (pend[l].hi >= 0) Map5(res.data + pend[l].hi * 5) -= f[l];
+    }
+    np = 0;
+  };
+  auto start = [&](int k) {
+    flush();
+    clear(k);
+  };
   auto done = [&](int k) {
+    flush();
     if (levels != TimeLevels::Steady)
       time_residual_plane(kc, levels, cfg.dt, m, q, vw_n, vw_nm1, res, k);
   };
-  for_each_face_by_plane(n, clear, done, [&](int d, int i, int j, int k) {
+  for_each_face_by_plane(n, start, done, [&](int d, int i, int j, int k) {
     const long s = strides[d];
     const long cr = q.cell(i, j, k), cl = cr - s;
     const CMap5 q0(q.data + cl * 5), q1(q.data + cr * 5);
-    Vec5 qL = q0, qR = q1;
+    Pending& p = pend[np];
+    p.qL = q0;
+    p.qR = q1;
     if (second_order) {
       const auto lr = muscl(CMap5(q.data + (cl - s) * 5), q0, q1, CMap5(q.data + (cr + s) * 5), ms);
       if (physical(lr.first) && physical(lr.second)) {
-        qL = lr.first;
-        qR = lr.second;
+        p.qL = lr.first;
+        p.qR = lr.second;
       }
     }
     const long fi = m.face_index(d, i, j, k);
-    const Eigen::Map<const Vec3> S(m.s[d].data() + 3 * fi);
-    const double area = S.norm();
-    const double floor2 = kernels::ur_floor2(kc, cfg, 0.5 * (q0 + q1), area,
-                                             0.5 * (vol[cl] + vol[cr]), q1[kP] - q0[kP], false);
-    Vec5 f = kernels::roe_flux(kc, rs, qL, qR, S, area, vgns[d] ? vgns[d][fi] : 0.0, floor2);
+    p.S = m.s[d].data() + 3 * fi;
+    p.area = Eigen::Map<const Vec3>(p.S).norm();
+    p.floor2 = kernels::ur_floor2(kc, cfg, 0.5 * (q0 + q1), p.area, 0.5 * (vol[cl] + vol[cr]),
+                                  q1[kP] - q0[kP], false);
+    p.vgn = vgns[d] ? vgns[d][fi] : 0.0;
     if constexpr (kViscous) {
       const Vec3 dr(xc[3 * cr] - xc[3 * cl], xc[3 * cr + 1] - xc[3 * cl + 1],
                     xc[3 * cr + 2] - xc[3 * cl + 2]);
-      f -= kernels::viscous_flux(kc, grad.data + cl * kNumGradients,
-                                 grad.data + cr * kNumGradients, q0, q1, dr, S);
+      p.fv = kernels::viscous_flux(kc, grad.data + cl * kNumGradients,
+                                   grad.data + cr * kNumGradients, q0, q1, dr,
+                                   Vec3(Eigen::Map<const Vec3>(p.S)));
     }
     const long rr = res.cell(i, j, k);
     const int t = (d == 0 ? i : (d == 1 ? j : k));
-    if (t > 0) Map5(res.data + (rr - rstrides[d]) * 5) += f;
-    if (t < n[d]) Map5(res.data + rr * 5) -= f;
+    p.lo = t > 0 ? rr - rstrides[d] : -1;
+    p.hi = t < n[d] ? rr : -1;
+    if (++np == 2) flush();
   });
 }
 

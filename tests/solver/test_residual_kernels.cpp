@@ -1,6 +1,7 @@
 // The closed-form kernels of the residual sweeps (solver/residual_kernels.hpp) agree with the
 // layer-1 point functions they replace to round-off: Roe flux and its dissipation, the two Ur
-// floors, the viscous face flux with the corrected face gradient and the spectral radius.
+// floors, the viscous face flux with the corrected face gradient and the spectral radius; the
+// two-face Roe flux (solver/residual_lanes.hpp) is bitwise roe_flux in each lane.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
@@ -8,6 +9,7 @@
 #include "solver/face_gradient.hpp"
 #include "solver/residual.hpp"
 #include "solver/residual_kernels.hpp"
+#include "solver/residual_lanes.hpp"
 #include "solver/viscous_flux.hpp"
 #include "tests/solver/random_states.hpp"
 
@@ -142,4 +144,42 @@ TEST_CASE("residual kernels: spectral radius with Ur squared", "[solver][kernels
       CHECK(kernels::spectral_radius(area, U, ur_2, c2, 1.0 / c2) ==
             Approx(preconditioned_spectral_radius(gas, q, S, vgn, ur)).epsilon(1e-13));
     }
+}
+
+TEST_CASE("residual kernels: two-face Roe flux bitwise roe_flux per lane", "[solver][kernels]") {
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  for (double mach : {0.02, 0.3, 1.5})
+    for (bool precondition : {true, false})
+      for (double fix_conv : {0.0, 0.1})
+        for (double fix : {0.0, 0.1})
+          for (int n = 0; n < 100; ++n) {
+            const FlowConfig cfg = config(mach, false, DissipationFloors::Steady, true);
+            RoeSettings rs;
+            rs.precondition = precondition;
+            rs.entropy_fix_convective = fix_conv;
+            rs.entropy_fix = fix;
+            const kernels::Constants kc(cfg);
+            Vec5 qL[2], qR[2], f[2];
+            Vec3 S[2];
+            double area[2], vgn[2], floor2[2];
+            for (int l = 0; l < 2; ++l) {
+              qL[l] = random_state(rng, cfg.gas, (n + l) % 3 == 0 ? 0.01 : 1.5);
+              qR[l] = random_state(rng, cfg.gas, 1.5);
+              if ((n + l) % 2 == 0) qR[l] = qL[l] + 1e-3 * (qR[l] - qL[l]);
+              if ((n + l) % 7 == 0) qR[l] = qL[l];  // no jump
+              S[l] = random_vector(rng, 2.0);
+              area[l] = S[l].norm();
+              vgn[l] = (n + l) % 4 == 0 ? 0.0 : 0.3 * (u01(rng) - 0.5) * area[l];
+              const double floor = 0.5 * u01(rng) * ((n + l) % 5 == 0 ? 1e-3 : 1.0);
+              floor2[l] = floor * floor;
+            }
+            const double* ps[2] = {S[0].data(), S[1].data()};
+            kernels::roe_flux2(kc, rs, qL, qR, ps, area, vgn, floor2, f);
+            for (int l = 0; l < 2; ++l) {
+              const Vec5 ref = kernels::roe_flux(kc, rs, qL[l], qR[l], S[l], area[l], vgn[l],
+                                                 floor2[l]);
+              for (int v = 0; v < 5; ++v) CHECK(f[l][v] == ref[v]);
+            }
+          }
 }
