@@ -80,6 +80,25 @@ inline std::pair<Vec5, Vec5> muscl5(const Vec5& qm1, const Vec5& q0, const Vec5&
   }
   return lr;
 }
+// The strict van Albada reconstruction of both sides, van_albada_slope(dm, dc) for the left
+// state and van_albada_slope(dp, dc) for the right one in the two lanes of an SSE2 packet (the
+// same operations per lane: bitwise muscl5 with van_albada_slope, half the divisions).
+inline std::pair<Vec5, Vec5> muscl5_van_albada(const Vec5& qm1, const Vec5& q0, const Vec5& q1,
+                                               const Vec5& q2) {
+  using v2d = double __attribute__((vector_size(16)));
+  std::pair<Vec5, Vec5> lr;
+  for (int k = 0; k < 5; ++k) {
+    const double dc = q1[k] - q0[k];
+    const v2d a = {q0[k] - qm1[k], q2[k] - q1[k]}, b = {dc, dc};
+    const v2d ab = a * b;
+    const auto pos = ab > 0.0;
+    const v2d den = pos ? a * a + b * b : v2d{1.0, 1.0};
+    const v2d slope = pos ? ab * (a + b) / den : v2d{0.0, 0.0};
+    lr.first[k] = q0[k] + 0.5 * slope[0];
+    lr.second[k] = q1[k] - 0.5 * slope[1];
+  }
+  return lr;
+}
 }  // namespace detail
 
 // Component-wise reconstruction of primitive states (p,u,v,w,T); the limiter is chosen once.
@@ -94,8 +113,7 @@ inline std::pair<Vec5, Vec5> muscl(const Vec5& qm1, const Vec5& q0, const Vec5& 
         return detail::muscl5(qm1, q0, q1, q2,
                               [e2](double a, double b) { return van_albada_slope(a, b, e2); });
       }
-      return detail::muscl5(qm1, q0, q1, q2,
-                            [](double a, double b) { return van_albada_slope(a, b); });
+      return detail::muscl5_van_albada(qm1, q0, q1, q2);
     case Limiter::None:
     default: {
       const double wm = 0.5 * (1.0 - s.kappa), wc = 0.5 * (1.0 + s.kappa);

@@ -82,3 +82,25 @@ TEST_CASE("van Albada and minmod slopes", "[solver][muscl]") {
   CHECK(l > 1e-4);
   (void)r;
 }
+
+TEST_CASE("vector MUSCL is the scalar MUSCL per component, bitwise (van Albada in packets)",
+          "[solver][muscl]") {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (Limiter lim : {Limiter::None, Limiter::Minmod, Limiter::VanAlbada})
+    for (double eps2 : {0.0, 1e-6})
+      for (int n = 0; n < 500; ++n) {
+        MusclSettings s{lim, 1.0 / 3.0, eps2};
+        Vec5 q[4];
+        for (auto& v : q)
+          for (int k = 0; k < 5; ++k) v[k] = u(rng);
+        if (n % 5 == 0) q[2] = q[1];  // flat: zero slopes
+        if (n % 7 == 0) q[0] = q[1];
+        const auto [l, r] = muscl(q[0], q[1], q[2], q[3], s);
+        for (int k = 0; k < 5; ++k) {
+          const auto [lk, rk] = muscl(q[0][k], q[1][k], q[2][k], q[3][k], s);
+          CHECK(l[k] == lk);
+          CHECK(r[k] == rk);
+        }
+      }
+}
