@@ -74,7 +74,8 @@ inline P pmax(P a, P b) {
 
 // [D | r] += L [U' | r'] per lane (schur_update).
 template <class T>
-inline void schur_update(LaneRowT<T>& row, const LaneBlockT<T>& jl, const LaneEliminatedT<T>& prev) {
+inline void schur_update(LaneRowT<T>& row, const LaneBlockT<T>& jl,
+                         const LaneEliminatedT<T>& prev) {
   using P = packet_t<T>;
   P e[5][6];
   for (int k = 0; k < 5; ++k)

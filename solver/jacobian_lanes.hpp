@@ -140,8 +140,7 @@ inline void face_dissipation(const LaneConstants& k, const FlowConfig& cfg, cons
   const v4f U = un - in.vgn * inv_area;
   const v4f u2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
   const v4f inv_pTV = 1.0f / (p * T * in.vol);
-  const v4f inv_p = T * in.vol * inv_pTV, inv_T = p * in.vol * inv_pTV,
-            inv_vol = p * T * inv_pTV;
+  const v4f inv_p = T * in.vol * inv_pTV, inv_T = p * in.vol * inv_pTV, inv_vol = p * T * inv_pTV;
   const v4f rho = p * inv_T * k.inv_R, inv_rho = k.R * T * inv_p;
   const v4f rho_T = -rho * inv_T, rho_cp = rho * k.cp;
   const v4f H = k.cp * T + 0.5f * u2;
@@ -153,8 +152,7 @@ inline void face_dissipation(const LaneConstants& k, const FlowConfig& cfg, cons
   }
   if (cfg.dissipation_floors == DissipationFloors::Preconditioner)
     floor2 = vmax(floor2, vbroadcast(k.unsteady2));
-  const v4f ur_2 =
-      cfg.roe.precondition ? vmin(c2, vmax(vmax(u2, U * U), floor2)) : c2;  // ur2()
+  const v4f ur_2 = cfg.roe.precondition ? vmin(c2, vmax(vmax(u2, U * U), floor2)) : c2;  // ur2()
   const v4f b = vmin(vbroadcast(1.0f), ur_2 * inv_c2);
   const v4f alpha = 0.5f * (1.0f - b);
   const v4f up = U * (1.0f - alpha);
@@ -162,9 +160,8 @@ inline void face_dissipation(const LaneConstants& k, const FlowConfig& cfg, cons
   const v4f phi = k.gm1 * k.inv_gR * inv_rho;
   const v4f lp = up + cpr, lm = up - cpr;
   const v4f sr = vabs(up) + cpr;
-  const v4f f0 = k.entropy_fix_convective > 0.0f
-                     ? vharten_abs(U, k.entropy_fix_convective * sr)
-                     : vabs(U);
+  const v4f f0 =
+      k.entropy_fix_convective > 0.0f ? vharten_abs(U, k.entropy_fix_convective * sr) : vabs(U);
   const v4f dac = k.entropy_fix * sr;
   const v4f fp = k.entropy_fix > 0.0f ? vharten_abs(lp, dac) : vabs(lp);
   const v4f fm = k.entropy_fix > 0.0f ? vharten_abs(lm, dac) : vabs(lm);

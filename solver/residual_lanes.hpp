@@ -93,9 +93,8 @@ inline void roe_flux2(const Constants& k, const RoeSettings& rs, const Vec5* qL,
   const v2d lp = up + cpr, lm = up - cpr;
   // |.| with Harten's fix.
   const v2d sr_ = v2abs(up) + cpr;
-  const v2d f0 = rs.entropy_fix_convective > 0.0
-                     ? v2harten_abs(U, rs.entropy_fix_convective * sr_)
-                     : v2abs(U);
+  const v2d f0 =
+      rs.entropy_fix_convective > 0.0 ? v2harten_abs(U, rs.entropy_fix_convective * sr_) : v2abs(U);
   const v2d dac = rs.entropy_fix * sr_;
   const v2d fp = rs.entropy_fix > 0.0 ? v2harten_abs(lp, dac) : v2abs(lp);
   const v2d fm = rs.entropy_fix > 0.0 ? v2harten_abs(lm, dac) : v2abs(lm);

@@ -115,6 +115,7 @@ TEST_CASE("block5 lanes: Schur update, elimination and back substitution per lan
   check_lanes<double>();
 }
 
-TEST_CASE("block5 lanes: the same in float, 4 lanes, against float and double", "[solver][kernels]") {
+TEST_CASE("block5 lanes: the same in float, 4 lanes, against float and double",
+          "[solver][kernels]") {
   check_lanes<float>();
 }

@@ -177,8 +177,8 @@ TEST_CASE("residual kernels: two-face Roe flux bitwise roe_flux per lane", "[sol
             const double* ps[2] = {S[0].data(), S[1].data()};
             kernels::roe_flux2(kc, rs, qL, qR, ps, area, vgn, floor2, f);
             for (int l = 0; l < 2; ++l) {
-              const Vec5 ref = kernels::roe_flux(kc, rs, qL[l], qR[l], S[l], area[l], vgn[l],
-                                                 floor2[l]);
+              const Vec5 ref =
+                  kernels::roe_flux(kc, rs, qL[l], qR[l], S[l], area[l], vgn[l], floor2[l]);
               for (int v = 0; v < 5; ++v) CHECK(f[l][v] == ref[v]);
             }
           }
