@@ -150,11 +150,12 @@ void face_residual(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMe
       for (int c = 0; c < 5 * n[0]; ++c) r[c] = 0.0;
     }
   };
-  // The faces are computed in pairs (kernels::roe_flux2, bitwise roe_flux per lane) and
+  // The faces are computed in pairs (kernels::roe_flux2, viscous_flux2: bitwise per lane) and
   // scattered in their order of the sweep, so every cell receives the same sums as face by face.
   struct Pending {
-    Vec5 qL, qR, fv;
-    const double* S;
+    Vec5 qL, qR, q0, q1;  // reconstructed face states, cell states
+    Vec3 dr;              // x_R - x_L (viscous)
+    const double *S, *gl, *gr;
     double area, vgn, floor2;
     long lo, hi;  // the residual cells (rr - stride, rr) or -1
   };
@@ -167,10 +168,17 @@ void face_residual(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMe
     const double* S[2] = {pend[0].S, pend[1].S};
     const double area[2] = {pend[0].area, pend[1].area}, vgn[2] = {pend[0].vgn, pend[1].vgn};
     const double floor2[2] = {pend[0].floor2, pend[1].floor2};
-    Vec5 f[2];
+    Vec5 f[2], fv[2];
     kernels::roe_flux2(kc, rs, qL, qR, S, area, vgn, floor2, f);
+    if constexpr (kViscous) {
+      const Vec5 q0[2] = {pend[0].q0, pend[1].q0}, q1[2] = {pend[0].q1, pend[1].q1};
+      const Vec3 dr[2] = {pend[0].dr, pend[1].dr};
+      const double* gl[2] = {pend[0].gl, pend[1].gl};
+      const double* gr[2] = {pend[0].gr, pend[1].gr};
+      kernels::viscous_flux2(kc, gl, gr, q0, q1, dr, S, fv);
+    }
     for (int l = 0; l < np; ++l) {
-      if constexpr (kViscous) f[l] -= pend[l].fv;
+      if constexpr (kViscous) f[l] -= fv[l];
       if (pend[l].lo >= 0) Map5(res.data + pend[l].lo * 5) += f[l];
       if (pend[l].hi >= 0) Map5(res.data + pend[l].hi * 5) -= f[l];
     }
@@ -206,11 +214,12 @@ void face_residual(const FlowConfig& cfg, TimeLevels levels, const mesh::BlockMe
                                   q1[kP] - q0[kP], false);
     p.vgn = vgns[d] ? vgns[d][fi] : 0.0;
     if constexpr (kViscous) {
-      const Vec3 dr(xc[3 * cr] - xc[3 * cl], xc[3 * cr + 1] - xc[3 * cl + 1],
-                    xc[3 * cr + 2] - xc[3 * cl + 2]);
-      p.fv = kernels::viscous_flux(kc, grad.data + cl * kNumGradients,
-                                   grad.data + cr * kNumGradients, q0, q1, dr,
-                                   Vec3(Eigen::Map<const Vec3>(p.S)));
+      p.q0 = q0;
+      p.q1 = q1;
+      p.dr = Vec3(xc[3 * cr] - xc[3 * cl], xc[3 * cr + 1] - xc[3 * cl + 1],
+                  xc[3 * cr + 2] - xc[3 * cl + 2]);
+      p.gl = grad.data + cl * kNumGradients;
+      p.gr = grad.data + cr * kNumGradients;
     }
     const long rr = res.cell(i, j, k);
     const int t = (d == 0 ? i : (d == 1 ? j : k));

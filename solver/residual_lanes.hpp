@@ -1,9 +1,10 @@
 #pragma once
-// kernels::roe_flux (solver/residual_kernels.hpp) for two faces at once, one face per lane of an
-// SSE2 packet of doubles (GCC/Clang vector extensions): the same operations in the same order
-// per lane, so each lane is bitwise roe_flux (tested in tests/solver/test_residual_kernels.cpp);
-// two independent faces overlap the flux's chain of divisions and square roots (Roe average,
-// 1/T, c', 1/(rho c')), which one face at a time leaves the core waiting on.
+// kernels::roe_flux and kernels::viscous_flux (solver/residual_kernels.hpp) for two faces at once,
+// one face per lane of an SSE2 packet of doubles (GCC/Clang vector extensions): the same operations
+// in the same order per lane, so each lane is bitwise roe_flux (tested in
+// tests/solver/test_residual_kernels.cpp); two independent faces overlap the flux's chain of
+// divisions and square roots (Roe average, 1/T, c', 1/(rho c')), which one face at a time leaves
+// the core waiting on.
 #include "solver/residual_kernels.hpp"
 
 namespace flapwing::solver::kernels {
@@ -120,6 +121,48 @@ inline void roe_flux2(const Constants& k, const RoeSettings& rs, const Vec5* qL,
   fo[kRhoE] -= h * (s * H - pp + rho * (dot(u, xu) + k.cp * xT));
   for (int l = 0; l < 2; ++l)
     for (int v = 0; v < 5; ++v) f[l][v] = fo[v][l];
+}
+
+// viscous_flux of face l = 0, 1: gradients gl[l], gr[l] of the two cells, their states ql[l],
+// qr[l], dr[l] = x_R - x_L and the area vector S[l]; the fluxes to f[l].
+inline void viscous_flux2(const Constants& k, const double* const* gl, const double* const* gr,
+                          const Vec5* ql, const Vec5* qr, const Vec3* dr_, const double* const* S_,
+                          Vec5* f) {
+  auto pk = [](double a, double b) { return v2d{a, b}; };
+  v2d dr[3], S[3];
+  for (int a = 0; a < 3; ++a) {
+    dr[a] = pk(dr_[0][a], dr_[1][a]);
+    S[a] = pk(S_[0][a], S_[1][a]);
+  }
+  const v2d inv_len = 1.0 / v2sqrt(dr[0] * dr[0] + dr[1] * dr[1] + dr[2] * dr[2]);
+  v2d t[3];
+  for (int a = 0; a < 3; ++a) t[a] = dr[a] * inv_len;
+  v2d g[4][3];  // g[a][b] = d q_a / d x_b at the face
+  for (int a = 0; a < 4; ++a) {
+    v2d avg[3];
+    for (int b = 0; b < 3; ++b)
+      avg[b] =
+          0.5 * (pk(gl[0][3 * a + b], gl[1][3 * a + b]) + pk(gr[0][3 * a + b], gr[1][3 * a + b]));
+    const v2d jump = pk(qr[0][kU + a] - ql[0][kU + a], qr[1][kU + a] - ql[1][kU + a]);
+    const v2d corr = (avg[0] * t[0] + avg[1] * t[1] + avg[2] * t[2]) - jump * inv_len;
+    for (int b = 0; b < 3; ++b) g[a][b] = avg[b] - corr * t[b];
+  }
+  const v2d mu = pk(k.mu(0.5 * (ql[0][kT] + qr[0][kT])), k.mu(0.5 * (ql[1][kT] + qr[1][kT])));
+  const v2d div = g[0][0] + g[1][1] + g[2][2];
+  v2d tS[3];
+  for (int a = 0; a < 3; ++a)
+    tS[a] = mu * ((g[a][0] + g[0][a]) * S[0] + (g[a][1] + g[1][a]) * S[1] +
+                  (g[a][2] + g[2][a]) * S[2] - (2.0 / 3.0) * div * S[a]);
+  v2d uf[3];
+  for (int a = 0; a < 3; ++a)
+    uf[a] = 0.5 * (pk(ql[0][kU + a], ql[1][kU + a]) + pk(qr[0][kU + a], qr[1][kU + a]));
+  const v2d e = (uf[0] * tS[0] + uf[1] * tS[1] + uf[2] * tS[2]) +
+                mu * k.cp_pr * (g[3][0] * S[0] + g[3][1] * S[1] + g[3][2] * S[2]);
+  for (int l = 0; l < 2; ++l) {
+    f[l][kRho] = 0.0;
+    for (int a = 0; a < 3; ++a) f[l][kMomX + a] = tS[a][l];
+    f[l][kRhoE] = e[l];
+  }
 }
 
 }  // namespace flapwing::solver::kernels

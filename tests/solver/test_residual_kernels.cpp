@@ -183,3 +183,34 @@ TEST_CASE("residual kernels: two-face Roe flux bitwise roe_flux per lane", "[sol
             }
           }
 }
+
+TEST_CASE("residual kernels: two-face viscous flux bitwise viscous_flux per lane",
+          "[solver][kernels]") {
+  std::mt19937 rng(14);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (bool sutherland : {false, true}) {
+    const FlowConfig cfg = config(0.2, sutherland, DissipationFloors::Steady, true);
+    const kernels::Constants kc(cfg);
+    for (int n = 0; n < 500; ++n) {
+      double g[2][2][kNumGradients];
+      Vec5 ql[2], qr[2], f[2];
+      Vec3 dr[2], S[2];
+      for (int l = 0; l < 2; ++l) {
+        for (auto& side : g[l])
+          for (double& v : side) v = u(rng);
+        ql[l] = random_state(rng, cfg.gas, 1.5);
+        qr[l] = random_state(rng, cfg.gas, 1.5);
+        dr[l] = random_vector(rng, 1.0);
+        S[l] = random_vector(rng, 2.0);
+      }
+      const double* gl[2] = {g[0][0], g[1][0]};
+      const double* gr[2] = {g[0][1], g[1][1]};
+      const double* ps[2] = {S[0].data(), S[1].data()};
+      kernels::viscous_flux2(kc, gl, gr, ql, qr, dr, ps, f);
+      for (int l = 0; l < 2; ++l) {
+        const Vec5 ref = kernels::viscous_flux(kc, gl[l], gr[l], ql[l], qr[l], dr[l], S[l]);
+        for (int v = 0; v < 5; ++v) CHECK(f[l][v] == ref[v]);
+      }
+    }
+  }
+}
