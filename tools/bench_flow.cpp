@@ -13,6 +13,7 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include "mesh/box_grid.hpp"
 #include "mesh/comm.hpp"
@@ -53,6 +54,35 @@ void wiggle(std::vector<double>& x, const std::vector<double>& x0, double amp) {
   }
 }
 
+// "e: |R/V| (i, j, k)" of the largest |R_e / V| of every equation e on this rank's pieces
+// (piece-local cell indices; the residual the last iteration started from).
+std::string largest_residuals(const solver::FlowSolver& flow,
+                              const std::vector<mesh::BlockMetrics>& metrics) {
+  double best[5] = {0, 0, 0, 0, 0};
+  mesh::Ijk where[5]{};
+  std::size_t piece[5] = {0, 0, 0, 0, 0};
+  for (std::size_t l = 0; l < flow.blocks().size(); ++l) {
+    const mesh::Ijk& n = metrics[l].cells;
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i)
+          for (int e = 0; e < 5; ++e) {
+            const double r =
+                std::abs(flow.blocks()[l].res(i, j, k)[e]) / metrics[l].volume(i, j, k, 0);
+            if (r <= best[e]) continue;
+            best[e] = r;
+            where[e] = {i, j, k};
+            piece[e] = l;
+          }
+  }
+  std::ostringstream o;
+  for (int e = 0; e < 5; ++e)
+    o << " " << e << ": " << std::setprecision(3) << best[e] << " (" << where[e][0] << ", "
+      << where[e][1] << ", " << where[e][2] << ")" << (piece[e] ? " piece " : "")
+      << (piece[e] ? std::to_string(piece[e]) : "");
+  return o.str();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -61,7 +91,7 @@ int main(int argc, char** argv) {
   CLI::App app{"flapwing flow-solver benchmark (3D laminar flat plate, deforming grid)"};
   int steps = 3, max_it = 30, scale = 1, warmup = 0;
   double cfl = 20.0;
-  bool history = false;
+  bool history = false, locate = false;
   std::string implicit = "block";
   double floor_length = 1.0;
   app.add_option("--steps", steps, "physical time steps")->capture_default_str();
@@ -73,9 +103,16 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--history", history,
                "print every pseudo-iteration's residual norm to 17 digits (to compare builds)");
+  app.add_flag("--locate", locate,
+               "with --history: the largest |R/V| per equation and its cell (rank 0's pieces)");
   app.add_option("--implicit", implicit,
                  "implicit operator: block (5x5 block AF-ADI) or diagonal (scalar-diagonal AF-ADI)")
       ->check(CLI::IsMember({"block", "diagonal"}))
+      ->capture_default_str();
+  std::string far_field_ur = "pseudo";
+  app.add_option("--far-field-ur", far_field_ur,
+                 "Ur of the far-field characteristics: pseudo (default) or dissipation")
+      ->check(CLI::IsMember({"pseudo", "dissipation"}))
       ->capture_default_str();
   app.add_option("--floor-length", floor_length,
                  "length L of the pseudo-time unsteady floor Ur >= L/(pi dt)")
@@ -105,11 +142,13 @@ int main(int argc, char** argv) {
   cfg.gas.reynolds = 1e5;
   cfg.cfl = cfl;
   cfg.ur_epsilon = 1e-3;  // as in every figure recorded since session 1
-  cfg.implicit = implicit == "diagonal" ? solver::ImplicitOperator::Diagonal
-                                        : solver::ImplicitOperator::Block;
+  cfg.implicit =
+      implicit == "diagonal" ? solver::ImplicitOperator::Diagonal : solver::ImplicitOperator::Block;
   cfg.unsteady = true;
   cfg.dt = 0.01;
   cfg.unsteady_floor_length = floor_length;
+  cfg.far_field_ur =
+      far_field_ur == "dissipation" ? solver::FarFieldUr::Dissipation : solver::FarFieldUr::Pseudo;
   cfg.q_inf = solver::free_stream(cfg.gas, solver::Vec3(1, 0, 0));
   solver::FlowSolver flow(part, halo, comm, cfg);
   solver::MovingGrid grid(part, metrics, halo);
@@ -145,12 +184,19 @@ int main(int argc, char** argv) {
     const double c0 = cpu_seconds();
     int to_two = -1;
     double first = 0.0, last = 0.0;
+    solver::ResidualNorms first_eq, last_eq;
     for (int it = 0; it < max_it; ++it) {
-      const double r = flow.iterate().total();
-      if (history && comm.is_root())
-        std::cout << "history " << s << " " << it << " " << std::setprecision(17) << r << "\n";
-      if (it == 0) first = r;
+      const solver::ResidualNorms norms = flow.iterate();
+      const double r = norms.total();
+      if (history && comm.is_root()) {
+        std::cout << "history " << s << " " << it << " " << std::setprecision(17) << r;
+        for (double e : norms.rms) std::cout << " " << std::setprecision(6) << e;
+        if (locate) std::cout << "  max" << largest_residuals(flow, metrics);
+        std::cout << "\n";
+      }
+      if (it == 0) first = r, first_eq = norms;
       last = r;
+      last_eq = norms;
       if (to_two < 0 && r <= 1e-2 * first) to_two = it;
     }
     t_cpu += comm.max(cpu_seconds() - c0);
@@ -166,6 +212,29 @@ int main(int argc, char** argv) {
                                : std::to_string(to_two))
                 << " iterations, " << 1e6 * dt / (double(cells) * max_it)
                 << " us per cell-iteration (wall)\n";
+    // Per equation (mass, x/y/z-momentum, energy): decades per iteration as above.
+    if (comm.is_root()) {
+      std::cout << "step " << s << " per equation (mass, mom x, mom y, mom z, energy):";
+      for (int e = 0; e < 5; ++e) {
+        const double a = first_eq.rms[e], b = last_eq.rms[e];
+        std::cout << " " << std::setprecision(3)
+                  << (a > 0.0 && b > 0.0 ? std::log10(a / b) / (max_it - 1) : 0.0);
+      }
+      std::cout << " decades per iteration; last";
+      for (double e : last_eq.rms) std::cout << " " << std::setprecision(3) << e;
+      // The norm with each equation over its free-stream flux scale (rho U, rho U^2, rho U H,
+      // H_inf = c_p T_inf + U^2/2 = 6250.5 at M 0.02): the energy residual is about H times the
+      // mass residual at low Mach and dominates the plain total.
+      const double h_inf = cfg.gas.cp() * cfg.q_inf[solver::kT] + 0.5;
+      auto scaled = [&](const solver::ResidualNorms& r) {
+        double t = 0.0;
+        for (int e = 0; e < 5; ++e) t += std::pow(r.rms[e] / (e == 4 ? h_inf : 1.0), 2);
+        return std::sqrt(t);
+      };
+      std::cout << "; scaled total "
+                << std::log10(scaled(first_eq) / scaled(last_eq)) / (max_it - 1)
+                << " decades per iteration, last " << scaled(last_eq) << "\n";
+    }
   }
   struct rusage ru;
   getrusage(RUSAGE_SELF, &ru);

@@ -16,6 +16,8 @@
 #include "mesh/halo.hpp"
 #include "mesh/partition.hpp"
 #include "solver/flow_solver.hpp"
+#include "solver/inviscid_flux.hpp"
+#include "solver/residual_kernels.hpp"
 
 using namespace flapwing;
 
@@ -29,6 +31,8 @@ struct Options {
        no_implicit_viscous = false;
   std::string implicit = "block";
   double floor_length = 1.0;
+  std::string far_field_ur = "pseudo";
+  bool mass_faces = false;
 };
 
 // Geometric ratio r with first spacing h0 over n cells of total length L (as tools/bench_flow).
@@ -65,6 +69,8 @@ solver::FlowConfig plate_config(const Options& o) {
   cfg.unsteady = !o.steady;
   cfg.dt = o.dt;
   cfg.unsteady_floor_length = o.floor_length;
+  cfg.far_field_ur = o.far_field_ur == "dissipation" ? solver::FarFieldUr::Dissipation
+                                                     : solver::FarFieldUr::Pseudo;
   cfg.roe.precondition = !o.no_precondition;
   cfg.second_order = !o.first_order;
   cfg.viscous = !o.euler;
@@ -96,6 +102,51 @@ std::string largest_residual(const solver::FlowSolver& flow,
   return o.str();
 }
 
+// The mass fluxes (first-order Roe: central part and dissipation) of the six faces of the cell
+// with the largest |R_mass / V| (diagnostic of where the mass residual comes from).
+std::string mass_faces(solver::FlowSolver& flow, const std::vector<mesh::BlockMetrics>& metrics,
+                       const solver::FlowConfig& cfg) {
+  flow.residual();  // ghosts and residual of the current state
+  double best = -1.0;
+  std::size_t bl = 0;
+  mesh::Ijk at{};
+  for (std::size_t l = 0; l < flow.blocks().size(); ++l) {
+    const mesh::Ijk& n = metrics[l].cells;
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i) {
+          const double r =
+              std::abs(flow.blocks()[l].res(i, j, k)[0]) / metrics[l].volume(i, j, k, 0);
+          if (r > best) best = r, bl = l, at = {i, j, k};
+        }
+  }
+  const mesh::BlockMetrics& m = metrics[bl];
+  const mesh::CellView q = const_cast<solver::BlockFlow&>(flow.blocks()[bl]).q.view();
+  const solver::kernels::Constants kc(cfg);
+  std::ostringstream o;
+  o << "mass R/V " << best << " at (" << at[0] << "," << at[1] << "," << at[2] << ") V "
+    << m.volume(at[0], at[1], at[2], 0) << "; faces (central, dissipation)/V:";
+  for (int d = 0; d < 3; ++d)
+    for (int hi = 0; hi < 2; ++hi) {
+      mesh::Ijk f = at;
+      f[d] += hi;
+      const long cr = q.cell(f[0], f[1], f[2]), cl = cr - q.stride(d);
+      const Eigen::Map<const solver::Vec5> q0(q.data + cl * 5), q1(q.data + cr * 5);
+      const Eigen::Map<const solver::Vec3> S(m.face(d, f[0], f[1], f[2]));
+      const double area = S.norm();
+      const double floor2 = solver::kernels::ur_floor2(
+          kc, cfg, 0.5 * (q0 + q1), area, 0.5 * (m.volume.raw()[cl] + m.volume.raw()[cr]),
+          q1[0] - q0[0], false);
+      const solver::Vec5 fr = solver::kernels::roe_flux(kc, cfg.roe, q0, q1, S, area, 0.0, floor2);
+      const solver::Vec5 fc = 0.5 * (solver::inviscid_flux(cfg.gas, q0, S, 0.0) +
+                                     solver::inviscid_flux(cfg.gas, q1, S, 0.0));
+      const double sg = (hi ? 1.0 : -1.0) / m.volume(at[0], at[1], at[2], 0);
+      o << " d" << d << (hi ? "+" : "-") << " (" << sg * fc[0] << ", " << sg * (fr[0] - fc[0])
+        << ", dp " << q1[0] - q0[0] << ")";
+    }
+  return o.str();
+}
+
 void run_step(solver::FlowSolver& flow, const std::vector<mesh::BlockMetrics>& metrics,
               const Options& o, int step) {
   if (!o.steady) flow.start_time_step();
@@ -111,6 +162,7 @@ void run_step(solver::FlowSolver& flow, const std::vector<mesh::BlockMetrics>& m
                 << "  mass, momentum, energy";
       for (double e : r.rms) std::cout << " " << e;
       std::cout << "  " << largest_residual(flow, metrics) << "\n";
+      if (o.mass_faces) std::cout << "    " << mass_faces(flow, metrics, flow.config()) << "\n";
     }
   }
   const double drop = std::log10(first / last);
@@ -146,6 +198,13 @@ int main(int argc, char** argv) {
   app.add_option("--floor-length", o.floor_length,
                  "length L of the pseudo-time unsteady floor Ur >= L/(pi dt)")
       ->check(CLI::PositiveNumber);
+  app.add_option("--far-field-ur", o.far_field_ur,
+                 "Ur of the far-field characteristics: pseudo or dissipation")
+      ->check(CLI::IsMember({"pseudo", "dissipation"}))
+      ->capture_default_str();
+  app.add_flag("--mass-faces", o.mass_faces,
+               "with --verbose: the first-order mass fluxes of the six faces of the cell with the "
+               "largest mass |R/V| (at the state after the iteration)");
   app.add_option("--implicit", o.implicit, "implicit operator")
       ->check(CLI::IsMember({"block", "diagonal"}))
       ->capture_default_str();
