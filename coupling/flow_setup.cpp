@@ -36,6 +36,9 @@ solver::FlowConfig flow_config(const io::Settings& s) {
                          : diss == "inviscid"     ? solver::DissipationFloors::Inviscid
                                                   : solver::DissipationFloors::Steady;
   c.unsteady_floor_length = s.real("numerics.unsteady_floor_length");
+  c.far_field_ur = s.text("numerics.far_field_ur") == "dissipation"
+                       ? solver::FarFieldUr::Dissipation
+                       : solver::FarFieldUr::Pseudo;
   c.viscous_time_step_weight = s.real("numerics.viscous_time_step_weight");
   c.implicit_viscous = s.flag("numerics.implicit_viscous");
   c.implicit = s.text("numerics.implicit") == "diagonal" ? solver::ImplicitOperator::Diagonal

@@ -145,6 +145,16 @@ const std::vector<KeySpec>& settings_schema() {
        "time steps and N; not the converged solution), in reference lengths (flow.length): 1 = "
        "Venkateswaran & Merkle's domain length; 0.15-0.2 converges the benchmark flat plate "
        "faster but the wing and the Stokes plate slower (solver/README.md)"},
+      {"numerics.far_field_ur",
+       T::String,
+       "\"pseudo\"",
+       -kInf,
+       kInf,
+       {"pseudo", "dissipation"},
+       "Ur of the characteristic split of the far-field ghost states: pseudo = the pseudo-time "
+       "preconditioner's floors (with the unsteady L/(pi dt) floor); dissipation = the Roe "
+       "dissipation's floors (numerics.dissipation_ur); differ only in unsteady runs where a "
+       "boundary layer or wake crosses the far field (solver/README.md)"},
       {"numerics.implicit_viscous",
        T::Boolean,
        "true",

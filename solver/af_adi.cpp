@@ -303,7 +303,7 @@ void solve_diagonal(const FlowConfig& cfg, double a0, const mesh::BlockMetrics& 
           const BoundaryFace bf = boundary_face(m, gm, face, c);
           const Vec5 qi = CMap5(q.data + (f == 0 ? cr : cl) * 5);
           const Mat5 jg = ghost_state_jacobian(cfg, kind, qi, bf,
-                                               face_ur_floor(cfg, qi, bf.S_out.norm(), vol));
+                                               boundary_ur_floor(cfg, qi, bf.S_out.norm(), vol));
           ends[e] = char_boundary(gas, line[f == 0 ? 0 : len - 1], jg, f == len, sigma[f],
                                   face_area[f]);
         }
@@ -498,7 +498,7 @@ void line_face(const BlockSweep& bs, BlockLine& bl, int f, LaneLines& lanes, int
     const BoundaryFace bf = boundary_face(m, bs.gm, face, c);
     const Vec5 qi = CMap5(f == 0 ? qr : ql);
     const Mat5 jg = ghost_state_jacobian(bs.cfg, kind, qi, bf,
-                                         face_ur_floor(bs.cfg, qi, bf.S_out.norm(), vol));
+                                         boundary_ur_floor(bs.cfg, qi, bf.S_out.norm(), vol));
     if (f == 0)
       add_to_diagonal(bl.row, to_mat5(bl.jl) * jg, -1.0);
     else

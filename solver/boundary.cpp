@@ -174,7 +174,7 @@ void fill_boundary_ghosts(const FlowConfig& cfg, const mesh::Block& b, const mes
                       g2 = cell(2, true);
       const Eigen::Map<const Vec5> q1(q(i1[0], i1[1], i1[2]));
       const double floor =
-          face_ur_floor(cfg, q1, bf.S_out.norm(), m.volume(i1[0], i1[1], i1[2], 0));
+          boundary_ur_floor(cfg, q1, bf.S_out.norm(), m.volume(i1[0], i1[1], i1[2], 0));
       const Vec5 ghost1 = ghost_state(cfg, kind, q1, bf, floor);
       Eigen::Map<Vec5>(q(g1[0], g1[1], g1[2])) = ghost1;
       // Second layer: mirror images for walls and symmetry planes (so that MUSCL sees a

@@ -15,6 +15,16 @@ namespace flapwing::solver {
 // Inviscid = eps U_inf and pressure jump; Preconditioner = all floors of face_ur_floor.
 enum class DissipationFloors { Inviscid, Steady, Preconditioner };
 
+// Ur of the characteristic split of the far-field ghost states (solver/bc/farfield.hpp,
+// solver/residual.hpp boundary_ur_floor): Pseudo = the pseudo-time preconditioner's floors with
+// the unsteady floor L/(pi dt) (L = 1); Dissipation = the floors of the Roe dissipation
+// (DissipationFloors) of the boundary face. Where a boundary layer or wake crosses the far field
+// (|u - u_inf| = O(1)) the incoming acoustic wave gives the ghost a pressure jump of order
+// rho Ur |u - u_inf|: with the unsteady floor (Ur = 32 at dt = 0.01) p_g - p_i = -7.1 (7 dynamic
+// heads) at the benchmark plate's outflow wall cell (solver/README.md). Steady runs: the same
+// floors either way.
+enum class FarFieldUr { Pseudo, Dissipation };
+
 // Implicit operator of the pseudo-time iteration (solver/af_adi.hpp): Block = AF-ADI with 5x5
 // block-tridiagonal line solves (the paper's); Diagonal = the scalar-diagonal form of Pulliam &
 // Chaussee (1981) on the preconditioned dual-time system (solver/diagonal_adi.hpp).
@@ -46,6 +56,7 @@ struct FlowConfig {
   // conditions. It does not change the converged solution: the boundary conditions and the Roe
   // dissipation (DissipationFloors::Preconditioner) keep face_ur_floor with L = 1.
   double unsteady_floor_length = 1.0;
+  FarFieldUr far_field_ur = FarFieldUr::Pseudo;
   // Dual time stepping: BDF2 in physical time (BDF1 on the first step), dt non-dimensional.
   bool unsteady = false;
   double dt = 0.0;

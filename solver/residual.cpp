@@ -116,6 +116,12 @@ double face_ur_floor(const FlowConfig& cfg, const Vec5& q, double area, double v
   return unsteady_ur_floor(cfg, q, area, volume, dp, 1.0);
 }
 
+double boundary_ur_floor(const FlowConfig& cfg, const Vec5& q, double area, double volume) {
+  if (cfg.far_field_ur == FarFieldUr::Dissipation)
+    return dissipation_ur_floor(cfg, q, area, volume, 0.0);
+  return face_ur_floor(cfg, q, area, volume);
+}
+
 double pseudo_time_ur_floor(const FlowConfig& cfg, const Vec5& q, double area, double volume,
                             double dp) {
   return unsteady_ur_floor(cfg, q, area, volume, dp, cfg.unsteady_floor_length);
