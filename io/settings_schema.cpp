@@ -147,14 +147,15 @@ const std::vector<KeySpec>& settings_schema() {
        "faster but the wing and the Stokes plate slower (solver/README.md)"},
       {"numerics.far_field_ur",
        T::String,
-       "\"pseudo\"",
+       "\"dissipation\"",
        -kInf,
        kInf,
        {"pseudo", "dissipation"},
-       "Ur of the characteristic split of the far-field ghost states: pseudo = the pseudo-time "
-       "preconditioner's floors (with the unsteady L/(pi dt) floor); dissipation = the Roe "
-       "dissipation's floors (numerics.dissipation_ur); differ only in unsteady runs where a "
-       "boundary layer or wake crosses the far field (solver/README.md)"},
+       "Ur of the characteristic split of the far-field ghost states: dissipation = the Roe "
+       "dissipation's floors (numerics.dissipation_ur), those of the boundary face's flux; "
+       "pseudo = the pseudo-time preconditioner's floors with the unsteady L/(pi dt) floor "
+       "(before session 6); differ only in unsteady runs, most where a boundary layer or wake "
+       "crosses the far field (solver/README.md)"},
       {"numerics.implicit_viscous",
        T::Boolean,
        "true",

@@ -16,9 +16,10 @@ namespace flapwing::solver {
 enum class DissipationFloors { Inviscid, Steady, Preconditioner };
 
 // Ur of the characteristic split of the far-field ghost states (solver/bc/farfield.hpp,
-// solver/residual.hpp boundary_ur_floor): Pseudo = the pseudo-time preconditioner's floors with
-// the unsteady floor L/(pi dt) (L = 1); Dissipation = the floors of the Roe dissipation
-// (DissipationFloors) of the boundary face. Where a boundary layer or wake crosses the far field
+// solver/residual.hpp boundary_ur_floor): Dissipation (default) = the floors of the Roe
+// dissipation (DissipationFloors) of the boundary face, whose flux sees the ghost state;
+// Pseudo = the pseudo-time preconditioner's floors with the unsteady floor L/(pi dt) (L = 1; the
+// behaviour before session 6). Where a boundary layer or wake crosses the far field
 // (|u - u_inf| = O(1)) the incoming acoustic wave gives the ghost a pressure jump of order
 // rho Ur |u - u_inf|: with the unsteady floor (Ur = 32 at dt = 0.01) p_g - p_i = -7.1 (7 dynamic
 // heads) at the benchmark plate's outflow wall cell (solver/README.md). Steady runs: the same
@@ -53,10 +54,10 @@ struct FlowConfig {
   // Length L of the unsteady floor Ur >= L/(pi dt) of the pseudo-time iteration only (N and the
   // local time steps; solver/residual.hpp, pseudo_time_ur_floor), in reference lengths. 1: the
   // domain's length of Venkateswaran & Merkle (1995), whose lowest-wavenumber modes the floor
-  // conditions. It does not change the converged solution: the boundary conditions and the Roe
-  // dissipation (DissipationFloors::Preconditioner) keep face_ur_floor with L = 1.
+  // conditions. It does not change the converged solution: the far field (FarFieldUr::Pseudo)
+  // and the Roe dissipation (DissipationFloors::Preconditioner) keep face_ur_floor with L = 1.
   double unsteady_floor_length = 1.0;
-  FarFieldUr far_field_ur = FarFieldUr::Pseudo;
+  FarFieldUr far_field_ur = FarFieldUr::Dissipation;
   // Dual time stepping: BDF2 in physical time (BDF1 on the first step), dt non-dimensional.
   bool unsteady = false;
   double dt = 0.0;

@@ -33,9 +33,9 @@ double face_ur_floor(const FlowConfig& cfg, const Vec5& q, double area, double v
 double pseudo_time_ur_floor(const FlowConfig& cfg, const Vec5& q, double area, double volume,
                             double dp = 0.0);
 // Floor of the Ur of the far-field characteristics (ghost states and their Jacobians), by
-// FlowConfig::far_field_ur: face_ur_floor (Pseudo, default: with the unsteady floor L/(pi dt))
-// or dissipation_ur_floor without a pressure jump (Dissipation: the Ur of the Roe dissipation
-// of the boundary face that sees the ghost state).
+// FlowConfig::far_field_ur: dissipation_ur_floor without a pressure jump (Dissipation, default:
+// the Ur of the Roe dissipation of the boundary face that sees the ghost state) or
+// face_ur_floor (Pseudo: with the unsteady floor L/(pi dt)).
 double boundary_ur_floor(const FlowConfig& cfg, const Vec5& q, double area, double volume);
 // Lower bound of Ur in the Roe dissipation Gamma |Gamma^-1 A| (and in its Jacobian), by
 // FlowConfig::dissipation_floors:

@@ -109,9 +109,9 @@ int main(int argc, char** argv) {
                  "implicit operator: block (5x5 block AF-ADI) or diagonal (scalar-diagonal AF-ADI)")
       ->check(CLI::IsMember({"block", "diagonal"}))
       ->capture_default_str();
-  std::string far_field_ur = "pseudo";
+  std::string far_field_ur = "dissipation";
   app.add_option("--far-field-ur", far_field_ur,
-                 "Ur of the far-field characteristics: pseudo (default) or dissipation")
+                 "Ur of the far-field characteristics: dissipation or pseudo (before)")
       ->check(CLI::IsMember({"pseudo", "dissipation"}))
       ->capture_default_str();
   app.add_option("--floor-length", floor_length,

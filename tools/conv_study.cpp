@@ -31,7 +31,7 @@ struct Options {
        no_implicit_viscous = false;
   std::string implicit = "block";
   double floor_length = 1.0;
-  std::string far_field_ur = "pseudo";
+  std::string far_field_ur = "dissipation";
   bool mass_faces = false;
 };
 

@@ -48,9 +48,9 @@ TEST_CASE("settings: errors name the key and the value", "[unit]") {
   CHECK(Settings::parse("[numerics]\nimplicit = \"diagonal\"\n", "case.cgns")
             .text("numerics.implicit") == "diagonal");
   // The Ur of the far-field characteristics (numerics.far_field_ur).
-  CHECK(Settings::parse("", "case.cgns").text("numerics.far_field_ur") == "pseudo");
-  CHECK(Settings::parse("", "case.cgns", {"numerics.far_field_ur=\"dissipation\""})
-            .text("numerics.far_field_ur") == "dissipation");
+  CHECK(Settings::parse("", "case.cgns").text("numerics.far_field_ur") == "dissipation");
+  CHECK(Settings::parse("", "case.cgns", {"numerics.far_field_ur=\"pseudo\""})
+            .text("numerics.far_field_ur") == "pseudo");
   CHECK_THROWS(Settings::parse("", "case.cgns", {"numerics.far_field_ur=\"steady\""}));
   // The pseudo-time unsteady floor's length (numerics.unsteady_floor_length).
   CHECK(Settings::parse("", "case.cgns").real("numerics.unsteady_floor_length") == 1.0);
