@@ -86,3 +86,28 @@ TEST_CASE("Ur floors: the unsteady floor's length of the pseudo-time iteration",
   c.unsteady = false;
   CHECK(pseudo_time_ur_floor(c, q, area, volume) == Approx(nu_dx).epsilon(1e-14));
 }
+
+TEST_CASE("Ur floors: the far field's characteristics take the dissipation's floor by default",
+          "[unit][flow]") {
+  const double area = 1e-2, volume = 1e-4;
+  FlowConfig c = unsteady_viscous(3e4, 0.043);
+  const Vec5 q = free_stream(c.gas, Vec3(1, 0, 0));
+  const double nu_dx = viscosity(c.gas, q[kT]) / density(c.gas, q) / 1e-2;
+  // Default: the Roe dissipation's steady floors (nu/dx here), without 1/(pi dt) = 7.4.
+  CHECK(c.far_field_ur == FarFieldUr::Dissipation);
+  CHECK(boundary_ur_floor(c, q, area, volume) == Approx(nu_dx).epsilon(1e-14));
+  // It follows the dissipation's mode: all floors with "preconditioner".
+  c.dissipation_floors = DissipationFloors::Preconditioner;
+  CHECK(boundary_ur_floor(c, q, area, volume) == Approx(1.0 / (M_PI * 0.043)).epsilon(1e-14));
+  c.dissipation_floors = DissipationFloors::Steady;
+  // Pseudo (before): face_ur_floor with the unsteady floor (L = 1 whatever L of the iteration).
+  c.far_field_ur = FarFieldUr::Pseudo;
+  c.unsteady_floor_length = 0.2;
+  CHECK(boundary_ur_floor(c, q, area, volume) == Approx(1.0 / (M_PI * 0.043)).epsilon(1e-14));
+  // Steady runs: the same floor either way.
+  c.unsteady = false;
+  const double pseudo = boundary_ur_floor(c, q, area, volume);
+  c.far_field_ur = FarFieldUr::Dissipation;
+  CHECK(boundary_ur_floor(c, q, area, volume) == pseudo);
+  CHECK(pseudo == Approx(nu_dx).epsilon(1e-14));
+}
