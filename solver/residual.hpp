@@ -18,7 +18,7 @@ inline double face_vgn(const GridMotion& gm, const mesh::BlockMetrics& m, int d,
 }
 
 // Lower bound of the Weiss-Smith reference velocity of the pseudo-time preconditioner (N, local
-// time steps, far-field characteristics) at a face:
+// time steps; the far-field characteristics with FarFieldUr::Pseudo) at a face:
 //   max(eps U_inf, sqrt(|dp|/rho), nu/dx, L/(pi dt))
 // (Weiss & Smith 1995 sec. "Choice of Ur": the pressure-difference term keeps stagnation regions
 // robust, where |u| -> 0 but the pressure varies by O(rho U^2), nu/dx conditions cells where
