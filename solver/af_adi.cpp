@@ -279,7 +279,7 @@ void solve_diagonal(const FlowConfig& cfg, double a0, const mesh::BlockMetrics& 
           const BoundaryFace bf = boundary_face(m, gm, face, c);
           const Vec5 qi = CMap5(q.data + (f == 0 ? cr : cl) * 5);
           const Mat5 jg = ghost_state_jacobian(cfg, kind, qi, bf,
-                                               face_ur_floor(cfg, qi, bf.S_out.norm(), vol));
+                                               boundary_ur_floor(cfg, qi, bf.S_out.norm(), vol));
           ends[e] = char_boundary(gas, line[f == 0 ? 0 : len - 1], jg, f == len, sigma[f],
                                   face_area[f]);
         }
@@ -469,7 +469,7 @@ void end_face(const BlockSweep& bs, const BlockLine& bl, int f, kernels::Block5&
   const BoundaryFace bf = solver::boundary_face(bs.m, bs.gm, face, c);
   const Vec5 qi = CMap5(f == 0 ? qr : ql);
   const Mat5 jg = ghost_state_jacobian(bs.cfg, kind, qi, bf,
-                                       face_ur_floor(bs.cfg, qi, bf.S_out.norm(), lf.vol));
+                                       boundary_ur_floor(bs.cfg, qi, bf.S_out.norm(), lf.vol));
   const Mat5 t = f == 0 ? Mat5(-(to_mat5(jl) * jg)) : Mat5(to_mat5(jr) * jg);
   for (int i = 0; i < 5; ++i)
     for (int j = 0; j < 5; ++j) g.a[i][j] = t(i, j);

@@ -18,7 +18,7 @@ inline double face_vgn(const GridMotion& gm, const mesh::BlockMetrics& m, int d,
 }
 
 // Lower bound of the Weiss-Smith reference velocity of the pseudo-time preconditioner (N, local
-// time steps, far-field characteristics) at a face:
+// time steps; the far-field characteristics with FarFieldUr::Pseudo) at a face:
 //   max(eps U_inf, sqrt(|dp|/rho), nu/dx, L/(pi dt))
 // (Weiss & Smith 1995 sec. "Choice of Ur": the pressure-difference term keeps stagnation regions
 // robust, where |u| -> 0 but the pressure varies by O(rho U^2), nu/dx conditions cells where
@@ -32,6 +32,11 @@ double face_ur_floor(const FlowConfig& cfg, const Vec5& q, double area, double v
 // L = 1. It does not enter the residual, so the converged solution does not depend on it.
 double pseudo_time_ur_floor(const FlowConfig& cfg, const Vec5& q, double area, double volume,
                             double dp = 0.0);
+// Floor of the Ur of the far-field characteristics (ghost states and their Jacobians), by
+// FlowConfig::far_field_ur: dissipation_ur_floor without a pressure jump (Dissipation, default:
+// the Ur of the Roe dissipation of the boundary face that sees the ghost state) or
+// face_ur_floor (Pseudo: with the unsteady floor L/(pi dt)).
+double boundary_ur_floor(const FlowConfig& cfg, const Vec5& q, double area, double volume);
 // Lower bound of Ur in the Roe dissipation Gamma |Gamma^-1 A| (and in its Jacobian), by
 // FlowConfig::dissipation_floors:
 //  - Steady (default): max(eps U_inf, sqrt(|dp|/rho), nu/dx), the Weiss-Smith Ur of the issue;
