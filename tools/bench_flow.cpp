@@ -57,7 +57,7 @@ void wiggle(std::vector<double>& x, const std::vector<double>& x0, double amp) {
 // "e: |R/V| (i, j, k)" of the largest |R_e / V| of every equation e on this rank's pieces
 // (piece-local cell indices; the residual the last iteration started from).
 std::string largest_residuals(const solver::FlowSolver& flow,
-                              const std::vector<mesh::BlockMetrics>& metrics) {
+                              const std::vector<mesh::BlockMetrics>& metrics, int i_lead) {
   double best[5] = {0, 0, 0, 0, 0};
   mesh::Ijk where[5]{};
   std::size_t piece[5] = {0, 0, 0, 0, 0};
@@ -75,7 +75,28 @@ std::string largest_residuals(const solver::FlowSolver& flow,
             piece[e] = l;
           }
   }
+  // Where the mass norm sits: shares of the sum of (R/V)^2 by wall-normal band and by i band
+  // (i_lead: the plate's first cell; one piece along i assumed, as with 1 rank).
+  const int jb[4] = {1, 4, 16, 1 << 30};
+  double sj[4] = {0, 0, 0, 0}, si[3] = {0, 0, 0}, all = 0.0;
+  for (std::size_t l = 0; l < flow.blocks().size(); ++l) {
+    const mesh::Ijk& n = metrics[l].cells;
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i) {
+          const double r = flow.blocks()[l].res(i, j, k)[0] / metrics[l].volume(i, j, k, 0);
+          int b = 0;
+          while (j >= jb[b]) ++b;
+          sj[b] += r * r;
+          si[i >= i_lead && i < i_lead + 2 ? 0 : (i >= n[0] - 2 ? 2 : 1)] += r * r;
+          all += r * r;
+        }
+  }
   std::ostringstream o;
+  o << std::setprecision(2) << " mass share j 0 / 1-3 / 4-15 / 16+: " << sj[0] / all << " "
+    << sj[1] / all << " " << sj[2] / all << " " << sj[3] / all
+    << "; i in the plate's first 2 / others / last 2: " << si[0] / all << " " << si[1] / all << " "
+    << si[2] / all << ";";
   for (int e = 0; e < 5; ++e)
     o << " " << e << ": " << std::setprecision(3) << best[e] << " (" << where[e][0] << ", "
       << where[e][1] << ", " << where[e][2] << ")" << (piece[e] ? " piece " : "")
@@ -118,6 +139,23 @@ int main(int argc, char** argv) {
                  "length L of the pseudo-time unsteady floor Ur >= L/(pi dt)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  double lead_in = 0.0;
+  app.add_option("--lead-in", lead_in,
+                 "symmetry strip of this length ahead of the plate on y = 0 (the plate then starts "
+                 "at x = lead-in, not at the inflow far field; 0: the benchmark as recorded)")
+      ->check(CLI::Range(0.0, 0.9))
+      ->capture_default_str();
+  // Diagnostics of the mass stall (these change the converged solution): the residual's order and
+  // the MUSCL limiter.
+  bool first_order = false;
+  std::string limiter = "van-albada";
+  double va_eps2 = 0.0;
+  app.add_flag("--first-order", first_order, "first-order upwind residual (diagnostic)");
+  app.add_option("--limiter", limiter, "MUSCL limiter (diagnostic): van-albada, minmod or none")
+      ->check(CLI::IsMember({"van-albada", "minmod", "none"}))
+      ->capture_default_str();
+  app.add_option("--van-albada-eps2", va_eps2, "van Albada's eps^2 (diagnostic; 0: strict TVD)")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   mesh::BoxGridSpec spec;
@@ -128,7 +166,20 @@ int main(int argc, char** argv) {
   for (auto& bc : spec.bc) bc = {mesh::BcKind::Farfield, "farfield"};
   spec.bc[2] = {mesh::BcKind::Wall, "plate"};
   spec.bc[4] = spec.bc[5] = {mesh::BcKind::Symmetry, "side"};
-  const mesh::MultiBlock zones = mesh::make_box_grid(spec);
+  mesh::MultiBlock zones = mesh::make_box_grid(spec);
+  // Optional lead-in: split the j = 0 face as tests/solver_flow/test_flat_plate.cpp does, a
+  // symmetry strip over the first n_lead i cells and the plate behind it (uniform x spacing).
+  const int n_lead = int(std::lround(lead_in * spec.cells[0] / (spec.hi[0] - spec.lo[0])));
+  if (n_lead > 0) {
+    auto& blk = zones.blocks[0];
+    for (auto& p : blk.patches)
+      if (p.face == mesh::Face::JMin) p.range.lo[0] = n_lead;
+    blk.patches.push_back({"lead-in",
+                           "side",
+                           mesh::BcKind::Symmetry,
+                           mesh::Face::JMin,
+                           {{0, 0, 0}, {n_lead, 0, spec.cells[2]}}});
+  }
   mesh::PartitionOptions po;
   po.ranks = comm.size();
   mesh::Partition part = mesh::partition(zones, po, comm.rank());
@@ -145,6 +196,11 @@ int main(int argc, char** argv) {
   cfg.implicit =
       implicit == "diagonal" ? solver::ImplicitOperator::Diagonal : solver::ImplicitOperator::Block;
   cfg.unsteady = true;
+  cfg.second_order = !first_order;
+  cfg.muscl.limiter = limiter == "none"     ? solver::Limiter::None
+                      : limiter == "minmod" ? solver::Limiter::Minmod
+                                            : solver::Limiter::VanAlbada;
+  cfg.muscl.van_albada_eps2 = va_eps2;
   cfg.dt = 0.01;
   cfg.unsteady_floor_length = floor_length;
   cfg.far_field_ur =
@@ -164,6 +220,7 @@ int main(int argc, char** argv) {
               << spec.cells[2] + 1 << " points, " << cells << " cells, " << comm.size()
               << " ranks (" << part.summary() << "), first spacing "
               << spec.hi[1] * (spec.stretch[1] - 1) / (std::pow(spec.stretch[1], spec.cells[1]) - 1)
+              << (n_lead > 0 ? ", symmetry lead-in of " + std::to_string(n_lead) + " i cells" : "")
               << "\n";
   if (warmup > 0) {
     flow.config().unsteady = false;
@@ -191,7 +248,7 @@ int main(int argc, char** argv) {
       if (history && comm.is_root()) {
         std::cout << "history " << s << " " << it << " " << std::setprecision(17) << r;
         for (double e : norms.rms) std::cout << " " << std::setprecision(6) << e;
-        if (locate) std::cout << "  max" << largest_residuals(flow, metrics);
+        if (locate) std::cout << "  max" << largest_residuals(flow, metrics, n_lead);
         std::cout << "\n";
       }
       if (it == 0) first = r, first_eq = norms;
