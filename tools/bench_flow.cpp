@@ -9,6 +9,7 @@
 #include <time.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
@@ -147,6 +148,13 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   // Diagnostics of the mass stall (these change the converged solution): the residual's order and
   // the MUSCL limiter.
+  int cells_k = 64;
+  app.add_option("--cells-k", cells_k, "spanwise cells at full size (diagnostic; 64 as recorded)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  double wiggle_amp = 1e-3;
+  app.add_option("--wiggle", wiggle_amp, "amplitude of the grid deformation (0: grid at rest)")
+      ->capture_default_str();
   bool first_order = false;
   std::string limiter = "van-albada";
   double va_eps2 = 0.0;
@@ -161,7 +169,7 @@ int main(int argc, char** argv) {
   mesh::BoxGridSpec spec;
   spec.lo = {0.0, 0.0, 0.0};
   spec.hi = {1.0, 1.0, 0.5};
-  spec.cells = {32 / scale, 96 / scale, 64 / scale};
+  spec.cells = {32 / scale, 96 / scale, std::max(1, cells_k / scale)};
   spec.stretch = {1.0, stretch_ratio(2e-4 * scale, 1.0, spec.cells[1]), 1.0};
   for (auto& bc : spec.bc) bc = {mesh::BcKind::Farfield, "farfield"};
   spec.bc[2] = {mesh::BcKind::Wall, "plate"};
@@ -234,7 +242,7 @@ int main(int argc, char** argv) {
   long iterations = 0;
   for (int s = 1; s <= steps; ++s) {
     flow.start_time_step();
-    for (std::size_t l = 0; l < x.size(); ++l) wiggle(x[l], x0[l], 1e-3 * std::sin(0.5 * s));
+    for (std::size_t l = 0; l < x.size(); ++l) wiggle(x[l], x0[l], wiggle_amp * std::sin(0.5 * s));
     grid.advance(x, cfg.dt);
     comm.barrier();
     const auto t0 = std::chrono::steady_clock::now();
