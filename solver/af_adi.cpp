@@ -383,6 +383,7 @@ struct BlockSweep {
   const BoundaryMap& bmap;
   const mesh::CellView &q, &dtau, &dq;
   int d;
+  bool last;  // the last factor of FlowConfig::sweep_order
 };
 
 // One line of a group, cells c[d] = 0..len-1 (c: the line's other two indices): its cells' N,
@@ -511,7 +512,7 @@ void pack_blocks(const kernels::Block5* b, const int* src, kernels::v4f (&out)[5
       out[i][j] = kernels::pack4([&](int l) { return b[src[l]].a[i][j]; });
 }
 
-// dq <- N x for the next factor (d < 2), x itself after the last, for the line in lane w.
+// dq <- N x for the next factor, x itself after the last, for the line in lane w.
 void store_solution(const BlockSweep& bs, const BlockLine& bl, const LaneLines& lanes, int w) {
   mesh::Ijk c = bl.c;
   for (int t = 0; t < bs.m.cells[bs.d]; ++t) {
@@ -519,7 +520,7 @@ void store_solution(const BlockSweep& bs, const BlockLine& bl, const LaneLines& 
     const block5::LaneEliminatedT<Real>& e = lanes.e[t];
     double* out = bs.dq(c[0], c[1], c[2]);
     for (int i = 0; i < 5; ++i) {
-      if (bs.d == 2) {
+      if (bs.last) {
         out[i] = e.e[i][5][w];
         continue;
       }
@@ -543,8 +544,9 @@ void solve_block(const FlowConfig& cfg, double a0, const mesh::BlockMetrics& m,
   const kernels::LaneConstants lk(kc, cfg.roe);
   const bool viscous = cfg.viscous && cfg.implicit_viscous;
   LaneLines& lanes = w.lanes;
-  for (int d = 0; d < 3; ++d) {
-    const BlockSweep bs{cfg, kc, a0, m, gm, bmap, q, dtau, dq, d};
+  for (int sweep = 0; sweep < 3; ++sweep) {
+    const int d = cfg.sweep_order[sweep];
+    const BlockSweep bs{cfg, kc, a0, m, gm, bmap, q, dtau, dq, d, sweep == 2};
     const int t0 = d == 0 ? 1 : 0, t1 = d == 2 ? 1 : 2, len = n[d];
     w.size_line(len);
     const long ts[3] = {1, long(n[0]), long(n[0]) * n[1]};  // strides of w.theta

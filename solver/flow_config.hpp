@@ -1,5 +1,6 @@
 #pragma once
 // Settings of the flow solver (layers 2-4), filled by the program from the case settings.
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -58,6 +59,12 @@ struct FlowConfig {
   // and the Roe dissipation (DissipationFloors::Preconditioner) keep face_ur_floor with L = 1.
   double unsteady_floor_length = 1.0;
   FarFieldUr far_field_ur = FarFieldUr::Dissipation;
+  // Order of the three factors of the block AF-ADI (directions 0 = i, 1 = j, 2 = k; the first
+  // factor is solved first). The factorisation error, and so the pseudo-time iteration's
+  // stability, depend on it; the converged solution does not. {0, 2, 1} (the wall-normal j
+  // factor last) removes a CFL-20 instability of the 3D flat-plate benchmark (solver/README.md,
+  // branch conv3). The diagonal operator always sweeps i, j, k.
+  std::array<int, 3> sweep_order{0, 1, 2};
   // Dual time stepping: BDF2 in physical time (BDF1 on the first step), dt non-dimensional.
   bool unsteady = false;
   double dt = 0.0;

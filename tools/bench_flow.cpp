@@ -148,6 +148,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   // Diagnostics of the mass stall (these change the converged solution): the residual's order and
   // the MUSCL limiter.
+  std::string sweep_order = "ijk";
+  app.add_option("--sweep-order", sweep_order,
+                 "order of the block AF-ADI factors (FlowConfig::sweep_order): ijk as recorded, "
+                 "ikj (wall-normal last) etc.")
+      ->check(CLI::IsMember({"ijk", "ikj", "jik", "jki", "kij", "kji"}))
+      ->capture_default_str();
   int cells_k = 64;
   app.add_option("--cells-k", cells_k, "spanwise cells at full size (diagnostic; 64 as recorded)")
       ->check(CLI::PositiveNumber)
@@ -205,6 +211,7 @@ int main(int argc, char** argv) {
       implicit == "diagonal" ? solver::ImplicitOperator::Diagonal : solver::ImplicitOperator::Block;
   cfg.unsteady = true;
   cfg.second_order = !first_order;
+  for (int a = 0; a < 3; ++a) cfg.sweep_order[a] = sweep_order[a] - 'i';
   cfg.muscl.limiter = limiter == "none"     ? solver::Limiter::None
                       : limiter == "minmod" ? solver::Limiter::Minmod
                                             : solver::Limiter::VanAlbada;
