@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 
@@ -79,7 +80,8 @@ void compare(const Converged& a, const Converged& b, double* dp, double* du, dou
 // velocity 9.1e-7, pressure about its mean 2.9e-6 rho U^2, temperature 4.0e-10; the mean
 // pressure itself differs by 1.7e-3 rho U^2 (6e-6 of p): in the closed cavity R = 0 fixes the
 // pressure level only through the density's weak effect on the momentum balance, so the
-// iteration path sets it.
+// iteration path sets it. The block operator with its factors in the order k, j, i (session 6):
+// velocity 1.2e-7, pressure about its mean 3.7e-7, temperature 5e-11 from the i, j, k one.
 TEST_CASE("flow: diagonal AF-ADI converges to the block operator's cavity solution",
           "[flow][diagonal]") {
   using test::SlabBc;
@@ -97,25 +99,30 @@ TEST_CASE("flow: diagonal AF-ADI converges to the block operator's cavity soluti
   cfg.muscl.limiter = solver::Limiter::None;
   cfg.cfl = 10.0;
   const double p0 = cfg.gas.free_stream_pressure();
-  Converged res[2];
-  for (int op = 0; op < 2; ++op) {
-    cfg.implicit = op == 0 ? solver::ImplicitOperator::Block : solver::ImplicitOperator::Diagonal;
+  // op 2: the block operator with its factors in the order k, j, i (FlowConfig::sweep_order,
+  // solver/README.md branch conv3): another factorisation error, the same fixed point.
+  Converged res[3];
+  const char* name[3] = {"block", "diagonal", "block k, j, i"};
+  for (int op = 0; op < 3; ++op) {
+    cfg.implicit = op == 1 ? solver::ImplicitOperator::Diagonal : solver::ImplicitOperator::Block;
+    cfg.sweep_order = op == 2 ? std::array<int, 3>{2, 1, 0} : std::array<int, 3>{0, 1, 2};
     test::FlowFixture fx(zones, cfg);
     fx.flow->set_uniform_state(solver::primitive(p0, solver::Vec3::Zero(), 1.0));
     res[op] = converge(fx, 1500, 99.0);
-    std::printf("cavity Re 100 %s: %d iterations, drop %.2f decades, %.1f s\n",
-                op == 0 ? "block" : "diagonal", res[op].iterations, res[op].drop, res[op].seconds);
+    std::printf("cavity Re 100 %s: %d iterations, drop %.2f decades, %.1f s\n", name[op],
+                res[op].iterations, res[op].drop, res[op].seconds);
     CHECK(res[op].drop >= 5.5);
   }
-  double dp, du, dT, dp_mean;
-  compare(res[0], res[1], &dp, &du, &dT, &dp_mean);
-  std::printf(
-      "diagonal - block: max |dp - mean| %.2e rho U^2, mean %.2e, max |du| %.2e U, "
-      "max |dT| %.2e\n",
-      dp, dp_mean, du, dT);
-  CHECK(du < 5e-6);
-  CHECK(dp < 2e-5);
-  CHECK(dT < 1e-8);
+  for (int op = 1; op < 3; ++op) {
+    double dp, du, dT, dp_mean;
+    compare(res[0], res[op], &dp, &du, &dT, &dp_mean);
+    std::printf(
+        "%s - block: max |dp - mean| %.2e rho U^2, mean %.2e, max |du| %.2e U, max |dT| %.2e\n",
+        name[op], dp, dp_mean, du, dT);
+    CHECK(du < 5e-6);
+    CHECK(dp < 2e-5);
+    CHECK(dT < 1e-8);
+  }
 }
 
 // The laminar flat plate of tests/solver_flow/test_flat_plate.cpp (2D slab, M 0.2, Re 2e5,
