@@ -172,6 +172,16 @@ double leading_edge_spacing(const mesh::MultiBlock& mb, const mesh::WingGridSpec
   return std::hypot(a[0] - c[0], a[2] - c[2]) / spec.chord;
 }
 
+// Issue 5: every stretching ratio (neighbouring face-to-face lengths, within blocks and across
+// every interface, as grid_quality measures it) below 1.2 in i, j and k.
+void check_stretching_below_1_2(const mesh::GridQuality& q) {
+  for (int d = 0; d < 3; ++d) {
+    INFO("direction "
+         << "ijk"[d]);
+    CHECK(q.max_stretching[d] < 1.2);
+  }
+}
+
 TEST_CASE("wing grid: medium level stretching below 1.2 everywhere", "[verification]") {
   // Issue 5: smooth stretching, ratio of neighbouring face-to-face lengths below 1.2 along i,
   // j and k, within the blocks and across every interface (block cuts, wake cut, the cut
@@ -180,11 +190,7 @@ TEST_CASE("wing grid: medium level stretching below 1.2 everywhere", "[verificat
   const auto mb = mesh::make_wing_grid(spec);
   const auto q = mesh::grid_quality(mb);
   INFO(q.report(mb));
-  for (int d = 0; d < 3; ++d) {
-    INFO("direction "
-         << "ijk"[d]);
-    CHECK(q.max_stretching[d] < 1.2);  // 1.195 / 1.194 / 1.198 measured
-  }
+  check_stretching_below_1_2(q);  // 1.195 / 1.194 / 1.198 measured
   // The leading edge decides the thrust of the default case (heathcote-flexible README: 0.016 c
   // gave C_T 0.393 at t/T = 0.3 against 0.519 with 0.010 c): 0.0099 c measured.
   CHECK(leading_edge_spacing(mb, spec) < 0.0105);
@@ -199,11 +205,7 @@ TEST_CASE("wing grid: coarse level stretching below 1.2 and first cell", "[verif
   // cells at the leading edge); it needs the cap to span >= 3-4 spanwise cells (1.2 c cap,
   // 0.35 c tip spacing; with the former 0.24 c cap in one 0.9 c cell: 1.265). fold_blend 0.5
   // keeps the fold rows beyond the tip at 1.193 (0.75: 1.212).
-  for (int d = 0; d < 3; ++d) {
-    INFO("direction "
-         << "ijk"[d]);
-    CHECK(q.max_stretching[d] < 1.2);
-  }
+  check_stretching_below_1_2(q);
   CHECK(leading_edge_spacing(mb, spec) < 0.018);  // 0.0170 c measured (20 cells per side)
   // First cell <= 5e-4 c on every wall face (V / A; wall-normal target 4.8e-4 c).
   CHECK(q.max_first_cell <= 5e-4 * spec.chord);
@@ -220,11 +222,7 @@ TEST_CASE("wing grid: paper level, 390k cells, stretching below 1.2, built in < 
   CHECK(q.cells == 162 * 56 * 43);  // Cho et al. (2016), sec. 5: 389,400 cells
   CHECK(mb.blocks.size() >= 8);
   CHECK(q.min_volume > 0.0);
-  for (int d = 0; d < 3; ++d) {
-    INFO("direction "
-         << "ijk"[d]);
-    CHECK(q.max_stretching[d] < 1.2);  // 1.192 / 1.178 / 1.172 measured
-  }
+  check_stretching_below_1_2(q);  // 1.192 / 1.178 / 1.172 measured
   CHECK(q.max_first_cell <= 5e-4 * spec.chord);
   CHECK(secs < 10.0);  // issue 5; 0.15 s measured
 }
