@@ -32,6 +32,23 @@ double block_err(const kernels::Block5& b, const Mat5& ref) {
   return (to_mat5(b) - ref).cwiseAbs().maxCoeff() / ref.cwiseAbs().maxCoeff();
 }
 
+// The flow settings the face-Jacobian cases loop over (Sutherland or constant viscosity).
+FlowConfig face_config(double mach, bool precondition, double fix_conv, bool viscous,
+                       DissipationFloors floors, bool sutherland) {
+  FlowConfig cfg;
+  cfg.dissipation_floors = floors;
+  cfg.gas = gas_at(mach);
+  cfg.gas.reynolds = 50.0;
+  if (sutherland) cfg.gas.viscosity_law = ViscosityLaw::Sutherland;
+  cfg.viscous = viscous;
+  cfg.ur_epsilon = 1e-3;
+  cfg.unsteady = true;
+  cfg.dt = 0.05;
+  cfg.roe.precondition = precondition;
+  cfg.roe.entropy_fix_convective = fix_conv;
+  return cfg;
+}
+
 }  // namespace
 
 TEST_CASE("jacobian kernels: face Jacobians as inviscid, dissipation and thin-layer Jacobians",
@@ -48,17 +65,8 @@ TEST_CASE("jacobian kernels: face Jacobians as inviscid, dissipation and thin-la
             for (int n = 0; n < 50; ++n) {
               // face_dissipation has its own copy of ur_floor2's floor (one division shared with
               // 1/p, 1/T, 1/V): every dissipation_floors mode is compared with the generic path.
-              FlowConfig cfg;
-              cfg.dissipation_floors = floors;
-              cfg.gas = gas_at(mach);
-              cfg.gas.reynolds = 50.0;
-              if (n % 3 == 0) cfg.gas.viscosity_law = ViscosityLaw::Sutherland;
-              cfg.viscous = viscous;
-              cfg.ur_epsilon = 1e-3;
-              cfg.unsteady = true;
-              cfg.dt = 0.05;
-              cfg.roe.precondition = precondition;
-              cfg.roe.entropy_fix_convective = fix_conv;
+              const FlowConfig cfg =
+                  face_config(mach, precondition, fix_conv, viscous, floors, n % 3 == 0);
               const kernels::Constants kc(cfg);
               const Vec5 ql = random_state(rng, cfg.gas, n % 3 == 0 ? 0.01 : 1.5);
               Vec5 qr = random_state(rng, cfg.gas, 1.5);
@@ -125,17 +133,8 @@ TEST_CASE("jacobian kernels: four faces in float lanes against face_jacobians",
           for (DissipationFloors floors : {DissipationFloors::Steady, DissipationFloors::Inviscid,
                                            DissipationFloors::Preconditioner})
             for (int n = 0; n < 12; ++n) {
-              FlowConfig cfg;
-              cfg.dissipation_floors = floors;
-              cfg.gas = gas_at(mach);
-              cfg.gas.reynolds = 50.0;
-              if (n % 3 == 0) cfg.gas.viscosity_law = ViscosityLaw::Sutherland;
-              cfg.viscous = viscous;
-              cfg.ur_epsilon = 1e-3;
-              cfg.unsteady = true;
-              cfg.dt = 0.05;
-              cfg.roe.precondition = precondition;
-              cfg.roe.entropy_fix_convective = fix_conv;
+              const FlowConfig cfg =
+                  face_config(mach, precondition, fix_conv, viscous, floors, n % 3 == 0);
               const kernels::Constants kc(cfg);
               const kernels::LaneConstants lk(kc, cfg.roe);
               Vec5 ql[kernels::kFaceLanes], qr[kernels::kFaceLanes];
