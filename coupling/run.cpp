@@ -10,6 +10,7 @@
 #include "coupling/flow_setup.hpp"
 #include "coupling/history.hpp"
 #include "coupling/outputs.hpp"
+#include "coupling/profile_report.hpp"
 #include "coupling/state.hpp"
 #include "coupling/wing_coupling.hpp"
 #include "flapwing_version.hpp"
@@ -114,6 +115,9 @@ void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) 
     wing.write_beam(out.base(), st.step, st.time);
   }
   const auto t_loop = Clock::now();
+  mesh::Profile::instance().reset();
+  ProfileReport profile(comm);
+  const bool profile_steps = s.flag("output.profile");
   long cell_iterations = 0, unconverged = 0;
   const double dt = unsteady ? s.real("time.dt") : 0.0;
   for (long step = first + 1; step <= last; ++step) {
@@ -142,6 +146,7 @@ void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) 
                    cs.residual_last,
                    seconds_since(t0)};
     if (wing.flexible() && !cs.converged) ++unconverged;
+    const mesh::ProfileScope output_scope(mesh::Phase::Output);
     history.append(row);
     if (root) {
       const double per = seconds_since(t_loop) / double(step - first);
@@ -152,9 +157,11 @@ void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) 
     out.write(setup, st, due(st.step, first, last, s.integer("output.volume_interval")), surface,
               due(st.step, first, last, s.integer("output.checkpoint_interval")));
     if (surface) wing.write_beam(out.base(), st.step, st.time);
+    if (root && profile_steps) profile.print_step(log);
   }
+  const double t_iter = seconds_since(t_loop);
+  profile.print_summary(log, t_iter, cell_iterations, setup.part.pieces.num_cells());  // collective
   if (root) {
-    const double t_iter = seconds_since(t_loop);
     log << "  wrote " << out.volume_path() << ", " << out.surface_path() << ", "
         << out.history_path() << "\n";
     if (unconverged > 0)

@@ -9,6 +9,7 @@
 #include "beam/case.hpp"
 #include "coupling/flow_setup.hpp"
 #include "mesh/error.hpp"
+#include "mesh/profile.hpp"
 #include "mesh/zone_data.hpp"
 
 namespace flapwing::coupling {
@@ -127,6 +128,7 @@ void WingCoupling::stage_grid(double t_new, double dt, const Eigen::VectorXd* x,
       xyz = grid_->place(t_new, nullptr);
       return;
     }
+    const mesh::ProfileScope scope(mesh::Phase::Deformation);
     from_beam_interface_vector(motion_, t_new, length_, beam_->reference(), *x, *beam_x, *beam_R);
     const auto cur =
         follow_sections(beam_->reference(), *beam_x, *beam_R, wall_stations_, wall_reference_);
@@ -205,6 +207,7 @@ CoupledStep WingCoupling::step(double t, double dt, std::ostream* log) {
   if (!beam_) {  // a wing at rest or in prescribed rigid motion: one fluid solve
     const solver::PseudoReport rep = flow_.solve(max_iter, drop);
     flow_.residual();
+    const mesh::ProfileScope scope(mesh::Phase::Loads);
     out.loads = solver::integrate_loads(solver::wall_face_loads(flow_, setup_.part, setup_.metrics),
                                         about, comm_);
     out.subiterations = 1;
@@ -239,13 +242,17 @@ CoupledStep WingCoupling::step(double t, double dt, std::ostream* log) {
         flow_.solve(max_iter, drop, k == 1 ? 0.0 : r0 * std::pow(10.0, -2.0 * drop));
     if (k == 1) r0 = rep.first.total();
     flow_.residual();
-    faces = solver::wall_face_loads(flow_, setup_.part, setup_.metrics);
+    {
+      const mesh::ProfileScope scope(mesh::Phase::Loads);
+      faces = solver::wall_face_loads(flow_, setup_.part, setup_.metrics);
+    }
     out.subiterations = k;
     out.pseudo_iterations += rep.iterations;
     out.residual_first = r0;
     out.residual_last = rep.last.total();
     out.fluid_drop = std::log10(r0 / rep.last.total());
     const bool fluid_ok = out.fluid_drop >= fluid_drop;
+    const mesh::ProfileScope beam_scope(mesh::Phase::Beam);
     const Eigen::VectorXd f = gathered_beam_loads(faces, bx);
     // Rank 0: beam step, residual, next interface value; broadcast [status, residual, x].
     std::vector<double> msg;
@@ -282,7 +289,10 @@ CoupledStep WingCoupling::step(double t, double dt, std::ostream* log) {
          << " sub-iterations without converging (interface residual " << std::setprecision(3)
          << out.interface_residual << " (" << tol << "), fluid drop " << out.fluid_drop << " ("
          << fluid_drop << ") decades); accepted and marked in the history\n";
-  out.loads = solver::integrate_loads(faces, about, comm_);
+  {
+    const mesh::ProfileScope scope(mesh::Phase::Loads);
+    out.loads = solver::integrate_loads(faces, about, comm_);
+  }
   ale_->accept();
   if (comm_.is_root()) {
     beam_->accept();

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "mesh/profile.hpp"
 #include "mesh/zone_data.hpp"
 
 namespace flapwing::coupling {
@@ -64,9 +65,11 @@ std::vector<std::vector<double>> WingGrid::place(double t, const std::vector<mes
   const mesh::MultiBlock* body = &reference_;
   if (d) {
     FLAPWING_ASSERT(deformer_ != nullptr);
+    const mesh::ProfileScope scope(mesh::Phase::Deformation);
     deformer_->deform(*d, body_, "at t = " + std::to_string(t) + " s");
     body = &body_;
   }
+  const mesh::ProfileScope scope(mesh::Phase::GridMotion);
   mesh::move_grid(*body, motion_, t, placed_);
   std::vector<std::vector<double>> x;
   for (int p : part_.local) {

@@ -498,6 +498,15 @@ const std::vector<KeySpec>& settings_schema() {
        {},
        "steps between checkpoints (0: last step only)"},
       {"output.checkpoint_keep", T::Integer, "3", 1, 1000, {}, "checkpoints kept on disk"},
+      {"output.profile",
+       T::Boolean,
+       "false",
+       -kInf,
+       kInf,
+       {},
+       "print the time spent in each phase (grid motion, deformation, metrics, residual, "
+       "implicit solve, halo exchange, loads, beam, output) after every step; the run's total "
+       "per phase is printed at its end in any case"},
       // Partition.
       {"partition.min_pieces",
        T::Integer,

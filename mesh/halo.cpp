@@ -1,4 +1,5 @@
 #include "mesh/halo.hpp"
+#include "mesh/profile.hpp"
 
 #include <mpi.h>
 
@@ -61,6 +62,7 @@ void HaloExchange::exchange(std::vector<CellField>& fields) const {
 
 void HaloExchange::exchange(std::vector<CellField*>& fields) const {
   if (fields.empty() && channels_.empty()) return;
+  const ProfileScope scope(Phase::Halo);
   const int nv = fields.empty() ? 0 : fields[0]->nvar();
   for (auto* f : fields) FLAPWING_ASSERT(f->nvar() == nv);
   MPI_Comm mc = static_cast<MPI_Comm>(comm_.handle());

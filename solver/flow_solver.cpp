@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "mesh/error.hpp"
+#include "mesh/profile.hpp"
 #include "solver/residual.hpp"
 
 namespace flapwing::solver {
@@ -68,6 +69,7 @@ void FlowSolver::start_time_step() {
 }
 
 void FlowSolver::fill_ghosts() {
+  const mesh::ProfileScope scope(mesh::Phase::Ghosts);
   for (std::size_t l = 0; l < blocks_.size(); ++l) {
     const GridMotion& gm = motion_ ? (*motion_)[l] : at_rest_[l];
     fill_boundary_ghosts(cfg_, part_.pieces.blocks[part_.local[l]], (*metrics_)[l], gm,
@@ -81,6 +83,7 @@ void FlowSolver::fill_ghosts() {
 
 void FlowSolver::assemble_residual() {
   FLAPWING_ASSERT(metrics_);
+  const mesh::ProfileScope scope(mesh::Phase::Residual);
   fill_ghosts();
   if (cfg_.viscous) {
     std::vector<mesh::CellField*> g;
@@ -102,6 +105,7 @@ void FlowSolver::assemble_residual() {
 }
 
 ResidualNorms FlowSolver::norms() const {
+  const mesh::ProfileScope scope(mesh::Phase::Norms);
   std::vector<double> s(6, 0.0);
   for (std::size_t l = 0; l < blocks_.size(); ++l) {
     const mesh::Ijk& n = (*metrics_)[l].cells;
@@ -137,6 +141,7 @@ bool physical_state(const double* q) {
 }  // namespace
 
 void FlowSolver::accelerate(double residual) {
+  const mesh::ProfileScope scope(mesh::Phase::Anderson);
   if (cfg_.anderson_depth != mixer_.depth()) configure_mixer();
   if (mixer_.mix(blocks_, part_.local, residual, comm_) == 0) return;
   // A mixed step that leaves the physical states is replaced by the plain update.
@@ -159,6 +164,7 @@ void FlowSolver::accelerate(double residual) {
 }
 
 void FlowSolver::update() {
+  const mesh::ProfileScope scope(mesh::Phase::Update);
   // q += dq with the check of check_state in the same pass (the first bad cell in the same order).
   std::string bad;
   for (std::size_t l = 0; l < blocks_.size(); ++l) {
@@ -199,6 +205,7 @@ void FlowSolver::raise_if_bad(const std::string& bad) const {
 }
 
 void FlowSolver::check_state() const {
+  const mesh::ProfileScope scope(mesh::Phase::Update);
   std::string bad;
   for (std::size_t l = 0; l < blocks_.size() && bad.empty(); ++l) {
     const BlockFlow& b = blocks_[l];
@@ -225,6 +232,7 @@ ResidualNorms FlowSolver::iterate() {
   FlowConfig step_cfg = cfg_;
   step_cfg.cfl = current_cfl();
   for (std::size_t l = 0; l < blocks_.size(); ++l) {
+    const mesh::ProfileScope scope(mesh::Phase::Implicit);
     BlockFlow& b = blocks_[l];
     const GridMotion& gm = motion_ ? (*motion_)[l] : at_rest_[l];
     local_time_steps(step_cfg, (*metrics_)[l], gm, b.q.view(), b.dtau.view());

@@ -1,6 +1,7 @@
 #include "solver/moving_grid.hpp"
 
 #include "mesh/error.hpp"
+#include "mesh/profile.hpp"
 
 namespace flapwing::solver {
 
@@ -62,6 +63,7 @@ void MovingGrid::set_motion(std::size_t l, const std::vector<double>& x_new,
 }
 
 void MovingGrid::stage(const std::vector<std::vector<double>>& x_new, double dt) {
+  const mesh::ProfileScope scope(mesh::Phase::Metrics);
   FLAPWING_ASSERT(x_new.size() == part_.local.size() && dt > 0.0);
   for (std::size_t l = 0; l < part_.local.size(); ++l) {
     mesh::Block& b = part_.pieces.blocks[part_.local[l]];
