@@ -11,3 +11,5 @@ flapwing_add_test(NAME mesh_wing_case SOURCES test_wing_case.cpp
 add_dependencies(mesh_wing_case flapwing-wing-grid)
 flapwing_add_test(NAME mesh_wing_motion SOURCES test_motion_grid.cpp LIBS flapwing::mesh
                   LABELS unit verification)
+flapwing_add_test(NAME mesh_wing_wall_geometry SOURCES test_wall_geometry.cpp LIBS flapwing::mesh
+                  LABELS unit verification)

@@ -13,3 +13,10 @@ else()
   message(STATUS "tools_plot_history skipped: /usr/bin/python3 cannot import matplotlib "
                  "(install python3-matplotlib)")
 endif()
+
+# Benchmarks (label bench: `ctest -L bench`; tools/test.sh leaves them out). They print figures
+# and assert nothing about time.
+add_test(NAME bench_wing_coarse
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tools/bench-wing --level coarse --steps 4)
+set_tests_properties(bench_wing_coarse PROPERTIES LABELS bench RESOURCE_LOCK mpi PROCESSORS 2
+                     ENVIRONMENT "FLAPWING_BUILD=${PROJECT_BINARY_DIR};${FLAPWING_MPIEXEC_ENV}")
