@@ -1,6 +1,10 @@
 #include "coupling/flow_setup.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
+
+#include "mesh/error.hpp"
 
 namespace flapwing::coupling {
 
@@ -51,7 +55,7 @@ solver::FlowConfig flow_config(const io::Settings& s) {
   c.implicit = s.text("numerics.implicit") == "diagonal" ? solver::ImplicitOperator::Diagonal
                                                          : solver::ImplicitOperator::Block;
   c.unsteady = s.text("time.mode") == "unsteady";
-  c.dt = s.real("time.dt") / scales(s).time();
+  c.dt = time_step(s) / scales(s).time();
   const double a = s.real("flow.angle_of_attack") * M_PI / 180.0;
   const double b = s.real("flow.sideslip") * M_PI / 180.0;
   c.q_inf = solver::free_stream(
@@ -64,6 +68,31 @@ solver::FlowConfig flow_config(const io::Settings& s) {
     c.wall_velocity.emplace_back(s.text("bc.sliding_family"), solver::Vec3(v[0], v[1], v[2]));
   }
   return c;
+}
+
+double time_step(const io::Settings& s) {
+  const long n = s.integer("time.steps_per_period");
+  if (n == 0) return s.real("time.dt");
+  const double f = s.real("motion.frequency");
+  if (!(f > 0.0))
+    throw InputError("settings: 'time.steps_per_period' = " + std::to_string(n) +
+                     " needs a prescribed motion ('motion.frequency' > 0; it is " +
+                     std::to_string(f) + ")");
+  if (s.real("time.dt") != 0.01)  // the schema default
+    throw InputError("settings: 'time.steps_per_period' = " + std::to_string(n) +
+                     " and 'time.dt' = " + std::to_string(s.real("time.dt")) +
+                     " both set the time step: remove one of them");
+  return 1.0 / (f * double(n));
+}
+
+long last_step(const io::Settings& s) {
+  const double periods = s.real("time.periods");
+  if (periods == 0.0) return s.integer("time.steps");
+  const double f = s.real("motion.frequency");
+  if (!(f > 0.0))
+    throw InputError("settings: 'time.periods' = " + std::to_string(periods) +
+                     " needs a prescribed motion ('motion.frequency' > 0)");
+  return std::max(1L, std::lround(periods / (f * time_step(s))));
 }
 
 }  // namespace flapwing::coupling

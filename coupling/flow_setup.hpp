@@ -18,4 +18,11 @@ struct Scales {
 };
 Scales scales(const io::Settings& s);
 
+// The physical time step, s: time.dt, or one time.steps_per_period-th of the motion's period.
+// InputError when time.steps_per_period is set without a motion frequency or together with a
+// time.dt other than its default.
+double time_step(const io::Settings& s);
+// The last step of an unsteady run: time.steps, or the step nearest to time.periods periods.
+long last_step(const io::Settings& s);
+
 }  // namespace flapwing::coupling

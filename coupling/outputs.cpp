@@ -1,5 +1,8 @@
 #include "coupling/outputs.hpp"
 
+#include "coupling/flow_setup.hpp"
+#include "coupling/periodic.hpp"
+
 #include <cmath>
 #include <filesystem>
 
@@ -197,6 +200,7 @@ std::string Outputs::write_checkpoint(const CaseSetup& setup, const State& st,
   c.integers["time_levels"] = {static_cast<std::int64_t>(st.flow->time_levels())};
   c.integers["pseudo_iterations_done"] = {st.flow->iterations_done()};
   if (st.wing) st.wing->save(c);
+  if (st.periodic) c.global["periods"] = st.periodic->save();
   std::string path;
   on_root(comm_, [&] {
     path = io::write_rotating_checkpoint(checkpoint_prefix(), c,
@@ -247,7 +251,11 @@ io::Checkpoint restore_checkpoint(const std::string& path, const CaseSetup& setu
   }
   if (st.wing) {
     try {
-      st.wing->restore(c, setup.settings.real("time.dt"));
+      st.wing->restore(c, time_step(setup.settings));
+      if (st.periodic) {
+        const auto it = c.global.find("periods");
+        if (it != c.global.end()) st.periodic->restore(it->second);
+      }
     } catch (const InputError& e) {
       throw InputError(path + ": " + e.what());
     }

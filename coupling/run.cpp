@@ -10,6 +10,7 @@
 #include "coupling/flow_setup.hpp"
 #include "coupling/history.hpp"
 #include "coupling/outputs.hpp"
+#include "coupling/periodic.hpp"
 #include "coupling/profile_report.hpp"
 #include "coupling/state.hpp"
 #include "coupling/wing_coupling.hpp"
@@ -63,6 +64,28 @@ void print_progress(std::ostream& log, const HistoryRow& row, long last, bool un
   log << "\n";
 }
 
+// The log line of a completed period and the periods file (rank 0; an error there stops every
+// rank).
+void report_period(const PeriodSummary& p, const PeriodicMonitor& monitor, double tolerance,
+                   const std::string& path, const mesh::Comm& comm, std::ostream& log) {
+  std::string error;
+  if (comm.is_root()) {
+    log << "  period " << p.period << ": mean CT " << std::setprecision(4) << p.mean_thrust
+        << ", mean CL " << p.mean_lift << ", tip amplitude " << p.tip_amplitude()
+        << " z0 (peak to peak " << p.tip_peak_to_peak() << ")";
+    if (std::isfinite(p.change))
+      log << ", change " << std::setprecision(3) << 100.0 * p.change << " %";
+    log << "\n";
+    try {
+      write_periods_csv(path, monitor.periods(), tolerance);
+    } catch (const RunError& e) {
+      error = e.what();
+    }
+  }
+  const std::string first = comm.first_message(error, !error.empty());
+  if (!first.empty()) throw RunError(first);
+}
+
 void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) {
   const auto t0 = Clock::now();
   const bool root = comm.is_root();
@@ -86,22 +109,33 @@ void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) 
   st.wing = &wing;
   const double f = s.real("motion.frequency");
   const double z0 = s.real("motion.plunge_amplitude");
+  const bool unsteady = cfg.unsteady;
+  PeriodicMonitor periodic;
+  const bool periods = unsteady && wing.moving() && f > 0.0;
+  if (periods) st.periodic = &periodic;
   if (!opt.restart.empty()) {
     restore_checkpoint(opt.restart, setup, st);
     if (root)
       log << "  restarted from " << opt.restart << " at step " << st.step << ", t = " << st.time
           << " s\n";
+    if (root && wing.started_from_rigid())
+      log << "  the checkpoint holds a rigid wing: the beam starts undeformed, moving with its "
+             "root\n";
   } else {
     wing.start(st.time);
   }
   if (root && wing.moving())
     log << "  " << (wing.flexible() ? "flexible" : "rigid") << " wing, f = " << f
         << " Hz, k = " << M_PI * f * s.real("flow.length") / s.real("flow.velocity") << ", "
-        << std::setprecision(4) << 1.0 / (f * s.real("time.dt")) << " steps per period"
+        << std::setprecision(4) << 1.0 / (f * time_step(s)) << " steps per period"
         << (wing.flexible() ? ", accelerator " + s.text("coupling.accelerator") : "") << "\n";
-  const bool unsteady = cfg.unsteady;
   const long first = st.step;
-  const long last = unsteady ? s.integer("time.steps") : std::max<long>(first + 1, 1);
+  const long last = unsteady ? last_step(s) : std::max<long>(first + 1, 1);
+  if (unsteady && first >= last)
+    throw InputError("the run would do nothing: it starts at step " + std::to_string(first) +
+                     " and ends at step " + std::to_string(last) +
+                     " (raise time.steps or time.periods)");
+  const double periodic_tol = s.real("time.periodic_tolerance");
   Outputs out(setup, comm, !opt.restart.empty());
   History history(out.history_path(), opt.restart.empty() ? -1 : st.step, comm);
   const double coef = 1.0 / (0.5 * s.real("loads.reference_area") /
@@ -119,13 +153,13 @@ void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) 
   ProfileReport profile(comm);
   const bool profile_steps = s.flag("output.profile");
   long cell_iterations = 0, unconverged = 0;
-  const double dt = unsteady ? s.real("time.dt") : 0.0;
+  const double dt = unsteady ? time_step(s) : 0.0;
   for (long step = first + 1; step <= last; ++step) {
     const auto t_step = Clock::now();
     if (unsteady) flow.start_time_step();
     const CoupledStep cs = wing.step(st.time, dt, root ? &log : nullptr);
     st.step = step;
-    if (unsteady) st.time = s.real("time.dt") * double(step);
+    if (unsteady) st.time = dt * double(step);
     cell_iterations += long(cs.pseudo_iterations) * setup.part.pieces.num_cells();
     const solver::Vec3 cf = coef * cs.loads.total();
     HistoryRow row{st.step,
@@ -153,11 +187,25 @@ void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) 
       print_progress(log, row, last, unsteady, wing.flexible(), flow.current_cfl(),
                      seconds_since(t_step), step < last ? per * double(last - step) : 0.0);
     }
-    const bool surface = due(st.step, first, last, s.integer("output.surface_interval"));
-    out.write(setup, st, due(st.step, first, last, s.integer("output.volume_interval")), surface,
-              due(st.step, first, last, s.integer("output.checkpoint_interval")));
+    bool periodic_state = false;
+    if (periods)
+      if (const auto done = periodic.add(row.t_over_T, row.thrust, row.lift, row.tip_ratio)) {
+        report_period(*done, periodic, periodic_tol, out.base() + ".periods.csv", comm, log);
+        periodic_state = periodic_tol > 0.0 && done->change <= periodic_tol;
+      }
+    const long end = periodic_state ? st.step : last;
+    const bool surface = due(st.step, first, end, s.integer("output.surface_interval"));
+    out.write(setup, st, due(st.step, first, end, s.integer("output.volume_interval")), surface,
+              due(st.step, first, end, s.integer("output.checkpoint_interval")));
     if (surface) wing.write_beam(out.base(), st.step, st.time);
     if (root && profile_steps) profile.print_step(log);
+    if (periodic_state) {
+      if (root)
+        log << "  periodic state after period " << periodic.periods().back().period
+            << ": mean C_T and tip amplitude changed by less than time.periodic_tolerance = "
+            << periodic_tol << "; the run stops at step " << st.step << "\n";
+      break;
+    }
   }
   const double t_iter = seconds_since(t_loop);
   profile.print_summary(log, t_iter, cell_iterations, setup.part.pieces.num_cells());  // collective

@@ -8,12 +8,14 @@
 namespace flapwing::coupling {
 
 class WingCoupling;
+class PeriodicMonitor;
 
 struct State {
   long step = 0;
   double time = 0.0;  // physical time, s
   solver::FlowSolver* flow = nullptr;
   WingCoupling* wing = nullptr;  // grid motion, beam and accelerator (checkpointed with the flow)
+  PeriodicMonitor* periodic = nullptr;  // period summaries of a prescribed motion (checkpointed)
 };
 
 }  // namespace flapwing::coupling

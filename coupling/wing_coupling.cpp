@@ -373,6 +373,16 @@ void WingCoupling::restore(const io::Checkpoint& c, double dt) {
     set_tip(c.time, nullptr);
     return;
   }
+  if (c.global.find("interface_n") == c.global.end()) {
+    // A checkpoint of the rigid wing continued as a flexible one: the beam starts undeformed,
+    // moving rigidly with its root at the checkpoint's time, from the rigid run's flow and grid.
+    if (comm_.is_root()) beam_->start(c.time);
+    x_n_.setZero();
+    x_nm1_.setZero();
+    started_from_rigid_ = true;
+    set_tip(c.time, &x_n_);
+    return;
+  }
   const auto& xn = need(c.global, "interface_n");
   const auto& xm = need(c.global, "interface_nm1");
   if (long(xn.size()) != x_n_.size() || long(xm.size()) != x_n_.size())

@@ -48,6 +48,8 @@ class WingCoupling {
 
   bool moving() const { return moving_; }  // prescribed motion or a flexible wing
   bool flexible() const { return beam_ != nullptr; }
+  // The last restore continued a rigid wing's checkpoint as a flexible wing.
+  bool started_from_rigid() const { return started_from_rigid_; }
   // A fresh start at t0 (s): the grid is placed at t0, the beam moves rigidly with its root.
   void start(double t0);
   // One physical step t -> t + dt (s); the flow solver's time step was started by the caller.
@@ -93,6 +95,7 @@ class WingCoupling {
   std::map<FaceKey, Station> face_stations_;  // rank 0, filled on first use
   Eigen::VectorXd x_n_, x_nm1_;               // accepted interface vectors
   double tip_z_ = 0.0, tip_twist_ = 0.0;
+  bool started_from_rigid_ = false;
 };
 
 }  // namespace flapwing::coupling

@@ -38,3 +38,10 @@ add_test(NAME coupling_wing_regression
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(coupling_wing_regression PROPERTIES LABELS "regression;mpi"
                      RESOURCE_LOCK mpi ENVIRONMENT "${FLAPWING_MPIEXEC_ENV}")
+flapwing_add_test(NAME coupling_periodic SOURCES test_periodic.cpp LIBS flapwing::coupling
+                  LABELS unit)
+add_test(NAME coupling_periodic_restart
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/periodic_restart.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(coupling_periodic_restart PROPERTIES LABELS "regression;mpi"
+                     RESOURCE_LOCK mpi ENVIRONMENT "${FLAPWING_MPIEXEC_ENV}")

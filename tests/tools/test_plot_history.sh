@@ -77,6 +77,8 @@ check "full cycle flagged" test "$(col "$s" full_cycle)" = 1
 check "40 steps in the cycle" test "$(col "$s" steps)" = 40
 check "mean CT 0.300 +- 1e-3" near "$(col "$s" mean_CT)" 0.300 1e-3
 check "tip amplitude 3.0 +- 0.02" near "$(col "$s" tip_amplitude_ratio)" 3.0 0.02
+check "tip peak to peak 6.0 +- 0.04" near "$(col "$s" tip_peak_to_peak_ratio)" 6.0 0.04
+check "peak to peak compared with 3.284" grep -q 'vs experiment 3.284' "$tmp/stdout"
 check "phase lag 30 +- 1 deg" near "$(col "$s" tip_phase_lag_deg)" 30 1
 check "mean CL 0 +- 1e-3" near "$(col "$s" mean_CL)" 0 1e-3
 check "1 unconverged step in the cycle (step 70; 30 is outside)" test "$(col "$s" unconverged_steps)" = 1
