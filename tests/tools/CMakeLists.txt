@@ -20,3 +20,10 @@ add_test(NAME bench_wing_coarse
          COMMAND bash ${PROJECT_SOURCE_DIR}/tools/bench-wing --level coarse --steps 4)
 set_tests_properties(bench_wing_coarse PROPERTIES LABELS bench RESOURCE_LOCK mpi PROCESSORS 2
                      ENVIRONMENT "FLAPWING_BUILD=${PROJECT_BINARY_DIR};${FLAPWING_MPIEXEC_ENV}")
+
+# tools/flapwing-study: a killed campaign resumes from its checkpoints; rigid -> flexible start.
+add_test(NAME tools_study_resume
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_resume.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(tools_study_resume PROPERTIES LABELS "regression;mpi" RESOURCE_LOCK mpi
+                     ENVIRONMENT "${FLAPWING_MPIEXEC_ENV}")
