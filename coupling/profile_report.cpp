@@ -13,7 +13,14 @@ double peak_rss_bytes() {
   return 1024.0 * double(u.ru_maxrss);  // kilobytes on Linux
 }
 
-ProfileReport::ProfileReport(const mesh::Comm& comm) : comm_(comm) {
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+ProfileReport::ProfileReport(const mesh::Comm& comm) : comm_(comm), cpu0_(cpu_seconds()) {
   last_ = mesh::Profile::instance().seconds();
 }
 
@@ -36,6 +43,7 @@ void ProfileReport::print_summary(std::ostream& log, double loop_seconds, long c
   std::array<double, mesh::kPhases> slowest{};
   for (int p = 0; p < mesh::kPhases; ++p) slowest[p] = comm_.max(mine[p]);
   const double rss = comm_.sum(peak_rss_bytes());
+  const double cpu = comm_.sum(cpu_seconds() - cpu0_);
   if (!comm_.is_root()) return;
   const double per = cell_iterations > 0 ? 1e6 * comm_.size() / double(cell_iterations) : 0.0;
   log << "  time per phase (slowest rank), time loop " << std::fixed << std::setprecision(1)
@@ -58,6 +66,10 @@ void ProfileReport::print_summary(std::ostream& log, double loop_seconds, long c
     listed += slowest[p];
   }
   row("other", std::max(0.0, loop_seconds - listed));
+  if (cell_iterations > 0)  // CPU time does not count the time a loaded machine gives to others
+    log << "  CPU time of the loop " << std::setprecision(1) << cpu << " s on all ranks, "
+        << std::setprecision(3) << 1e6 * cpu / double(cell_iterations)
+        << " us CPU per cell and pseudo-iteration x ranks\n";
   log << "  peak memory " << std::setprecision(1) << rss / 1048576.0 << " MB on all ranks, "
       << std::setprecision(0) << rss / double(std::max(cells, 1L)) << " B per cell\n"
       << std::defaultfloat;

@@ -23,9 +23,11 @@ class ProfileReport {
  private:
   mesh::Comm comm_;
   std::array<double, mesh::kPhases> last_{};
+  double cpu0_ = 0.0;  // process CPU seconds at the start of the time loop
 };
 
-// Peak resident memory of this process, bytes (getrusage).
+// Peak resident memory of this process, bytes, and its CPU time, s (getrusage).
 double peak_rss_bytes();
+double cpu_seconds();
 
 }  // namespace flapwing::coupling
