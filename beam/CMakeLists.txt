@@ -8,6 +8,8 @@ add_library(flapwing_beam
   banded.cpp
   structure.cpp
   statics.cpp
+  path_following.cpp
+  time_function.cpp
   hht.cpp
   modal.cpp
 )
@@ -15,7 +17,7 @@ add_library(flapwing::beam ALIAS flapwing_beam)
 target_link_libraries(flapwing_beam PUBLIC flapwing_root Eigen3::Eigen)
 
 # Case files and drivers of the standalone app (TOML through toml++).
-add_library(flapwing_beam_case case.cpp case_run.cpp)
+add_library(flapwing_beam_case case.cpp case_toml.cpp case_geometry.cpp case_output.cpp case_run.cpp)
 target_link_libraries(flapwing_beam_case PUBLIC flapwing_beam tomlplusplus::tomlplusplus)
 
 add_executable(flapwing-beam main.cpp)

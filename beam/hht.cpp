@@ -45,6 +45,13 @@ HhtAlpha::HhtAlpha(const Structure& st, const HhtOptions& opt) : st_(st), opt_(o
     throw InputError("hht: alpha = " + std::to_string(opt.alpha) + " must lie in [-1/3, 0]");
   gamma_ = 0.5 - opt.alpha;
   beta_ = 0.25 * (1.0 - opt.alpha) * (1.0 - opt.alpha);
+  if (!(opt.rayleigh_mass >= 0.0 && std::isfinite(opt.rayleigh_mass)))
+    throw InputError("hht: Rayleigh mass coefficient = " + std::to_string(opt.rayleigh_mass) +
+                     " must be finite and non-negative");
+  if (!(opt.rayleigh_stiffness >= 0.0 && std::isfinite(opt.rayleigh_stiffness)))
+    throw InputError("hht: Rayleigh stiffness coefficient = " +
+                     std::to_string(opt.rayleigh_stiffness) + " must be finite and non-negative");
+  if (damped()) C_ = st.make_band();
   constrained_ = st.fixed_mask();
   driven_dof_.assign(st.dofs(), 0);
   f_ext_ = Eigen::VectorXd::Zero(st.dofs());
@@ -141,6 +148,7 @@ Eigen::VectorXd HhtAlpha::loads_at(const Eigen::VectorXd& f, double t) const {
 }
 
 void HhtAlpha::prescribe(BeamState& s, double t) const {
+  if (prescribed_) prescribed_(t, s);
   if (opt_.floating_frame) {  // driven nodes rest at their initial place in the frame
     for (int n : driven_) {
       s.x[n] = st_.initial_position(n);
@@ -204,7 +212,10 @@ void HhtAlpha::initialize(const BeamState& s) {
   } else {
     fk = st_.inertia(state_, state_.v, s0.a, &S_, 1.0, 0.0);
   }
+  damping_ready_ = false;
+  prepare_damping();
   Eigen::VectorXd r = loads_at(f_ext_, state_.t) - f_int_n_ - fk;
+  if (damped()) r -= f_d_n_;
   bool any_mass = false;
   for (int i = 0; i < st_.dofs(); ++i) {
     if (constrained(i)) {
@@ -241,6 +252,67 @@ void HhtAlpha::update_rates(BeamState& s, double h) const {
     s.a[i] = (dq_[i] - h * s0.v[i] - h * h * (0.5 - b) * s0.a[i]) / (b * h * h);
     s.v[i] = s0.v[i] + h * ((1.0 - g) * s0.a[i] + g * s.a[i]);
   }
+}
+
+void HhtAlpha::prepare_damping() {
+  if (!damped() || damping_ready_) return;
+  // C = a_M M + b_K sym(K) at the accepted state (in the frame with floating_frame: both are
+  // objective, so the relative configuration gives them in frame components).
+  C_.set_zero();
+  const int n = st_.dofs();
+  if (opt_.rayleigh_stiffness != 0.0) {
+    st_.internal(state_, nullptr, &C_);
+    for (int j = 0; j < n; ++j)
+      for (int i = j; i <= std::min(n - 1, j + C_.lower()); ++i) {
+        const double m = 0.5 * opt_.rayleigh_stiffness * (C_(i, j) + C_(j, i));
+        C_(i, j) = m;
+        C_(j, i) = m;
+      }
+  }
+  if (opt_.rayleigh_mass != 0.0) {
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+    st_.inertia(state_, zero, zero, &C_, opt_.rayleigh_mass, 0.0);
+  }
+  f_d_n_ = C_.multiply(relative_velocity(state_));
+  damping_ready_ = true;
+}
+
+Eigen::VectorXd HhtAlpha::relative_velocity(const BeamState& s) const {
+  if (opt_.floating_frame || driven_.empty()) return s.v;
+  // Rigid velocity field of the root frame at the current positions: c' + w x (x - c), w.
+  const Frame F = frame(s.t);
+  Eigen::VectorXd v = s.v;
+  for (int node = 0; node < s.nodes(); ++node) {
+    const int k = kNodeDofs * node;
+    v.segment<3>(k) -= F.cd + F.w.cross(s.x[node] - F.c);
+    v.segment<3>(k + 3) -= F.w;
+  }
+  return v;
+}
+
+Eigen::VectorXd HhtAlpha::damping_force(const BeamState& s, double h, bool matrices) {
+  const Eigen::VectorXd fd = C_.multiply(relative_velocity(s));
+  if (!matrices) return fd;
+  // d v_rel / d(correction) per node: (cv I - skew(w), cv T_s^{-1}, cv) with w the frame's
+  // angular velocity in the inertial frame with root motion (the rigid field moves with x).
+  const double cv = gamma_ / (beta_ * h), scale = 1.0 + opt_.alpha;
+  const Mat3 W = (opt_.floating_frame || driven_.empty()) ? Mat3::Zero() : skew(frame(s.t).w);
+  const int n = st_.dofs();
+  for (int node = 0; node < s.nodes(); ++node) {
+    Mat7 D = Mat7::Zero();
+    D.block<3, 3>(0, 0) = cv * Mat3::Identity() - W;
+    D.block<3, 3>(3, 3) = cv * rate_jacobian_[node];
+    D(6, 6) = cv;
+    const int c0 = kNodeDofs * node;
+    for (int i = std::max(0, c0 - C_.upper()); i <= std::min(n - 1, c0 + 6 + C_.lower()); ++i) {
+      Eigen::Matrix<double, 1, 7> row;
+      for (int l = 0; l < 7; ++l) row[l] = C_.in_band(i, c0 + l) ? C_(i, c0 + l) : 0.0;
+      const Eigen::Matrix<double, 1, 7> cd = row * D;
+      for (int l = 0; l < 7; ++l)
+        if (S_.in_band(i, c0 + l)) S_.add(i, c0 + l, scale * cd[l]);
+    }
+  }
+  return fd;
 }
 
 Eigen::VectorXd HhtAlpha::inertia_force(const BeamState& s, double h, bool matrices) {
@@ -317,7 +389,14 @@ bool HhtAlpha::evaluate(BeamState& s, double h, bool matrices, Eigen::VectorXd& 
   }
   const Eigen::VectorXd fe = loads_at(f_ext_, s.t);
   r = (1.0 + al) * (fe - f_int_trial_) - fk_ - al * (f_ext_n_ - f_int_n_);
-  const double scale = std::max({free_norm(fk_), free_norm(f_int_trial_), free_norm(fe), 1e-30});
+  double fd_norm = 0.0;
+  if (damped()) {  // Rayleigh damping beside the internal force, alpha-weighted as f_int
+    const Eigen::VectorXd fd = damping_force(s, h, matrices);
+    r -= (1.0 + al) * fd - al * f_d_n_;
+    fd_norm = free_norm(fd);
+  }
+  const double scale =
+      std::max({free_norm(fk_), free_norm(f_int_trial_), free_norm(fe), fd_norm, 1e-30});
   relative = free_norm(r) / scale;
   return free_norm(r) <= std::max(opt_.tolerance * scale, floor_);
 }
@@ -346,6 +425,7 @@ StepReport HhtAlpha::solve_step(double h) {
   s.t = s0.t + h;
   prescribe(s, s.t);
   rigid_predictor(s0, s);
+  prepare_damping();
   StepReport rep;
   Eigen::VectorXd r(n);
   double relative = 0.0;
@@ -389,6 +469,7 @@ void HhtAlpha::accept() {
   state_ = trial_;
   f_int_n_ = f_int_trial_;  // internal force of the final residual evaluation
   f_ext_n_ = loads_at(f_ext_, trial_.t);
+  damping_ready_ = false;
 }
 
 StepReport HhtAlpha::step(double dt) {
@@ -435,6 +516,7 @@ void HhtAlpha::restore(const std::vector<double>& d) {
   state_ = s;
   trial_ = s;
   f_int_trial_ = f_int_n_;
+  damping_ready_ = false;
 }
 
 }  // namespace flapwing::beam

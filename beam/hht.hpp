@@ -11,6 +11,7 @@
 // through the moving root frame of eq. (34), with loads supplied from outside each step (the
 // coupling may re-solve a step with new loads before accepting it).
 #include <Eigen/Dense>
+#include <functional>
 #include <vector>
 
 #include "beam/structure.hpp"
@@ -39,6 +40,14 @@ struct HhtOptions {
   // them), are rotated into the frame by Q(t)^T. The iteration matrix is the exact derivative
   // of this residual (chain rule through the frame).
   bool floating_frame = false;
+  // Rayleigh damping C = a_M M + b_K K (Clough & Penzien 1993, sec. 12-3; damping ratio of a
+  // mode of circular frequency w: zeta = a_M / (2 w) + b_K w / 2). M and the symmetric part of
+  // the tangent K are those of the accepted state t_n, held for the step (the "committed"
+  // tangent), and act on the velocity relative to the root frame (the absolute velocity
+  // without root motion), so rigid motion of the root is not damped. The damping force
+  // f_d = C v_rel enters eq. (35) next to f_int, (1 + alpha) f_d,n+1 - alpha f_d,n.
+  double rayleigh_mass = 0.0;       // a_M, 1/s
+  double rayleigh_stiffness = 0.0;  // b_K, s
 };
 
 // Rigid motion of the root frame: plunge z_m(t) = z0 cos(2 pi f t + phase_z) along
@@ -74,6 +83,12 @@ class HhtAlpha {
   // equilibrium with the loads set so far.
   void initialize(const BeamState& s);
   void set_root_motion(const RootMotion& m, const std::vector<int>& driven_nodes);
+  // Motion of constrained DOFs (Structure::fix) other than the driven nodes: fn(t, s) sets
+  // their positions, rotations or warping amplitudes at time t (with floating_frame: in the
+  // frame); their rates follow from eqs. (30)-(31) like those of the free DOFs.
+  void set_prescribed_motion(std::function<void(double, BeamState&)> fn) {
+    prescribed_ = std::move(fn);
+  }
   // External nodal forces and moments (7 per node, global frame) acting at t_{n+1}.
   void set_loads(const Eigen::VectorXd& f);
   // Solves t_n -> t_n + dt from the accepted state; may be called again (new loads) before
@@ -138,6 +153,13 @@ class HhtAlpha {
   // into S_ if `matrices`. Returns whether the convergence test passes.
   bool evaluate(BeamState& s, double h, bool matrices, Eigen::VectorXd& r, double& relative);
   double free_norm(const Eigen::VectorXd& r) const;
+  bool damped() const { return opt_.rayleigh_mass != 0.0 || opt_.rayleigh_stiffness != 0.0; }
+  // Rayleigh damping: C_ of the accepted state (once per accepted state) and f_d,n.
+  void prepare_damping();
+  // Velocity of s relative to the root frame (see HhtOptions::rayleigh_mass).
+  Eigen::VectorXd relative_velocity(const BeamState& s) const;
+  // f_d = C_ v_rel(s); with matrices adds (1 + alpha) C_ d v_rel / d(correction) into S_.
+  Eigen::VectorXd damping_force(const BeamState& s, double h, bool matrices);
 
   const Structure& st_;
   HhtOptions opt_;
@@ -154,6 +176,10 @@ class HhtAlpha {
   mutable Eigen::VectorXd dq_;  // total increment of the step (rotation vectors)
   Eigen::VectorXd fk_;
   double floor_ = 0.0;  // round-off floor of the last evaluation with matrices
+  std::function<void(double, BeamState&)> prescribed_;
+  BandMatrix C_;  // Rayleigh damping matrix of the accepted state
+  bool damping_ready_ = false;
+  Eigen::VectorXd f_d_n_;  // damping force of the accepted state
 };
 
 }  // namespace flapwing::beam

@@ -43,10 +43,33 @@ Modes natural_modes(const Structure& st, const BeamState& s, int count) {
   m.shapes.resize(st.dofs(), count);
   for (int k = 0; k < count; ++k) {
     const double w2 = es.eigenvalues()[k];
-    m.frequency_hz.push_back(std::sqrt(std::max(w2, 0.0)) / (2.0 * M_PI));
+    m.eigenvalues.push_back(w2);
+    m.frequency_hz.push_back(std::copysign(std::sqrt(std::abs(w2)), w2) / (2.0 * M_PI));
     m.shapes.col(k) = expand(es.eigenvectors().col(k), idx, st.dofs());
   }
   return m;
+}
+
+int Modes::unstable() const {
+  return static_cast<int>(
+      std::count_if(eigenvalues.begin(), eigenvalues.end(), [](double w2) { return w2 < 0.0; }));
+}
+
+Eigen::VectorXd scale_shape(const Eigen::VectorXd& phi, double length, double angle) {
+  const int nodes = static_cast<int>(phi.size()) / kNodeDofs;
+  double umax = 0.0, rmax = 0.0, wmax = 0.0;
+  for (int i = 0; i < nodes; ++i) {
+    umax = std::max(umax, phi.segment<3>(kNodeDofs * i).norm());
+    rmax = std::max(rmax, phi.segment<3>(kNodeDofs * i + 3).norm());
+    wmax = std::max(wmax, std::abs(phi[kNodeDofs * i + 6]));
+  }
+  Eigen::VectorXd out = phi;
+  for (int i = 0; i < nodes; ++i) {
+    out.segment<3>(kNodeDofs * i) *= umax > 0.0 ? length / umax : 0.0;
+    out.segment<3>(kNodeDofs * i + 3) *= rmax > 0.0 ? angle / rmax : 0.0;
+    out[kNodeDofs * i + 6] *= wmax > 0.0 ? angle / length / wmax : 0.0;
+  }
+  return out;
 }
 
 Buckling linear_buckling(const Structure& st, const Eigen::VectorXd& f_ref, int count,

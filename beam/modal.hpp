@@ -11,9 +11,20 @@
 namespace flapwing::beam {
 
 struct Modes {
-  std::vector<double> frequency_hz;  // ascending
-  Eigen::MatrixXd shapes;            // one column per mode, all DOFs (zero on fixed ones)
+  // Ascending. An unstable state (above a critical load) has eigenvalues omega^2 < 0: their
+  // frequency is given as -sqrt(-omega^2) / (2 pi) (an imaginary frequency, the growth rate).
+  std::vector<double> frequency_hz;
+  std::vector<double> eigenvalues;  // omega^2, 1/s^2
+  Eigen::MatrixXd shapes;           // one column per mode, all DOFs (zero on fixed ones)
+  int unstable() const;             // number of modes with omega^2 < 0
 };
+
+// A mode or buckling shape scaled for display: translations so that the largest nodal
+// translation is `length`, rotations (and warping) separately so that the largest nodal
+// rotation is `angle` (rad) and the largest warping amplitude `angle / length`; zero kinds
+// stay zero. Translations and rotations differ in units, so a single factor shows a torsion
+// mode as near-zero translations scaled to huge rotations.
+Eigen::VectorXd scale_shape(const Eigen::VectorXd& phi, double length, double angle);
 
 // `count` lowest modes about state s (the symmetric part of the tangent is used).
 Modes natural_modes(const Structure& st, const BeamState& s, int count);

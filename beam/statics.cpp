@@ -78,9 +78,10 @@ StaticResult solve_static(const Structure& st, BeamState& s, const Eigen::Vector
   return result;
 }
 
-StaticResult solve_displacement_control(const Structure& st, BeamState& s,
-                                        const Eigen::VectorXd& f_ext, int dof, double target,
-                                        int steps, const NewtonOptions& opt) {
+StaticResult solve_displacement_control(
+    const Structure& st, BeamState& s, const Eigen::VectorXd& f_ext, int dof, double target,
+    int steps, const NewtonOptions& opt,
+    const std::function<void(const PathPoint&, const BeamState&)>& on_step) {
   FLAPWING_ASSERT(steps > 0 && !st.fixed(dof));
   StaticResult result;
   BandMatrix K = st.make_band();
@@ -120,6 +121,7 @@ StaticResult solve_displacement_control(const Structure& st, BeamState& s,
       result.converged = false;
       return result;
     }
+    if (on_step) on_step(PathPoint{lambda, step.iterations, 0}, s);
   }
   return result;
 }

@@ -53,6 +53,8 @@ WingBeam::WingBeam(const io::Settings& s, const mesh::RigidMotion& motion) {
   beam::HhtOptions o;
   o.alpha = s.real("structure.hht_alpha");
   o.tolerance = s.real("structure.newton_tolerance");
+  o.rayleigh_mass = s.real("structure.damping_mass");
+  o.rayleigh_stiffness = s.real("structure.damping_stiffness");
   hht_ = std::make_unique<beam::HhtAlpha>(st_, o);
   hht_->set_root_motion(root_, {0});
 }

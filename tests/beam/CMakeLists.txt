@@ -17,3 +17,7 @@ flapwing_add_test(NAME beam_consistent_inertia_unit SOURCES test_consistent_iner
                   LIBS flapwing::beam LABELS unit)
 flapwing_add_test(NAME beam_consistent_dynamics_verification SOURCES test_consistent_dynamics.cpp
                   LIBS flapwing::beam LABELS verification)
+flapwing_add_test(NAME beam_damping_verification SOURCES test_damping.cpp LIBS flapwing::beam
+                  LABELS verification)
+flapwing_add_test(NAME beam_wing_damping_unit SOURCES test_wing_beam_damping.cpp
+                  LIBS flapwing::coupling LABELS unit)
