@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -195,7 +196,7 @@ void parse_sections(const toml::table& root, CaseSpec& c, const std::string& src
   }
   if (c.sections.empty()) fail(src, "missing table [section]");
   c.section = c.sections[0];
-  if (c.type == "static") return;
+  if (c.type == "static" || c.type == "buckling") return;
   for (size_t i = 0; i < c.sections.size(); ++i) {
     const size_t k = c.section_names[0].empty() ? i - 1 : i;  // index in [[sections]]
     const std::string key =
@@ -210,8 +211,12 @@ void parse_loads(const toml::table& root, CaseSpec& c, const std::string& src) {
   for (size_t i = 0; i < sup.size(); ++i) {
     const std::string name = "supports[" + std::to_string(i) + "]";
     check_keys(*sup[i], name, {"node", "at", "dofs"}, src);
-    c.supports.push_back(
-        {node_of(*sup[i], name, src, c), parse_dofs(sup[i]->get("dofs"), name, src)});
+    const std::vector<int> dofs = parse_dofs(sup[i]->get("dofs"), name, src);
+    if ((*sup[i])["node"].value<std::string>() == std::optional<std::string>("all")) {
+      for (int n = 0; n < static_cast<int>(c.nodes.size()); ++n) c.supports.push_back({n, dofs});
+      continue;  // node = "all": every node (e.g. the out-of-plane DOFs of a plane frame)
+    }
+    c.supports.push_back({node_of(*sup[i], name, src, c), dofs});
   }
   const bool dynamic = c.type == "dynamic";
   auto function = [&](const toml::table& t, const std::string& name) {

@@ -102,7 +102,9 @@ PathResult solve_load_path(const Structure& st, BeamState& s, const Eigen::Vecto
     const PathPoint p{lambda, iterations, cuts};
     result.points.push_back(p);
     if (on_step) on_step(p, s);
-    if (cuts > 0)  // grow back after a cut (Crisfield's sqrt(I_d / I) rule, at most x2)
+    // Below the largest increment (after a cut) the next one adapts to the iteration count
+    // (Crisfield's sqrt(I_d / I) rule, within [1/2, 2]) and grows back to `increment`.
+    if (step < opt.increment * (1.0 - 1e-12))
       dl = std::min(opt.increment, step * std::clamp(std::sqrt(double(opt.target_iterations) /
                                                                std::max(iterations, 1)),
                                                      0.5, 2.0));

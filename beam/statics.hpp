@@ -59,7 +59,7 @@ using PathCallback = std::function<void(const PathPoint&, const BeamState&)>;
 struct LoadPathOptions {
   double increment = 0.1;       // first and largest load-factor increment
   double min_increment = 1e-6;  // smallest increment before the run is given up
-  int target_iterations = 6;    // after a cut, increments grow by sqrt(target / iterations) <= 2
+  int target_iterations = 8;    // after a cut, increments change by sqrt(target / iterations)
   NewtonOptions newton;
   // Sets DOFs held by the load pattern (prescribed displacements) at load factor lambda; it
   // is called before each Newton solve (may be empty).
