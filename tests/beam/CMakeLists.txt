@@ -23,3 +23,5 @@ flapwing_add_test(NAME beam_wing_damping_unit SOURCES test_wing_beam_damping.cpp
                   LIBS flapwing::coupling LABELS unit)
 flapwing_add_test(NAME beam_case_statics_verification SOURCES test_case_statics.cpp
                   LIBS flapwing_beam_case LABELS verification)
+flapwing_add_test(NAME beam_case_dynamics_verification SOURCES test_case_dynamics.cpp
+                  LIBS flapwing_beam_case LABELS verification)
