@@ -154,6 +154,8 @@ void parse_geometry(const toml::table& root, CaseSpec& c, const std::string& src
   std::vector<std::array<int, 2>> connectivity;
   std::vector<int> explicit_sections;
   Vec3 explicit_y(0.0, 1.0, 0.0);
+  if (root.get("mesh") && !root["mesh"].as_table())
+    fail(src, "'mesh' must be one table [mesh]; give several members as [[members]]");
   const toml::table* m = root["mesh"].as_table();
   const auto members = table_array(root, "members", src);
   if (!m && members.empty()) fail(src, "missing table [mesh] (or [[members]])");

@@ -1,4 +1,4 @@
-// flapwing-beam: standalone static, dynamic and modal runs of the co-rotational beam.
+// flapwing-beam: standalone static, dynamic, modal and buckling runs of the co-rotational beam.
 #include <CLI/CLI.hpp>
 #include <iostream>
 
@@ -6,7 +6,7 @@
 #include "mesh/error.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"flapwing-beam: co-rotational beam with warping (static, dynamic, modal)"};
+  CLI::App app{"flapwing-beam: co-rotational beam with warping (static, dynamic, modal, buckling)"};
   std::string path;
   std::string output;
   app.add_option("case", path, "case file (TOML, schema in beam/README.md)")->required();

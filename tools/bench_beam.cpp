@@ -2,7 +2,8 @@
 // paper's 0.3 x 0.1 x 0.001 m steel plate, 40 nodes x 7 DOF = 280 DOF) under root plunge,
 // with the Newton iterations it takes (2 with the rigid root-frame predictor). Target: under
 // 1 ms per step on one core. Prints CPU time (robust on a shared machine) and wall time, for
-// the default (corotated) inertia and the consistent inertia of Le, Battini & Hjiaj (2014).
+// the default (corotated) inertia, the same with Rayleigh damping, and the consistent inertia of
+// Le, Battini & Hjiaj (2014).
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -13,7 +14,7 @@ using namespace flapwing::beam;
 
 namespace {
 // Steps of the plunging 39-element plate with the given inertia; prints the figures.
-void run(MassModel mass, const char* name, int steps) {
+void run(MassModel mass, const char* name, int steps, double rayleigh = 0.0) {
   Section s = thin_rectangle(0.1, 0.001);
   s.E = 210e9;
   s.set_poisson(0.3);
@@ -25,6 +26,8 @@ void run(MassModel mass, const char* name, int steps) {
   st.set_mass_model(mass);
   HhtOptions opt;
   opt.alpha = -0.05;
+  opt.rayleigh_mass = rayleigh;  // C = a_M M + b_K K, zeta ~ 1 % in the first mode
+  opt.rayleigh_stiffness = 1e-4 * rayleigh;
   HhtAlpha hht(st, opt);
   RootMotion m;
   m.z0 = 0.0175;
@@ -64,6 +67,7 @@ void run(MassModel mass, const char* name, int steps) {
 
 int main() {
   run(MassModel::corotated, "corotated (default)", 500);
+  run(MassModel::corotated, "corotated, Rayleigh damping", 500, 1.0);
   run(MassModel::consistent, "consistent, Le et al. 2014", 20);
   return 0;
 }
