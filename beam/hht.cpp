@@ -409,6 +409,7 @@ Eigen::VectorXd HhtAlpha::step_residual(const BeamState& s, double dt, Eigen::Ma
   double relative;
   const Eigen::VectorXd f_int_saved = f_int_trial_;
   const double floor_saved = floor_;
+  prepare_damping();
   evaluate(t, dt, S != nullptr, r, relative);
   f_int_trial_ = f_int_saved;
   floor_ = floor_saved;

@@ -152,6 +152,76 @@ TEST_CASE("Rayleigh damping: rigid root motion is not damped", "[beam][verificat
   CHECK((a.x[tip] - u.x[tip]).norm() > 5e-5);
 }
 
+TEST_CASE("Rayleigh damping: the iteration matrix is the derivative of the residual",
+          "[beam][unit]") {
+  // With damping, S = -dr/d(correction) of eq. (35) must still be exact (C held at t_n):
+  // central differences after 20 steps of the plunging and pitching plate under a tip load
+  // (large deflection), at the converged trial state, in the inertial frame (the rigid velocity
+  // field of the root moves with the nodes) and in the floating frame. Tolerance 1e-6 relative
+  // (scaled Frobenius norm, free DOFs); the damping part itself is checked to be > 1e-4 of S.
+  const Structure st = plate(6);
+  RootMotion m;
+  m.z0 = 0.0175;
+  m.theta0 = 20.0 * M_PI / 180.0;
+  m.frequency = 1.78;
+  m.axis = Vec3(1.0, 0.0, 0.0);
+  m.pivot = Vec3(0.0, -0.025, 0.0);
+  for (bool floating : {false, true}) {
+    HhtOptions opt;
+    opt.alpha = -0.1;
+    opt.tolerance = 1e-11;
+    opt.floating_frame = floating;
+    opt.rayleigh_mass = 20.0;
+    opt.rayleigh_stiffness = 2e-3;
+    HhtAlpha hht(st, opt);
+    hht.set_root_motion(m, {0});
+    Eigen::VectorXd f = Eigen::VectorXd::Zero(st.dofs());
+    f[kNodeDofs * 6 + 2] = 0.5;
+    f[kNodeDofs * 6 + 3] = 0.02;
+    hht.set_loads(f);
+    hht.initialize(floating ? st.initial_state() : rigid_frame_state(st, m, 0.0));
+    const double h = 2e-3;
+    for (int k = 0; k < 20; ++k) hht.step(h);
+    REQUIRE(hht.solve_step(h).converged);
+    const BeamState s = hht.current();
+    Eigen::MatrixXd S;
+    hht.step_residual(s, h, &S);
+    const int n = st.dofs() - kNodeDofs;  // free: all but the driven root
+    Eigen::MatrixXd Sfd(n, n), Sf(n, n);
+    for (int j = 0; j < n; ++j) {
+      const int dof = kNodeDofs + j;
+      const double e = (dof % kNodeDofs) < 3 ? 1e-8 : 1e-7;
+      Eigen::VectorXd d = Eigen::VectorXd::Zero(st.dofs());
+      d[dof] = e;
+      BeamState sp = s, sm = s;
+      sp.increment(d);
+      sm.increment(-d);
+      const Eigen::VectorXd col = -(hht.step_residual(sp, h) - hht.step_residual(sm, h)) / (2 * e);
+      for (int i = 0; i < n; ++i) {
+        Sfd(i, j) = col[kNodeDofs + i];
+        Sf(i, j) = S(kNodeDofs + i, kNodeDofs + j);
+      }
+    }
+    // The same matrix without damping, for the size of the damping part.
+    HhtOptions plain = opt;
+    plain.rayleigh_mass = plain.rayleigh_stiffness = 0.0;
+    HhtAlpha ref(st, plain);
+    ref.set_root_motion(m, {0});
+    ref.restore(hht.save());
+    Eigen::MatrixXd S0;
+    ref.step_residual(s, h, &S0);
+    const Eigen::VectorXd w = Sfd.diagonal().cwiseAbs().cwiseSqrt().cwiseInverse();
+    auto scaled = [&](const Eigen::MatrixXd& A) { return w.asDiagonal() * A * w.asDiagonal(); };
+    const Eigen::MatrixXd D = Sf - S0.block(kNodeDofs, kNodeDofs, n, n);
+    const double err = scaled(Sf - Sfd).norm() / scaled(Sfd).norm(),
+                 part = scaled(D).norm() / scaled(Sfd).norm();
+    INFO((floating ? "floating" : "inertial")
+         << ": |S - S_fd| / |S_fd| = " << err << ", damping part " << part);
+    CHECK(err < 1e-6);
+    CHECK(part > 1e-4);
+  }
+}
+
 TEST_CASE("Rayleigh coefficients must be non-negative", "[beam][unit]") {
   const Structure st = plate(2);
   HhtOptions opt;
