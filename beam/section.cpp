@@ -95,7 +95,24 @@ Section naca00xx(double c, double tau) {
   s.Iz = a2 - a0 * xc * xc;  // chordwise bending (about the thickness axis z)
   s.Iy = 2.0 * i3 / 3.0;     // flapwise bending: int (2 yt)^3 / 12 dx
   s.J = 8.0 * i3 / 3.0;      // thin profile: (1/3) int (2 yt)^3 dx
-  s.Iw = 0.0;
+  // Thin solid profile (straight mid-line along the chord): each chordwise strip bends as a
+  // plate strip, so the transverse shear is shared as t^3 and the shear centre lies at
+  // x_s = int x t^3 dx / int t^3 dx; the warping is the secondary (through-thickness) one,
+  // omega = -(x - x_s) z, Iw = int (x - x_s)^2 t^3 / 12 dx (Vlasov 1961, ch. 1; for constant t
+  // this is the rectangle's b^3 t^3 / 144).
+  double m1 = 0.0, m2 = 0.0;
+  for (int k = 0; k <= n; ++k) {
+    const double sk = double(k) / n;
+    const double w = (k == 0 || k == n) ? 1.0 : (k % 2 ? 4.0 : 2.0);
+    const double xi = sk * sk, x = xi * c;
+    const double t3 = std::pow(2.0 * tau * c * naca_half_thickness(xi), 3);
+    const double f = w * 2.0 * sk * c / (3.0 * n);
+    m1 += f * t3 * x;
+    m2 += f * t3 * x * x;
+  }
+  const double t3_int = 8.0 * i3, xs = m1 / t3_int;
+  s.Iw = (m2 - t3_int * xs * xs) / 12.0;
+  s.ys = xs - xc;  // local y from the leading edge towards the trailing edge
   // int r^4 dA ~ int (x - xc)^4 2 yt dx (the chordwise extent dominates), second pass.
   {
     double m4 = 0;

@@ -43,8 +43,10 @@ struct Section {
 // J after Timoshenko & Goodier (1970) sec. 109: J = b t^3 (1/3 - 0.21 (t/b)(1 - t^4/(12 b^4)));
 // Iw = b^3 t^3 / 144 (Vlasov's rectangle warping constant).
 Section thin_rectangle(double b, double t);
-// Solid NACA 00xx profile of chord c (along local y) and thickness ratio tau, about its
-// centroid; J and Iw from the thin-profile approximation J = (1/3) int t^3 ds, Iw ~ 0.
+// Solid NACA 00xx profile of chord c (along local y, from the leading edge towards the
+// trailing edge) and thickness ratio tau, about its centroid. Thin-profile approximations:
+// J = (1/3) int t^3 ds; shear centre at int x t^3 / int t^3 (ys, ahead of the centroid);
+// Iw = int (x - x_s)^2 t^3 / 12 dx (secondary warping of a thin solid profile).
 Section naca00xx(double c, double tau);
 // Doubly symmetric I-section, centre-line dimensions: web height h (along local z, between
 // flange mid-lines), flange width b (along y), thicknesses tf, tw. Iw = tf b^3 h^2 / 24.

@@ -39,6 +39,38 @@ TEST_CASE("NACA 00xx area matches the integral of the thickness polynomial", "[b
   CHECK(s.J == Approx(4.0 * s.Iy).epsilon(1e-12));  // thin profile: J = (1/3) int t^3 ds
 }
 
+TEST_CASE("NACA 00xx shear centre and warping constant of the thin profile", "[beam][unit]") {
+  // Thin solid profile (Vlasov 1961, ch. 1; the strip of constant thickness gives the
+  // rectangle's b^3 t^3 / 144): x_s = int x t^3 / int t^3, Iw = int (x - x_s)^2 t^3 / 12 dx,
+  // here against an independent midpoint rule in x (2e5 cells; the sqrt(x) nose converges as
+  // h^1.5), tolerance 1e-4.
+  const double c = 0.1, tau = 0.12;
+  const Section s = naca00xx(c, tau);
+  auto t = [&](double x) {
+    const double xi = x / c;
+    return 2.0 * 5.0 * tau * c *
+           (0.2969 * std::sqrt(xi) - 0.1260 * xi - 0.3516 * xi * xi + 0.2843 * xi * xi * xi -
+            0.1015 * xi * xi * xi * xi);
+  };
+  const int n = 200000;
+  double a0 = 0, a1 = 0, b0 = 0, b1 = 0, b2 = 0;
+  for (int k = 0; k < n; ++k) {
+    const double x = (k + 0.5) * c / n, dx = c / n, t3 = std::pow(t(x), 3);
+    a0 += t(x) * dx;
+    a1 += t(x) * x * dx;
+    b0 += t3 * dx;
+    b1 += t3 * x * dx;
+    b2 += t3 * x * x * dx;
+  }
+  const double xc = a1 / a0, xs = b1 / b0, Iw = (b2 - b0 * xs * xs) / 12.0;
+  INFO("x_c / c = " << xc / c << ", x_s / c = " << xs / c << ", Iw = " << s.Iw << " vs " << Iw);
+  CHECK(s.ys == Approx(xs - xc).epsilon(1e-4));
+  CHECK(s.Iw == Approx(Iw).epsilon(1e-4));
+  CHECK(xs < xc);  // the thick nose carries the shear: the shear centre is ahead
+  // Below the warping constant of the enclosing rectangle c x (tau c).
+  CHECK(s.Iw < std::pow(c, 3) * std::pow(tau * c, 3) / 144.0);
+}
+
 TEST_CASE("I-section and box warping constants", "[beam][unit]") {
   const double h = 0.3, b = 0.15, tf = 0.01, tw = 0.007;
   const Section I = i_section(h, b, tf, tw);
