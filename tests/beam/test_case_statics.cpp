@@ -359,3 +359,67 @@ dofs = "all"
   bad("[4.0, 0.0, 0.0]]", "[4.0, 0.0, 0.0], [4.0, 2.0, 0.0]]",
       "'members[0].y_axis' is parallel to the element axis");
 }
+
+TEST_CASE("case file: stepped cantilever with a section per member, prescribed tip motion",
+          "[beam][verification]") {
+  // Two members, I1 on [0, a] and I2 on [a, L], joined at x = a, tip load P: by virtual work
+  // (e.g. Gere & Timoshenko, Mechanics of Materials, sec. 9.9)
+  //   delta = P / (3 E) [(L^3 - (L - a)^3) / I1 + (L - a)^3 / I2].
+  // Small load (delta / L ~ 1e-4): tolerance 1e-3. Then the same tip deflection prescribed
+  // (load control, no load) gives the same deflected shape: a tip load is the only force.
+  const std::string text = R"(
+[analysis]
+type = "static"
+load_steps = 2
+[[sections]]
+name = "thick"
+shape = "general"
+A = 0.01
+Iy = 2.0e-6
+Iz = 2.0e-6
+J = 4.0e-6
+E = 2.0e11
+nu = 0.3
+[[sections]]
+name = "thin"
+shape = "general"
+A = 0.005
+Iy = 5.0e-7
+Iz = 5.0e-7
+J = 1.0e-6
+E = 2.0e11
+nu = 0.3
+[[members]]
+points = [[0.0, 0.0, 0.0], [1.2, 0.0, 0.0]]
+elements = 6
+section = "thick"
+[[members]]
+points = [[1.2, 0.0, 0.0], [2.0, 0.0, 0.0]]
+elements = 4
+grading = 0.5
+section = "thin"
+[[supports]]
+at = [0.0, 0.0, 0.0]
+dofs = "all"
+LOAD
+)";
+  const double P = 100.0, E = 2e11, L = 2.0, a = 1.2, I1 = 2e-6, I2 = 5e-7;
+  const double delta =
+      P / (3.0 * E) * ((std::pow(L, 3) - std::pow(L - a, 3)) / I1 + std::pow(L - a, 3) / I2);
+  std::string loaded = text;
+  loaded.replace(loaded.find("LOAD"), 4, "[[loads]]\nnode = -1\nforce = [0.0, 0.0, 100.0]\n");
+  run(loaded, "case_stepped");
+  const auto nodes = read_csv("case_stepped", "_nodes.csv");
+  REQUIRE(nodes.size() == 11);
+  INFO("tip deflection " << nodes.back()[6] << " vs " << delta);
+  CHECK(nodes.back()[6] == Approx(delta).epsilon(1e-3));
+  std::ostringstream p;
+  p.precision(15);
+  p << "[[prescribed]]\nnode = -1\ndof = \"uz\"\nvalue = " << nodes.back()[6] << '\n';
+  std::string moved = text;
+  moved.replace(moved.find("LOAD"), 4, p.str());
+  run(moved, "case_stepped_moved");
+  const auto m = read_csv("case_stepped_moved", "_nodes.csv");
+  REQUIRE(m.size() == 11);
+  for (size_t i = 0; i < m.size(); ++i) CHECK(m[i][6] == Approx(nodes[i][6]).margin(1e-6 * delta));
+}
