@@ -89,9 +89,17 @@ int step_count(double end_time, double dt);
 // Runs the analysis and writes <output>_*.csv and <output>*.vtk; progress goes to log.
 void run_case(const CaseSpec& c, std::ostream& log);
 
-// Legacy VTK polyline of the deformed beam with displacement, rotation vector and warping.
+// Extra point array of write_vtk: `components` (1 or 3) values per node.
+struct VtkPointArray {
+  std::string name;
+  int components = 1;
+  std::vector<double> values;
+};
+
+// Legacy VTK polyline of the deformed beam with displacement, rotation vector and warping, and
+// the `extra` point arrays.
 void write_vtk(const std::string& path, const Structure& st, const BeamState& s,
-               const std::string& title);
+               const std::string& title, const std::vector<VtkPointArray>& extra = {});
 // The same as VTK XML PolyData (.vtp), for series.
 void write_vtp(const std::string& path, const Structure& st, const BeamState& s);
 // ParaView collection (.pvd) of the files with their times (paths relative to the .pvd).

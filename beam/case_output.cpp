@@ -9,7 +9,7 @@
 namespace flapwing::beam {
 
 void write_vtk(const std::string& path, const Structure& st, const BeamState& s,
-               const std::string& title) {
+               const std::string& title, const std::vector<VtkPointArray>& extra) {
   std::ofstream o(path);
   if (!o) throw RunError("cannot write " + path);
   o.precision(10);
@@ -32,6 +32,20 @@ void write_vtk(const std::string& path, const Structure& st, const BeamState& s,
   }
   o << "SCALARS warping double 1\nLOOKUP_TABLE default\n";
   for (int i = 0; i < n; ++i) o << s.alpha[i] << '\n';
+  for (const VtkPointArray& a : extra) {
+    FLAPWING_ASSERT((a.components == 1 || a.components == 3) &&
+                    a.values.size() == std::size_t(a.components) * n);
+    if (a.components == 1)
+      o << "SCALARS " << a.name << " double 1\nLOOKUP_TABLE default\n";
+    else
+      o << "VECTORS " << a.name << " double\n";
+    for (int i = 0; i < n; ++i) {
+      for (int c = 0; c < a.components; ++c)
+        o << (c ? " " : "") << a.values[std::size_t(a.components) * i + c];
+      o << '\n';
+    }
+  }
+  if (!o) throw RunError("cannot write " + path);
 }
 
 void write_vtp(const std::string& path, const Structure& st, const BeamState& s) {

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "coupling/wing_coupling.hpp"
 #include "io/checkpoint.hpp"
@@ -61,17 +62,26 @@ void tangential(mesh::Face f, int& t0, int& t1) {
 }  // namespace
 
 Outputs::Outputs(const CaseSetup& setup, const mesh::Comm& comm, bool continue_series)
-    : comm_(comm) {
+    : comm_(comm), continue_series_(continue_series) {
   const auto& s = setup.settings;
   base_ = (std::filesystem::path(s.text("output.directory")) / s.text("output.prefix")).string();
   settings_toml_ = s.to_toml();
+  fields_ = solver::OutputFieldSet::parse(s.texts("output.fields"));
+  field_scales_.rate = s.real("flow.velocity") / s.real("flow.length");
+  const auto axis = s.vec3("motion.axis");
+  field_scales_.span = solver::Vec3(axis[0], axis[1], axis[2]);
+  if (field_scales_.span.norm() == 0.0)
+    throw InputError("settings: 'motion.axis' = [0, 0, 0] is not a direction");
+  field_scales_.span.normalize();
+  volume_variables_ = kVolumeVariables;
+  for (const auto& n : solver::output_field_names(fields_)) volume_variables_.push_back(n);
   on_root(comm_, [&] {
     std::filesystem::create_directories(s.text("output.directory"));
     const auto start = continue_series && std::filesystem::exists(volume_path()) &&
                                std::filesystem::exists(surface_path())
                            ? io::SeriesStart::Continue
                            : io::SeriesStart::New;
-    volume_ = std::make_unique<io::VolumeWriter>(volume_path(), setup.file.grid, kVolumeVariables,
+    volume_ = std::make_unique<io::VolumeWriter>(volume_path(), setup.file.grid, volume_variables_,
                                                  settings_toml_, start);
     surface_ = std::make_unique<io::SurfaceWriter>(surface_path(), setup.file.grid,
                                                    kSurfaceVariables, settings_toml_, start);
@@ -79,6 +89,14 @@ Outputs::Outputs(const CaseSetup& setup, const mesh::Comm& comm, bool continue_s
 }
 
 Outputs::~Outputs() = default;
+
+void Outputs::index_beam(const std::string& file, double time) {
+  if (file.empty()) return;
+  if (!beam_index_)  // a continued series keeps the entries before its first (restart) step
+    beam_index_ = std::make_unique<io::FileSeriesIndex>(
+        beam_index_path(), continue_series_ ? time : -std::numeric_limits<double>::infinity());
+  beam_index_->add(time, file);
+}
 
 std::string Outputs::write(const CaseSetup& setup, const State& st, bool volume, bool surface,
                            bool checkpoint) {
@@ -93,6 +111,8 @@ void Outputs::write_volume(const CaseSetup& setup, const State& st, const ZoneNo
   const auto& zones = setup.file.grid;
   const auto q =
       mesh::gather_zone_cells(setup.part, zones, pointers(st, &solver::BlockFlow::q), comm_);
+  const auto derived = derived_fields(setup, st);
+  const std::size_t nd = volume_variables_.size() - kVolumeVariables.size();
   const double gm2 =
       setup.settings.real("flow.gamma") * std::pow(setup.settings.real("flow.mach"), 2);
   on_root(comm_, [&] {
@@ -100,17 +120,37 @@ void Outputs::write_volume(const CaseSetup& setup, const State& st, const ZoneNo
     for (std::size_t z = 0; z < zones.blocks.size(); ++z) {
       data[z].xyz = xyz[z];
       const long n = zones.blocks[z].num_cells();
-      data[z].fields.assign(kVolumeVariables.size(), std::vector<double>(n));
+      data[z].fields.assign(volume_variables_.size(), std::vector<double>(n));
       for (long c = 0; c < n; ++c) {
         const double* p = &q[z][5 * c];
         data[z].fields[0][c] = gm2 * p[0] / p[4];  // p = rho T / (gamma M^2)
         for (int v = 1; v < 4; ++v) data[z].fields[v][c] = p[v];
         data[z].fields[4][c] = p[0];
         data[z].fields[5][c] = p[4];
+        for (std::size_t v = 0; v < nd; ++v)
+          data[z].fields[kVolumeVariables.size() + v][c] = derived[z][nd * c + v];
       }
     }
     volume_->write(int(st.step), st.time, data);
   });
+}
+
+std::vector<std::vector<double>> Outputs::derived_fields(const CaseSetup& setup, const State& st) {
+  if (fields_.empty()) return {};
+  st.flow->refresh_ghosts();  // the gradients read the ghost states of the final iterate
+  const int nvar = int(volume_variables_.size() - kVolumeVariables.size());
+  std::vector<mesh::CellField> out;
+  std::vector<const mesh::CellField*> ptrs;
+  auto& blocks = st.flow->blocks();
+  out.reserve(blocks.size());
+  for (std::size_t l = 0; l < blocks.size(); ++l) {
+    const auto& m = st.flow->metrics()[l];
+    out.emplace_back(m.cells, nvar, 0.0, 0);
+    solver::output_fields(st.flow->config().gas, m, blocks[l].q.view(), fields_, field_scales_,
+                          out.back().view());
+    ptrs.push_back(&out.back());
+  }
+  return mesh::gather_zone_cells(setup.part, setup.file.grid, ptrs, comm_);
 }
 
 void Outputs::write_surface(const CaseSetup& setup, const State& st, const ZoneNodes& xyz) {

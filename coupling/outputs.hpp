@@ -7,7 +7,9 @@
 #include "coupling/setup.hpp"
 #include "coupling/state.hpp"
 #include "io/checkpoint.hpp"
+#include "io/file_series.hpp"
 #include "io/solution_writer.hpp"
+#include "solver/output_fields.hpp"
 
 namespace flapwing::coupling {
 
@@ -26,18 +28,29 @@ class Outputs {
   std::string surface_path() const { return base_ + ".surface.cgns"; }
   std::string checkpoint_prefix() const { return base_ + ".checkpoint"; }
   std::string history_path() const { return base_ + ".history.csv"; }
+  std::string beam_index_path() const { return base_ + ".beam.vtk.series"; }
+  // Adds a beam file written at `time` (s) to the beam's ParaView file-series index (root; an empty
+  // path, as on the other ranks or for a rigid wing, is ignored).
+  void index_beam(const std::string& file, double time);
 
  private:
   using ZoneNodes = std::vector<std::vector<double>>;  // SI coordinates per zone (root only)
   void write_volume(const CaseSetup& setup, const State& st, const ZoneNodes& xyz);
+  // output.fields of the local pieces, gathered to the root per zone (cells x fields).
+  std::vector<std::vector<double>> derived_fields(const CaseSetup& setup, const State& st);
   void write_surface(const CaseSetup& setup, const State& st, const ZoneNodes& xyz);
   std::string write_checkpoint(const CaseSetup& setup, const State& st, const ZoneNodes& xyz);
 
   mesh::Comm comm_;
   std::string base_;
   std::string settings_toml_;
+  solver::OutputFieldSet fields_;      // output.fields
+  solver::OutputScales field_scales_;  // their units
+  std::vector<std::string> volume_variables_;
   std::unique_ptr<io::VolumeWriter> volume_;
   std::unique_ptr<io::SurfaceWriter> surface_;
+  bool continue_series_ = false;
+  std::unique_ptr<io::FileSeriesIndex> beam_index_;  // created with the first beam file
 };
 
 // Loads a checkpoint into `st` (every rank reads the file and takes its pieces; st.wing, if

@@ -1,5 +1,6 @@
 #include "coupling/run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -9,6 +10,7 @@
 
 #include "coupling/flow_setup.hpp"
 #include "coupling/history.hpp"
+#include "coupling/output_schedule.hpp"
 #include "coupling/outputs.hpp"
 #include "coupling/periodic.hpp"
 #include "coupling/profile_report.hpp"
@@ -43,6 +45,26 @@ void print_header(const RunOptions& opt, const CaseSetup& setup, const GridSumma
 bool due(long step, long first, long last, long every) {
   if (step == first || step == last) return true;
   return every > 0 && step % every == 0;
+}
+
+// Steps of output.phases in (first, last], ascending; logs which step stands for each phase.
+std::vector<long> phase_output_steps(const io::Settings& s, bool unsteady, long first, long last,
+                                     std::ostream* log) {
+  const std::vector<double> phases = s.reals("output.phases");
+  if (phases.empty()) return {};
+  const double f = s.real("motion.frequency");
+  if (!unsteady || f <= 0.0)
+    throw InputError("settings: 'output.phases' needs an unsteady run (time.mode = \"" +
+                     s.text("time.mode") +
+                     "\") with a motion (motion.frequency = " + std::to_string(f) + ")");
+  const auto outputs = phase_outputs(phases, s.text("output.phase_periods") == "last", f,
+                                     s.real("time.dt"), first, last);
+  if (log)
+    *log << "  phase outputs (output.phases): "
+         << (outputs.empty() ? "none in this run" : describe(outputs)) << "\n";
+  std::vector<long> steps;
+  for (const auto& o : outputs) steps.push_back(o.step);
+  return steps;
 }
 
 void print_progress(std::ostream& log, const HistoryRow& row, long last, bool unsteady,
@@ -136,6 +158,8 @@ void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) 
                      " and ends at step " + std::to_string(last) +
                      " (raise time.steps or time.periods)");
   const double periodic_tol = s.real("time.periodic_tolerance");
+  const std::vector<long> phase_steps =
+      phase_output_steps(s, unsteady, first, last, root ? &log : nullptr);
   Outputs out(setup, comm, !opt.restart.empty());
   History history(out.history_path(), opt.restart.empty() ? -1 : st.step, comm);
   const double coef = 1.0 / (0.5 * s.real("loads.reference_area") /
@@ -146,7 +170,7 @@ void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) 
   if (st.step == first) {
     flow.residual();  // fills ghosts for the surface output
     out.write(setup, st, true, true, last == first);
-    wing.write_beam(out.base(), st.step, st.time);
+    out.index_beam(wing.write_beam(out.base(), st.step, st.time), st.time);
   }
   const auto t_loop = Clock::now();
   mesh::Profile::instance().reset();
@@ -194,10 +218,11 @@ void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) 
         periodic_state = periodic_tol > 0.0 && done->change <= periodic_tol;
       }
     const long end = periodic_state ? st.step : last;
-    const bool surface = due(st.step, first, end, s.integer("output.surface_interval"));
-    out.write(setup, st, due(st.step, first, end, s.integer("output.volume_interval")), surface,
-              due(st.step, first, end, s.integer("output.checkpoint_interval")));
-    if (surface) wing.write_beam(out.base(), st.step, st.time);
+    const bool phase = std::binary_search(phase_steps.begin(), phase_steps.end(), st.step);
+    const bool surface = phase || due(st.step, first, end, s.integer("output.surface_interval"));
+    out.write(setup, st, phase || due(st.step, first, end, s.integer("output.volume_interval")),
+              surface, due(st.step, first, end, s.integer("output.checkpoint_interval")));
+    if (surface) out.index_beam(wing.write_beam(out.base(), st.step, st.time), st.time);
     if (root && profile_steps) profile.print_step(log);
     if (periodic_state) {
       if (root)
@@ -211,7 +236,7 @@ void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) 
   profile.print_summary(log, t_iter, cell_iterations, setup.part.pieces.num_cells());  // collective
   if (root) {
     log << "  wrote " << out.volume_path() << ", " << out.surface_path() << ", "
-        << out.history_path() << "\n";
+        << out.history_path() << (wing.flexible() ? ", " + out.beam_index_path() : "") << "\n";
     if (unconverged > 0)
       log << "  WARNING: " << unconverged << " step(s) did not converge in "
           << s.integer("coupling.max_subiterations") << " sub-iterations (history column "

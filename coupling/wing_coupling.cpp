@@ -312,7 +312,17 @@ std::string WingCoupling::write_beam(const std::string& base, long step, double 
   path << base << ".beam_" << std::setw(8) << std::setfill('0') << step << ".vtk";
   std::ostringstream title;
   title << "flapwing beam, step " << step << ", t = " << std::setprecision(9) << t << " s";
-  beam::write_vtk(path.str(), beam_->structure(), beam_->accepted(), title.str());
+  // Elastic twist (rotation about the span, degrees) and elastic displacement (in the frame
+  // moving with the root, m) of every node, from the interface vector (transfer.hpp).
+  const auto& X = beam_->reference();
+  const beam::Vec3 span = (X.back() - X.front()).normalized();
+  beam::VtkPointArray twist{"twist", 1, {}}, elastic{"elastic_displacement", 3, {}};
+  for (std::size_t i = 0; i < X.size(); ++i) {
+    const auto u = x_n_.segment<3>(kInterfaceNodeDofs * i);
+    twist.values.push_back(x_n_.segment<3>(kInterfaceNodeDofs * i + 3).dot(span) * 180.0 / M_PI);
+    for (int c = 0; c < 3; ++c) elastic.values.push_back(length_ * u[c]);
+  }
+  beam::write_vtk(path.str(), beam_->structure(), beam_->accepted(), title.str(), {twist, elastic});
   return path.str();
 }
 

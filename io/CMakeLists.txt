@@ -13,7 +13,8 @@ set(FLAPWING_IO_SOURCES
     solution_writer.cpp
     surface_writer.cpp
     h5_file.cpp
-    checkpoint.cpp)
+    checkpoint.cpp
+    file_series.cpp)
 # The settings files belong to the lead; they join the library once they exist.
 foreach(src settings.cpp settings_schema.cpp)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})

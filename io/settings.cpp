@@ -21,6 +21,8 @@ const char* type_name(KeyType t) {
     case KeyType::Boolean: return "true or false";
     case KeyType::String: return "a string";
     case KeyType::Vec3: return "an array of 3 numbers";
+    case KeyType::StringList: return "an array of strings";
+    case KeyType::RealList: return "an array of numbers";
   }
   return "?";
 }
@@ -101,9 +103,23 @@ std::string describe(const toml::node& n) {
 
 }  // namespace
 
+// A converted value (the fields of Settings::Value that convert fills).
+struct Converted {
+  double number = 0.0;
+  bool boolean = false;
+  std::string str;
+  std::array<double, 3> vec{0, 0, 0};
+  std::vector<std::string> strs;  // StringList
+  std::vector<double> list;       // RealList
+};
+
 // Converts one TOML node to a checked value of `spec`; `where` prefixes every message.
 static void convert(const toml::node& n, const KeySpec& spec, const std::string& where,
-                    double& number, bool& boolean, std::string& str, std::array<double, 3>& vec) {
+                    Converted& out) {
+  double& number = out.number;
+  bool& boolean = out.boolean;
+  std::string& str = out.str;
+  std::array<double, 3>& vec = out.vec;
   const std::string at = where + ": setting '" + spec.key + "'";
   auto bad_type = [&]() {
     std::ostringstream s;
@@ -116,6 +132,14 @@ static void convert(const toml::node& n, const KeySpec& spec, const std::string&
       s << at << " = " << format_real(x) << " is out of range [" << format_real(spec.min)
         << ", " << format_real(spec.max) << "]";
       throw InputError(s.str());
+    }
+  };
+  auto check_choice = [&](const std::string& x) {
+    if (!spec.choices.empty() &&
+        std::find(spec.choices.begin(), spec.choices.end(), x) == spec.choices.end()) {
+      std::string allowed;
+      for (const auto& c : spec.choices) allowed += (allowed.empty() ? "" : ", ") + c;
+      throw InputError(at + " = \"" + x + "\" is not one of: " + allowed);
     }
   };
   switch (spec.type) {
@@ -142,12 +166,7 @@ static void convert(const toml::node& n, const KeySpec& spec, const std::string&
     case KeyType::String:
       if (n.is_string()) {
         str = *n.value<std::string>();
-        if (!spec.choices.empty() &&
-            std::find(spec.choices.begin(), spec.choices.end(), str) == spec.choices.end()) {
-          std::string allowed;
-          for (const auto& c : spec.choices) allowed += (allowed.empty() ? "" : ", ") + c;
-          throw InputError(at + " = \"" + str + "\" is not one of: " + allowed);
-        }
+        check_choice(str);
         return;
       }
       throw bad_type();
@@ -162,8 +181,43 @@ static void convert(const toml::node& n, const KeySpec& spec, const std::string&
         return;
       }
       throw bad_type();
+    case KeyType::StringList:
+      if (const toml::array* a = n.as_array()) {
+        out.strs.clear();
+        for (const toml::node& e : *a) {
+          if (!e.is_string()) throw bad_type();
+          out.strs.push_back(*e.value<std::string>());
+          check_choice(out.strs.back());
+        }
+        return;
+      }
+      throw bad_type();
+    case KeyType::RealList:
+      if (const toml::array* a = n.as_array()) {
+        out.list.clear();
+        for (const toml::node& e : *a) {
+          auto v = e.value<double>();
+          if (!v || !(e.is_floating_point() || e.is_integer())) throw bad_type();
+          out.list.push_back(*v);
+          check_range(*v);
+        }
+        return;
+      }
+      throw bad_type();
   }
 }
+
+namespace {
+void store(const Converted& c, double& number, bool& boolean, std::string& str,
+           std::array<double, 3>& vec, std::vector<std::string>& strs, std::vector<double>& list) {
+  number = c.number;
+  boolean = c.boolean;
+  str = c.str;
+  vec = c.vec;
+  strs = c.strs;
+  list = c.list;
+}
+}  // namespace
 
 Settings Settings::parse(const std::string& toml_text, const std::string& source,
                          const std::vector<std::string>& overrides) {
@@ -182,14 +236,20 @@ Settings Settings::parse(const std::string& toml_text, const std::string& source
     v.key = spec.key;
     v.type = spec.type;
     const toml::table def = toml::parse("v = " + spec.def);
-    convert(*def.get("v"), spec, "schema default", v.number, v.boolean, v.str, v.vec);
+    Converted c;
+    convert(*def.get("v"), spec, "schema default", c);
+    store(c, v.number, v.boolean, v.str, v.vec, v.strs, v.list);
     out.values_.push_back(v);
   }
   auto assign = [&](const std::string& key, const toml::node& n, const std::string& where) {
     const KeySpec* spec = find_spec(key);
     if (!spec) throw InputError(unknown_key(where, key));
     for (Value& v : out.values_)
-      if (v.key == key) convert(n, *spec, where, v.number, v.boolean, v.str, v.vec);
+      if (v.key == key) {
+        Converted c{v.number, v.boolean, v.str, v.vec, v.strs, v.list};
+        convert(n, *spec, where, c);
+        store(c, v.number, v.boolean, v.str, v.vec, v.strs, v.list);
+      }
   };
   // Every leaf of the document must be a known key.
   std::function<void(const toml::table&, const std::string&)> walk =
@@ -219,10 +279,17 @@ Settings Settings::parse(const std::string& toml_text, const std::string& source
     try {
       t = toml::parse("v = " + value);
     } catch (const toml::parse_error&) {
-      if (spec->type != KeyType::String)
+      if (spec->type == KeyType::StringList) {
+        toml::array words;  // bare words separated by commas: "vorticity,mach"
+        std::stringstream in(value);
+        for (std::string w; std::getline(in, w, ',');) words.push_back(w);
+        t.insert("v", words);
+      } else if (spec->type == KeyType::String) {
+        t.insert("v", value);  // a bare word for a string key
+      } else {
         throw InputError("--set " + o + ": setting '" + key + "' must be " +
                          type_name(spec->type) + ", got '" + value + "'");
-      t.insert("v", value);  // a bare word for a string key
+      }
     }
     assign(key, *t.get("v"), "--set " + o);
   }
@@ -248,6 +315,12 @@ std::string Settings::text(std::string_view key) const { return find(key, KeyTyp
 std::array<double, 3> Settings::vec3(std::string_view key) const {
   return find(key, KeyType::Vec3).vec;
 }
+std::vector<std::string> Settings::texts(std::string_view key) const {
+  return find(key, KeyType::StringList).strs;
+}
+std::vector<double> Settings::reals(std::string_view key) const {
+  return find(key, KeyType::RealList).list;
+}
 
 std::string Settings::to_toml() const {
   std::ostringstream s;
@@ -269,6 +342,17 @@ std::string Settings::to_toml() const {
         s << "[" << format_real(v.vec[0]) << ", " << format_real(v.vec[1]) << ", "
           << format_real(v.vec[2]) << "]";
         break;
+      case KeyType::StringList:
+        s << "[";
+        for (std::size_t i = 0; i < v.strs.size(); ++i) s << (i ? ", " : "") << quote(v.strs[i]);
+        s << "]";
+        break;
+      case KeyType::RealList:
+        s << "[";
+        for (std::size_t i = 0; i < v.list.size(); ++i)
+          s << (i ? ", " : "") << format_real(v.list[i]);
+        s << "]";
+        break;
     }
     s << "\n";
   }
@@ -282,7 +366,8 @@ std::string Settings::schema_markdown() {
     std::string range;
     if (!k.choices.empty()) {
       for (const auto& c : k.choices) range += (range.empty() ? "" : ", ") + c;
-    } else if (k.type == KeyType::Real || k.type == KeyType::Integer || k.type == KeyType::Vec3) {
+    } else if (k.type == KeyType::Real || k.type == KeyType::Integer || k.type == KeyType::Vec3 ||
+               k.type == KeyType::RealList) {
       std::ostringstream r;
       r << "[" << format_real(k.min) << ", " << format_real(k.max) << "]";
       range = r.str();

@@ -11,7 +11,9 @@
 
 namespace flapwing::io {
 
-enum class KeyType { Real, Integer, Boolean, String, Vec3 };
+// StringList: an array of strings, each one of `choices`; RealList: an array of numbers, each in
+// [min, max] (both may be empty).
+enum class KeyType { Real, Integer, Boolean, String, Vec3, StringList, RealList };
 
 struct KeySpec {
   std::string key;  // "section.name"
@@ -38,6 +40,8 @@ class Settings {
   bool flag(std::string_view key) const;
   std::string text(std::string_view key) const;
   std::array<double, 3> vec3(std::string_view key) const;
+  std::vector<std::string> texts(std::string_view key) const;  // StringList
+  std::vector<double> reals(std::string_view key) const;       // RealList
 
   // The full settings (every key of the schema with its value), as a TOML document.
   std::string to_toml() const;
@@ -52,6 +56,8 @@ class Settings {
     bool boolean = false;
     std::string str;
     std::array<double, 3> vec{0, 0, 0};
+    std::vector<std::string> strs;  // StringList
+    std::vector<double> list;       // RealList
   };
   const Value& find(std::string_view key, KeyType type) const;
   std::vector<Value> values_;  // schema order

@@ -548,6 +548,33 @@ const std::vector<KeySpec>& settings_schema() {
        "print the time spent in each phase (grid motion, deformation, metrics, residual, "
        "implicit solve, halo exchange, loads, beam, output) after every step; the run's total "
        "per phase is printed at its end in any case"},
+      {"output.fields",
+       T::StringList,
+       "[]",
+       -kInf,
+       kInf,
+       {"vorticity", "q_criterion", "pressure_coefficient", "mach"},
+       "extra cell fields of the volume output, from the flow state and the grid metrics "
+       "(solver/output_fields.hpp): vorticity = VorticityX/Y/Z and VorticitySpan (along "
+       "motion.axis), 1/s; q_criterion = QCriterion (Hunt et al. 1988), 1/s^2; "
+       "pressure_coefficient = CoefPressure; mach = Mach; --set output.fields=vorticity,mach"},
+      {"output.phases",
+       T::RealList,
+       "[]",
+       0.0,
+       1.0,
+       {},
+       "also write the volume, surface and beam at these fractions t/T of the motion period "
+       "(e.g. [0.25, 0.5, 0.75, 1.0]; the step nearest each, listed in the log), in every period "
+       "or the last (output.phase_periods); needs motion.frequency > 0"},
+      {"output.phase_periods",
+       T::String,
+       "\"every\"",
+       -kInf,
+       kInf,
+       {"every", "last"},
+       "periods output.phases applies to: every period of the run, or the last one (the period "
+       "ending at the last step)"},
       // Partition.
       {"partition.min_pieces",
        T::Integer,

@@ -45,6 +45,7 @@ class FlowSolver {
   // solver's use of them. motion may be null (grid at rest).
   void set_geometry(const std::vector<mesh::BlockMetrics>* metrics,
                     const std::vector<GridMotion>* motion);
+  const std::vector<mesh::BlockMetrics>& metrics() const { return *metrics_; }
   void set_uniform_state(const Vec5& q);
   std::vector<BlockFlow>& blocks() { return blocks_; }
   const std::vector<BlockFlow>& blocks() const { return blocks_; }
@@ -55,6 +56,9 @@ class FlowSolver {
   TimeLevels time_levels() const { return levels_; }
   void set_time_levels(TimeLevels l) { levels_ = l; }
 
+  // Fills the boundary ghost states and exchanges the halos of the current state (collective),
+  // for outputs that read ghosts; the solution is not changed.
+  void refresh_ghosts() { fill_ghosts(); }
   // Residual of the current state (ghosts filled, halos exchanged), without updating.
   ResidualNorms residual();
   // One pseudo-time iteration; returns the norms of the residual it started from.

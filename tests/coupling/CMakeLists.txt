@@ -45,3 +45,5 @@ add_test(NAME coupling_periodic_restart
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(coupling_periodic_restart PROPERTIES LABELS "regression;mpi"
                      RESOURCE_LOCK mpi ENVIRONMENT "${FLAPWING_MPIEXEC_ENV}")
+flapwing_add_test(NAME coupling_output_schedule SOURCES test_output_schedule.cpp
+                  LIBS flapwing::coupling LABELS unit)

@@ -94,3 +94,27 @@ TEST_CASE("settings: errors name the key and the value", "[unit]") {
   CHECK_THROWS_WITH(Settings::parse("[flow\nmach = 1", "case.cgns"),
                     Contains("case.cgns:1:") && Contains("invalid TOML"));
 }
+
+TEST_CASE("settings: lists of strings and numbers (output.fields, output.phases)", "[unit]") {
+  const Settings d = Settings::parse("", "x");
+  CHECK(d.texts("output.fields").empty());  // default: the volume output as before
+  CHECK(d.reals("output.phases").empty());
+  const Settings s = Settings::parse("[output]\nphases = [0.25, 0.5, 1]\n", "case.cgns",
+                                     {"output.fields=vorticity,mach"});
+  CHECK(s.texts("output.fields") == std::vector<std::string>{"vorticity", "mach"});
+  CHECK(s.reals("output.phases") == std::vector<double>{0.25, 0.5, 1.0});
+  const Settings b = Settings::parse(s.to_toml(), "y");  // round trip
+  CHECK(b.texts("output.fields") == s.texts("output.fields"));
+  CHECK(b.reals("output.phases") == s.reals("output.phases"));
+  CHECK(Settings::parse("", "x", {"output.fields=[\"q_criterion\"]"}).texts("output.fields") ==
+        std::vector<std::string>{"q_criterion"});
+  CHECK_THROWS_WITH(Settings::parse("", "x", {"output.fields=vorticity,pressure"}),
+                    Contains("output.fields") && Contains("\"pressure\" is not one of"));
+  CHECK_THROWS_WITH(Settings::parse("[output]\nphases = [0.5, 1.5]\n", "c.cgns"),
+                    Contains("c.cgns") && Contains("output.phases") && Contains("1.5") &&
+                        Contains("out of range"));
+  CHECK_THROWS_WITH(Settings::parse("[output]\nphases = 0.5\n", "c.cgns"),
+                    Contains("output.phases") && Contains("must be an array of numbers"));
+  CHECK_THROWS_WITH(Settings::parse("[output]\nfields = [\"mach\", 3]\n", "c.cgns"),
+                    Contains("output.fields") && Contains("must be an array of strings"));
+}

@@ -1,6 +1,6 @@
 # Unit tests of the flow-solver point functions (solver/).
 foreach(t flux preconditioning jacobian viscous boundary muscl diagonal residual_kernels
-          jacobian_kernels block5_lanes anderson)
+          jacobian_kernels block5_lanes anderson output_fields)
   flapwing_add_test(NAME solver_${t}_test SOURCES test_${t}.cpp LIBS flapwing::solver
                     LABELS unit)
 endforeach()
