@@ -47,18 +47,23 @@ bool due(long step, long first, long last, long every) {
   return every > 0 && step % every == 0;
 }
 
-// Steps of output.phases in (first, last], ascending; logs which step stands for each phase.
-std::vector<long> phase_output_steps(const io::Settings& s, bool unsteady, long first, long last,
-                                     std::ostream* log) {
-  const std::vector<double> phases = s.reals("output.phases");
-  if (phases.empty()) return {};
+// output.phases needs a periodic motion to take t/T from.
+void check_phase_settings(const io::Settings& s, bool unsteady) {
+  if (s.reals("output.phases").empty()) return;
   const double f = s.real("motion.frequency");
   if (!unsteady || f <= 0.0)
     throw InputError("settings: 'output.phases' needs an unsteady run (time.mode = \"" +
                      s.text("time.mode") +
                      "\") with a motion (motion.frequency = " + std::to_string(f) + ")");
-  const auto outputs = phase_outputs(phases, s.text("output.phase_periods") == "last", f,
-                                     s.real("time.dt"), first, last);
+}
+
+// Steps of output.phases in (first, last], ascending; logs which step stands for each phase.
+std::vector<long> phase_output_steps(const io::Settings& s, long first, long last,
+                                     std::ostream* log) {
+  const std::vector<double> phases = s.reals("output.phases");
+  if (phases.empty()) return {};
+  const auto outputs = phase_outputs(phases, s.text("output.phase_periods") == "last",
+                                     s.real("motion.frequency"), time_step(s), first, last);
   if (log)
     *log << "  phase outputs (output.phases): "
          << (outputs.empty() ? "none in this run" : describe(outputs)) << "\n";
@@ -121,6 +126,7 @@ void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) 
   for (const auto& z : setup.file.grid.blocks) flow.zone_names.push_back(z.name);
   flow.set_geometry(&setup.metrics, nullptr);
   WingCoupling wing(setup, flow, comm);  // checks the motion, structure and coupling settings
+  check_phase_settings(s, cfg.unsteady);
   if (opt.check_only) {
     if (root) log << "  case checked: OK\n";
     return;
@@ -158,8 +164,7 @@ void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) 
                      " and ends at step " + std::to_string(last) +
                      " (raise time.steps or time.periods)");
   const double periodic_tol = s.real("time.periodic_tolerance");
-  const std::vector<long> phase_steps =
-      phase_output_steps(s, unsteady, first, last, root ? &log : nullptr);
+  const std::vector<long> phase_steps = phase_output_steps(s, first, last, root ? &log : nullptr);
   Outputs out(setup, comm, !opt.restart.empty());
   History history(out.history_path(), opt.restart.empty() ? -1 : st.step, comm);
   const double coef = 1.0 / (0.5 * s.real("loads.reference_area") /

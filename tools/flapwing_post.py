@@ -58,6 +58,7 @@ def record_range(path, source, array, time, association="POINTS"):
 
 class Run:
     def __init__(self, prefix, frequency=None):
+        prefix = os.path.abspath(prefix)  # the state file names the files from anywhere
         self.prefix = prefix
         self.volume = prefix + ".volume.cgns"
         self.surface = prefix + ".surface.cgns"
@@ -522,6 +523,7 @@ def floats(text):
 
 
 def main(argv):
+    pv._DisableFirstRenderCameraReset()  # the cameras below are set from the wing, not reset
     ap = argparse.ArgumentParser(prog="flapwing-post", description=__doc__.split("\n")[0])
     ap.add_argument("command", choices=["all", "vorticity", "cp", "q", "surface", "state"])
     ap.add_argument("run", help="output prefix of the run (output.directory/output.prefix)")

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Fresh machine to first result: installs what is missing, builds, and runs the default case
 # end to end on 2 MPI ranks: the Heathcote et al. (2008) flexible wing at k = 1.82, one period
-# on the coarse grid (examples/heathcote-flexible). Outputs go to ./run-default/.
+# on the coarse grid (examples/heathcote-flexible). Outputs go to ./run-default/; the ParaView
+# pictures (tools/flapwing-post) to ./run-default/figures/ when the optional packages of
+# tools/packages-post.txt are installed.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/tools/install-deps.sh"
@@ -14,3 +16,15 @@ case_dir="$root/examples/heathcote-flexible"
   -o heathcote-flexible.cgns
 mpirun -np 2 --oversubscribe "$root/build/coupling/flapwing" heathcote-flexible.cgns
 "$root/tools/plot-history" heathcote-flexible.history.csv -o heathcote-flexible
+echo
+echo "quickstart: history plots: $root/run-default/heathcote-flexible.{CT,CL,tip}.png"
+if command -v pvpython > /dev/null && command -v xvfb-run > /dev/null; then
+  "$root/tools/flapwing-post" all heathcote-flexible -o figures
+  "$root/tools/flapwing-post" state heathcote-flexible -o figures
+  echo "quickstart: ParaView pictures (spanwise vorticity at 30 and 70 % span, C_p, Q-criterion," \
+       "surface C_p and the beam): $root/run-default/figures/"
+  echo "quickstart: the run in ParaView: paraview --state=$root/run-default/figures/heathcote-flexible.pvsm"
+else
+  echo "quickstart: no ParaView pictures (pvpython or xvfb-run missing): install them with" \
+       "bash tools/install-post-deps.sh, then run tools/flapwing-post all run-default/heathcote-flexible"
+fi

@@ -60,4 +60,6 @@ expect_error "text.cgns" text.cgns
 head -c 3000 case.cgns > truncated.cgns
 expect_error "truncated.cgns" truncated.cgns
 expect_error "a.volume.cgns" case.cgns --restart a.volume.cgns
+expect_error "'output.phases' needs an unsteady run" case.cgns --check --set "output.phases=[0.5]"
+expect_error "output.fields' = \"vorticty\" is not one of" case.cgns --set output.fields=vorticty
 echo "program_restart: all checks passed"

@@ -27,5 +27,7 @@ done
 if grep -q '^model = "beam"' "$src/examples/$example/settings.toml" 2>/dev/null; then
   ls run.beam_*.vtk > /dev/null 2>&1 || { echo "FAILED: no beam line output"; exit 1; }
   grep -q "^POINTS 11 " run.beam_00000000.vtk || { echo "FAILED: beam VTK has no 11 points"; exit 1; }
+  grep -q '"name": "run.beam_00000000.vtk"' run.beam.vtk.series ||
+    { echo "FAILED: no beam file series"; exit 1; }
 fi
 echo "example $example: OK"

@@ -27,3 +27,11 @@ add_test(NAME tools_study_resume
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools_study_resume PROPERTIES LABELS "regression;mpi" RESOURCE_LOCK mpi
                      ENVIRONMENT "${FLAPWING_MPIEXEC_ENV}")
+
+# tools/flapwing-post end to end (a short flexible-wing run, every ParaView picture, headless);
+# skipped (exit 77) when the optional packages of tools/packages-post.txt are absent.
+add_test(NAME tools_post
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_post.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(tools_post PROPERTIES LABELS "post;mpi" RESOURCE_LOCK mpi SKIP_RETURN_CODE 77
+                     ENVIRONMENT "${FLAPWING_MPIEXEC_ENV}" TIMEOUT 600)
