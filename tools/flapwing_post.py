@@ -350,7 +350,10 @@ def cp_curve(run, y, t, when, base, f, cp_range):
         cs = [r[1] for r in rows if r[2] == up]
         ax.plot(xs, cs, style, ms=3, label=label)
     ax.set_xlim(0.0, 1.0)
-    ax.set_ylim(cp_range[1], cp_range[0])  # C_p < 0 up (the aerodynamic convention)
+    # C_p < 0 up (the aerodynamic convention); the fixed range, widened where the data exceed it
+    lo = min(cp_range[0], min(r[1] for r in rows) - 0.1)
+    hi = max(cp_range[1], max(r[1] for r in rows) + 0.1)
+    ax.set_ylim(hi, lo)
     ax.set_xlabel("x/c (along the chord line)")
     ax.set_ylabel("C_p")
     ax.set_title(f"{100 * f:.0f} % span, {when}", fontsize=10)
@@ -538,7 +541,7 @@ def main(argv):
                     help="t/T of the Q-criterion and surface pictures (0.5)")
     ap.add_argument("--vorticity-range", type=float, default=60.0,
                     help="colour range +-W of the spanwise vorticity, 1/s (60)")
-    ap.add_argument("--cp-range", type=floats, default=[-3.0, 1.0], help="C_p range (-3,1)")
+    ap.add_argument("--cp-range", type=floats, default=[-4.0, 2.0], help="C_p range (-4,2)")
     ap.add_argument("--q-level", type=float, default=400.0, help="Q iso-value, 1/s^2 (400)")
     ap.add_argument("--frequency", type=float, help="motion frequency, Hz (default: the history)")
     a = ap.parse_args(argv)
