@@ -563,8 +563,18 @@ def main(argv):
         written = []
         for job in jobs:
             written += job(run, a)
-        with open(os.path.join(a.out, "flapwing-post.json"), "w") as o:
-            json.dump({"run": a.run, "files": written, "ranges": RANGES}, o, indent=1)
+        # The index of every picture in the folder (earlier commands' entries are kept).
+        index = os.path.join(a.out, "flapwing-post.json")
+        old = {}
+        if os.path.exists(index):
+            with open(index) as i:
+                old = json.load(i)
+            if old.get("run") != run.prefix:
+                old = {}
+        files = [f for f in old.get("files", []) if f not in written] + written
+        ranges = dict(old.get("ranges", {}), **RANGES)
+        with open(index, "w") as o:
+            json.dump({"run": run.prefix, "files": files, "ranges": ranges}, o, indent=1)
     except RunError as e:
         print(f"flapwing-post: {e}", file=sys.stderr)
         return 1

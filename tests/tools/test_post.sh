@@ -93,6 +93,7 @@ expect = ["vorticity_s30_t0.25.png", "vorticity_s70_t0.25.png", "vorticity_s30_t
           "vorticity_s70_t0.50.png", "vorticity.png", "cp_s70_t0.50.png",
           "cp_curve_s70_t0.50.png", "q_t0.50.png", "surface_t0.50.png"]
 check("every picture written", sorted(map(os.path.basename, pngs)) == sorted(expect))
+check("the state file is indexed", any(f.endswith("run.pvsm") for f in info["files"]))
 for p in pngs:
     img = mpimg.imread(p)[..., :3]
     flat = img.reshape(-1, 3)
