@@ -497,7 +497,11 @@ def state(run, a):
         colour(d, v, "VorticitySpan", "POINTS", VORTICITY_MAP, -a.vorticity_range,
                a.vorticity_range, "spanwise vorticity [1/s]")
     pv.RenameSource("volume", run.vol)
+    pv.RenameSource("volume, blocks merged", run.merged)
+    pv.RenameSource("volume, point data", run.points)
     pv.RenameSource("surface", run.surf)
+    pv.RenameSource("surface, blocks merged", run.surf_merged)
+    pv.RenameSource("surface, point data", run.surf_points)
     if "CoefPressure" in run.surf.CellArrayStatus:
         wing_surface(run, v, True, a.cp_range)
     beam = beam_reader(run)
@@ -510,7 +514,9 @@ def state(run, a):
     scene = pv.GetAnimationScene()
     scene.UpdateAnimationUsingDataTimeSteps()
     path = os.path.join(a.out, os.path.basename(run.prefix) + ".pvsm")
+    pv.Render(v)
     pv.SaveState(path)
+    pv.Delete(v)  # before the interpreter's exit, which otherwise tears the GL context down late
     print(f"  wrote {path} (open it with: paraview --state={path})")
     return [path]
 
