@@ -70,9 +70,11 @@ Outputs::Outputs(const CaseSetup& setup, const mesh::Comm& comm, bool continue_s
   field_scales_.rate = s.real("flow.velocity") / s.real("flow.length");
   const auto axis = s.vec3("motion.axis");
   field_scales_.span = solver::Vec3(axis[0], axis[1], axis[2]);
-  if (field_scales_.span.norm() == 0.0)
-    throw InputError("settings: 'motion.axis' = [0, 0, 0] is not a direction");
-  field_scales_.span.normalize();
+  if (fields_.vorticity && field_scales_.span.norm() == 0.0)
+    throw InputError(
+        "settings: 'motion.axis' = [0, 0, 0] is not a direction (the span of "
+        "VorticitySpan, output.fields)");
+  if (field_scales_.span.norm() > 0.0) field_scales_.span.normalize();
   volume_variables_ = kVolumeVariables;
   for (const auto& n : solver::output_field_names(fields_)) volume_variables_.push_back(n);
   on_root(comm_, [&] {
