@@ -574,7 +574,8 @@ const std::vector<KeySpec>& settings_schema() {
        kInf,
        {"every", "last"},
        "periods output.phases applies to: every period of the run, or the last one (the period "
-       "ending at the last step)"},
+       "ending at the last step of time.steps or time.periods; a run that stops earlier at a "
+       "periodic state writes none of them then)"},
       // Partition.
       {"partition.min_pieces",
        T::Integer,
