@@ -4,9 +4,9 @@
 // round-off: solid-body rotation u = Omega x r has vorticity 2 Omega and Q = |Omega|^2 (S = 0,
 // |W|^2 = 2 |Omega|^2); the shear u = (g y, 0, 0) has vorticity (0, 0, -g) and Q = 0; the plane
 // strain u = (a x, -a y, 0) has no vorticity and Q = -a^2 (Hunt, Wray & Moin 1988).
+#include <Eigen/Geometry>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <Eigen/Geometry>
 #include <functional>
 
 #include "mesh/box_grid.hpp"
