@@ -1,4 +1,4 @@
-# beam: co-rotational 3D beam with restrained warping (issue 3).
+# beam: co-rotational 3D beam with restrained warping.
 add_library(flapwing_beam
   rotation.cpp
   section.cpp

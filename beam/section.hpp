@@ -1,5 +1,5 @@
 #pragma once
-// Cross-section and material of a beam (issue 3, "Sections"). A, Iy, Iz (principal, about the
+// Cross-section and material of a beam. A, Iy, Iz (principal, about the
 // centroid), J and Iw (about the shear centre) are section constants; the nodes lie on a
 // reference line from which the centroid (yc, zc) and the shear centre (ys, zs) are offset, in
 // the local section axes y, z.

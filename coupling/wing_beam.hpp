@@ -1,5 +1,5 @@
 #pragma once
-// The wing structure of a flexible-wing run (issue 6; paper section 3): a co-rotational beam
+// The wing structure of a flexible-wing run (paper section 3): a co-rotational beam
 // along the span with 7 DOF per node, clamped (all 7 DOF) to the root, which follows the
 // prescribed plunge and pitch exactly; HHT-alpha steps with the fluid loads of each coupling
 // sub-iteration (beam/hht.hpp). Lives on rank 0 only.

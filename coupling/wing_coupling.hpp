@@ -1,5 +1,5 @@
 #pragma once
-// The moving wing of a run (issue 6; paper Fig. 1): the prescribed rigid motion of the grid and,
+// The moving wing of a run (paper Fig. 1): the prescribed rigid motion of the grid and,
 // for a flexible wing, the implicit partitioned coupling with the beam. Per physical step:
 //   fluid pseudo-time iterations (all ranks) -> wall face forces gathered to rank 0 -> beam
 //   HHT-alpha step with those loads (rank 0) -> interface residual and accelerator update ->

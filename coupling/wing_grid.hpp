@@ -1,5 +1,5 @@
 #pragma once
-// The grid of a moving wing on one rank (issue 6): the body-frame reference of the local pieces
+// The grid of a moving wing on one rank: the body-frame reference of the local pieces
 // (SI, from the zones of the case file), an optional elastic RBF deformation driven by the wall
 // node displacements of the whole wing, and the prescribed rigid motion (mesh/motion.hpp):
 //   x(t) = RigidMotion(t) applied to (X_ref + s(X_ref)),  non-dimensional by the reference length.

@@ -14,17 +14,13 @@ set(FLAPWING_IO_SOURCES
     surface_writer.cpp
     h5_file.cpp
     checkpoint.cpp
-    file_series.cpp)
-# The settings files belong to the lead; they join the library once they exist.
-foreach(src settings.cpp settings_schema.cpp)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})
-    list(APPEND FLAPWING_IO_SOURCES ${src})
-  endif()
-endforeach()
+    file_series.cpp
+    settings.cpp
+    settings_schema.cpp)
 
 add_library(flapwing_io ${FLAPWING_IO_SOURCES})
 add_library(flapwing::io ALIAS flapwing_io)
 target_link_libraries(flapwing_io PUBLIC flapwing::mesh flapwing_root PRIVATE flapwing_cgns
                       flapwing_hdf5)
-# Settings (lead): TOML through toml++.
+# Settings: TOML through toml++.
 target_link_libraries(flapwing_io PUBLIC tomlplusplus::tomlplusplus)

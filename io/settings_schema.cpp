@@ -124,7 +124,7 @@ const std::vector<KeySpec>& settings_schema() {
        "stagnation floor Ur >= K sqrt(2 |p - p_inf| / rho) of the preconditioning (a local form "
        "of Turkel's cut-off, about K U_inf where the flow stagnates), K = this value; 0 = off; 1 "
        "with numerics.ur_epsilon = 1e-3 and a CFL ramp converges the cylinder and the flat plate "
-       "(solver/README.md, branch eps)"},
+       "(tests/solver_flow)"},
       {"numerics.dissipation_ur",
        T::String,
        "\"steady\"",
@@ -143,8 +143,7 @@ const std::vector<KeySpec>& settings_schema() {
        {},
        "weight w of the viscous spectral radius in the local pseudo time steps (dtau = CFL V / "
        "(lambda_inviscid + w lambda_viscous), a viscous von Neumann number CFL / w; the viscous "
-       "Jacobians are implicit); 1 = the full radius (before session 5); not the converged "
-       "solution"},
+       "Jacobians are implicit); 1 = the full radius; not the converged solution"},
       {"numerics.unsteady_floor_length",
        T::Real,
        "0.5",
@@ -156,7 +155,7 @@ const std::vector<KeySpec>& settings_schema() {
        "Venkateswaran & Merkle's domain length; 0.5 (default, with Anderson depth 3) is the "
        "fastest measured on the Heathcote wings and the Stokes plate; on the benchmark flat "
        "plate 0.05 with cfl 60 and sweep_order ikj (two decades in 3 sub-iterations; "
-       "solver/README.md, session 9)"},
+       "tools/FIGURES.md)"},
       {"numerics.far_field_ur",
        T::String,
        "\"dissipation\"",
@@ -165,9 +164,8 @@ const std::vector<KeySpec>& settings_schema() {
        {"pseudo", "dissipation"},
        "Ur of the characteristic split of the far-field ghost states: dissipation = the Roe "
        "dissipation's floors (numerics.dissipation_ur), those of the boundary face's flux; "
-       "pseudo = the pseudo-time preconditioner's floors with the unsteady L/(pi dt) floor "
-       "(before session 6); differ only in unsteady runs, most where a boundary layer or wake "
-       "crosses the far field (solver/README.md)"},
+       "pseudo = the pseudo-time preconditioner's floors with the unsteady L/(pi dt) floor; "
+       "differ only in unsteady runs, most where a boundary layer or wake crosses the far field"},
       {"numerics.anderson_depth",
        T::Integer,
        "3",
@@ -179,8 +177,8 @@ const std::vector<KeySpec>& settings_schema() {
        "cell); 0 = off (the plain AF-ADI update); 3 (default) with unsteady_floor_length 0.5: "
        "17-43 % fewer pseudo-iterations on the Heathcote wings and the Stokes plate; on the "
        "benchmark plate (unsteady_floor_length 0.05, cfl 60, sweep_order ikj) two decades of the "
-       "scaled residual in 3 sub-iterations per step, 4-6 with 0 (solver/README.md, session 9); "
-       "not the converged solution"},
+       "scaled residual in 3 sub-iterations per step, 4-5 with 0 (tools/FIGURES.md); not the "
+       "converged solution"},
       {"numerics.sweep_order",
        T::String,
        "\"ijk\"",
@@ -190,7 +188,7 @@ const std::vector<KeySpec>& settings_schema() {
        "order of the three AF-ADI factors (the first is solved first); not the converged "
        "solution, only the factorisation error: the wall-normal factor last (ikj on the "
        "benchmark plate) removes the plate's CFL-20 instability; on the wing grids (j "
-       "wall-normal) ikj is no faster (solver/README.md)"},
+       "wall-normal) ikj is no faster"},
       {"numerics.residual_norm",
        T::String,
        "\"plain\"",
@@ -226,9 +224,9 @@ const std::vector<KeySpec>& settings_schema() {
        {},
        "no mass flux through wall faces (the Roe flux's mass component set to zero): without "
        "it the flux to an isothermal wall's ghost state leaks mass, and a closed domain (driven "
-       "cavity) stalls at that leak instead of converging to round-off (solver/README.md, branch "
-       "cav); false (default) = the plain ghost-state flux, 20 % fewer pseudo-iterations on the "
-       "moving wing for the same loads"},
+       "cavity) stalls at that leak instead of converging to round-off (examples/cavity); false "
+       "(default) = the plain ghost-state flux, 20 % fewer pseudo-iterations on the moving wing "
+       "for the same loads"},
       // Time stepping.
       {"time.mode",
        T::String,

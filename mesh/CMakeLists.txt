@@ -5,5 +5,5 @@ add_library(flapwing_mesh
 add_library(flapwing::mesh ALIAS flapwing_mesh)
 target_link_libraries(flapwing_mesh PUBLIC flapwing_root MPI::MPI_C)
 
-# Wing grids, motion and RBF deformation (issue 5) live in their own list.
-include(${CMAKE_CURRENT_SOURCE_DIR}/wing.cmake OPTIONAL)
+# Wing grids, grid motion and RBF deformation.
+include(${CMAKE_CURRENT_SOURCE_DIR}/wing.cmake)

@@ -1,5 +1,5 @@
 #pragma once
-// Elastic deformation of a multiblock grid in the rigidly moving (body) frame (issue 5): wall
+// Elastic deformation of a multiblock grid in the rigidly moving (body) frame: wall
 // node displacements are spread into the volume with RbfInterpolant (mesh/rbf.hpp), nodes of
 // symmetry patches keep their normal coordinate, nodes of far-field, inlet and outlet patches
 // stay fixed, and every deformation is followed by the folded-cell guard (RunError naming the

@@ -1,5 +1,5 @@
 #pragma once
-// Prescribed rigid motion of the whole grid (issue 5): plunge z_m(t) = z0 cos(2 pi f t) along
+// Prescribed rigid motion of the whole grid: plunge z_m(t) = z0 cos(2 pi f t) along
 // +z (Heathcote et al. 2008) and pitch theta_m(t) = theta0 sin(2 pi f t + phase) about an axis
 // through `pivot` along `axis` (the paper, Cho et al. 2016, does not state the axis; the
 // default is the quarter chord of the root section, x = c/4, z = 0, along the span +y).

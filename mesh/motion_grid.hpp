@@ -1,5 +1,5 @@
 #pragma once
-// The moving grid of a run (issue 5): body-frame reference grid + elastic RBF deformation +
+// The moving grid of a run: body-frame reference grid + elastic RBF deformation +
 // prescribed rigid motion, with the GCL swept volumes and BDF2 face grid fluxes the flow
 // solver needs at every stage:
 //   x^{n+1} = RigidMotion(t_{n+1}) applied to (X_ref + s(X_ref)),

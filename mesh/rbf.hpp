@@ -1,5 +1,5 @@
 #pragma once
-// Radial basis function interpolation of wall displacements into the volume (issue 5), after
+// Radial basis function interpolation of wall displacements into the volume, after
 // Rendall & Allen, "Efficient mesh motion using radial basis functions with data reduction
 // algorithms", J. Comput. Phys. 228 (2009) 6231-6249:
 //   s(x) = sum_c alpha_c phi(|x - x_c|),  phi = Wendland C2 with compact support R

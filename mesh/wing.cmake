@@ -1,4 +1,4 @@
-# Issue 5: wing grids, prescribed motion, RBF deformation, GCL swept volumes, grid quality.
+# Wing grids, prescribed motion, RBF deformation, GCL swept volumes, grid quality.
 target_sources(flapwing_mesh PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/naca.cpp
   ${CMAKE_CURRENT_LIST_DIR}/wing_spacing.cpp

@@ -8,7 +8,7 @@
 // over the last m differences dX_i = q_{i+1} - q_i (the steps applied) and dF_i = f_{i+1} - f_i.
 // On a linear iteration this is GMRES (Walker & Ni, section 4): it removes the few slowly
 // decaying modes of the AF-ADI iteration (the pressure-velocity coupling at the benchmark
-// plate's leading edge, solver/README.md) for a few dot products per iteration. The converged
+// plate's leading edge) for a few dot products per iteration. The converged
 // solution is that of the plain iteration (f = 0 there).
 //
 // The norm W: cells count alike (as in the residual norm, an RMS over cells); p over the dynamic

@@ -41,7 +41,7 @@ double pseudo_time_ur_floor(const FlowConfig& cfg, const Vec5& q, double area, d
 double boundary_ur_floor(const FlowConfig& cfg, const Vec5& q, double area, double volume);
 // Lower bound of Ur in the Roe dissipation Gamma |Gamma^-1 A| (and in its Jacobian), by
 // FlowConfig::dissipation_floors:
-//  - Steady (default): max(eps U_inf, sqrt(|dp|/rho), nu/dx), the Weiss-Smith Ur of the issue;
+//  - Steady (default): max(eps U_inf, sqrt(|dp|/rho), nu/dx), the Weiss-Smith Ur (WS95);
 //    the unsteady floor L/(pi dt) stays in the pseudo-time preconditioner only. In the
 //    dissipation it is 7.4 U_inf on the Heathcote case at 40 steps per period (|u| ~ U_inf) and
 //    multiplies the velocity dissipation (coarse wing, first period: mean CT 0.174 -> 0.203).
@@ -49,7 +49,7 @@ double boundary_ur_floor(const FlowConfig& cfg, const Vec5& q, double area, doub
 //    dissipation of O(h^2) MUSCL jumps O(h) (MMS, Re 20, 16/32: pressure order 1.38 -> 1.70),
 //    but the pseudo-time convergence of viscous-dominated cells slows (cavity Re 100: 4.4
 //    instead of 5 decades in 2000 iterations) and the Stokes plate diverges.
-//  - Preconditioner: face_ur_floor (one Ur for both; the behaviour before session 3).
+//  - Preconditioner: face_ur_floor (one Ur for both).
 double dissipation_ur_floor(const FlowConfig& cfg, const Vec5& q, double area, double volume,
                             double dp);
 

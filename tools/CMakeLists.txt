@@ -8,9 +8,9 @@ add_executable(flapwing-checkpoint flapwing_checkpoint.cpp)
 target_link_libraries(flapwing-checkpoint PRIVATE flapwing::io CLI11::CLI11)
 install(TARGETS flapwing-case flapwing-checkpoint)
 
-include(${CMAKE_CURRENT_SOURCE_DIR}/wing.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/wing.cmake)
 
-# The benchmark flat plate of issue 4 (bench, convergence study, tests/solver_flow).
+# The benchmark flat plate of the flow solver (bench, convergence study, tests/solver_flow).
 add_library(flapwing_bench_plate bench_plate.cpp)
 target_link_libraries(flapwing_bench_plate PUBLIC flapwing::solver flapwing::mesh flapwing_root)
 add_executable(flapwing-bench-flow bench_flow.cpp)

@@ -1,4 +1,4 @@
-// Benchmark (issue 3, "Performance"): one HHT-alpha step of the 39-element wing beam (the
+// Benchmark: one HHT-alpha step of the 39-element wing beam (the
 // paper's 0.3 x 0.1 x 0.001 m steel plate, 40 nodes x 7 DOF = 280 DOF) under root plunge,
 // with the Newton iterations it takes (2 with the rigid root-frame predictor). Target: under
 // 1 ms per step on one core. Prints CPU time (robust on a shared machine) and wall time, for

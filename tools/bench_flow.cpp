@@ -1,12 +1,13 @@
-// Benchmark of the flow solver (issue 4): a 3D laminar flat plate of 33 x 97 x 65 points
+// Benchmark of the flow solver: a 3D laminar flat plate of 33 x 97 x 65 points
 // (196,608 cells), Re = 1e5 per unit length, first wall spacing 2e-4, M = 0.02, preconditioned,
 // dual time stepping on a deforming grid (the interior nodes wiggle sinusoidally).
 // Prints microseconds per cell and pseudo-iteration, peak memory per cell, and the pseudo-
 // iterations a physical step needs for a two-decade residual drop.
 //   mpirun -np 1 build/tools/flapwing-bench-flow [--steps 3] [--max-iterations 30] [--scale 1]
 //   mpirun -np 2 build/tools/flapwing-bench-flow            (parallel efficiency: compare)
-//   ... --sweep-order ikj --cfl 60 --floor-length 0.05 --anderson 3   (pseudo-time settings of
-//       session 9: two decades of the scaled residual in 3 sub-iterations; solver/README.md)
+//   ... --sweep-order ikj --cfl 60 --floor-length 0.05 --anderson 3   (the fastest measured
+//       pseudo-time settings: two decades of the scaled residual in 3 sub-iterations;
+//       tools/FIGURES.md)
 #include <sys/resource.h>
 #include <time.h>
 
@@ -204,7 +205,7 @@ int main(int argc, char** argv) {
 
   solver::FlowConfig cfg = bench::plate_config();
   cfg.cfl = cfl;
-  cfg.ur_epsilon = ur_epsilon;  // 1e-3 in every figure recorded since session 1
+  cfg.ur_epsilon = ur_epsilon;  // 1e-3 in every recorded figure
   cfg.implicit =
       implicit == "diagonal" ? solver::ImplicitOperator::Diagonal : solver::ImplicitOperator::Block;
   cfg.second_order = !first_order;

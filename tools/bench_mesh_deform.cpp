@@ -1,4 +1,4 @@
-// Benchmark (issue 5): paper-level wing grid generation, and one RBF deformation of it on one
+// Benchmark: paper-level wing grid generation, and one RBF deformation of it on one
 // core including the greedy centre selection, then a second deformation that reuses the
 // centres (the per-stage cost in a coupled run).
 //   bench_mesh_deform [level=paper] [tip deflection / c = 0.5] [tip twist deg = 5]

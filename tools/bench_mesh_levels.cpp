@@ -1,4 +1,4 @@
-// Acceptance run (issue 5) for all four wing grid levels: generate (timed; the paper level
+// Acceptance run for all four wing grid levels: generate (timed; the paper level
 // must take under 10 s), write the case file, read it back with io::read_case (topology
 // validated), compare coordinates, and run cgnscheck when installed.
 //   bench_mesh_levels [directory = .] [levels... = coarse medium paper fine]

@@ -1,4 +1,4 @@
-// Pseudo-time convergence study on the benchmark flat plate of issue 4 (tools/bench_flow.cpp:
+// Pseudo-time convergence study on the benchmark flat plate (tools/bench_flow.cpp:
 // Re = 1e5 per unit length, M = 0.02, first wall spacing 2e-4 x scale; here on a grid at rest,
 // optionally split into blocks): prints the residual norms of every pseudo-iteration per
 // equation and the cell of the largest |R/V|, the drop per iteration and the iterations to two

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs the heavy flow-solver verification cases of issue 4 that CI skips (Catch2 hidden tags),
+# Runs the heavy flow-solver verification cases that CI skips (Catch2 hidden tags),
 # in a Release build of the flow tests only:
 #   flow_cavity        [.long]  Re = 1000 cavity on 64 x 64 wall-clustered cells vs Ghia (1982)
 #   flow_mms           [.long]  MMS orders on 8/16/32 cells per block (Euler: band 0.3, v 1.76 is
@@ -7,12 +7,11 @@
 #                               boundary closure and one Ur floor on every grid)
 #   flow_cylinder_mach [.long]  unpreconditioned cylinder at M = 0.01 (measurement only)
 #   flow_diagonal_adi  [.long]  flat plate: the diagonal AF-ADI's solution equals the block one's
-#   flow_flat_plate    [.long]  Blasius c_f with eps = 1e-3 and the stagnation floor (~1 min;
-#                               solver/README.md, branch eps)
+#   flow_flat_plate    [.long]  Blasius c_f with eps = 1e-3 and the stagnation floor (~1 min)
 #   flow_mms           [.solver-bug]  NS orders at Re = 20, characteristic closure, default floors
 #                                     (pressure 1.78 on 16/32: the viscous Ur floor switches on
-#                                     between 16 and 32; solver/README.md "MMS boundary closure")
-#   flow_mms           [.mms64] MMS orders on 16/32/64 cells per block, the issue's 0.1 band
+#                                     between 16 and 32; see the case in test_mms.cpp)
+#   flow_mms           [.mms64] MMS orders on 16/32/64 cells per block, a 0.1 band
 #                               (~30 min CPU each; only with FLAPWING_VERIFY_MMS64=1)
 # (the [.solver-bug] ones only with FLAPWING_VERIFY_KNOWN_BUGS=1)
 # Usage: tools/verify_flow.sh [build-dir]   (default build-verify); FLAPWING_VERBOSE=1 for

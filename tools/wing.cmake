@@ -1,4 +1,4 @@
-# Issue 5: the wing grid generator and the mesh-motion benchmark.
+# The wing grid generator and the mesh-motion benchmarks.
 add_executable(flapwing-wing-grid ${CMAKE_CURRENT_LIST_DIR}/flapwing_wing_grid.cpp)
 target_link_libraries(flapwing-wing-grid PRIVATE flapwing::io flapwing::mesh CLI11::CLI11)
 install(TARGETS flapwing-wing-grid)
