@@ -23,6 +23,7 @@ double PseudoReport::drop_decades() const {
 FlowSolver::FlowSolver(const mesh::Partition& part, const mesh::HaloExchange& halo,
                        const mesh::Comm& comm, const FlowConfig& cfg)
     : part_(part), halo_(halo), comm_(comm), cfg_(cfg) {
+  validate(cfg);
   for (int p : part.local) {
     const mesh::Block& b = part.pieces.blocks[p];
     blocks_.emplace_back(b.cells);

@@ -65,8 +65,25 @@ solver::FlowConfig plate_config() {
   solver::FlowConfig cfg;
   cfg.gas.mach = 0.02;
   cfg.gas.reynolds = 1e5;
+  cfg.second_order = cfg.viscous = cfg.implicit_viscous = true;
+  cfg.impermeable_walls = false;
+  // The recorded pseudo-time iteration: CFL 20 from the first iteration, the viscous radius at
+  // half weight, the unsteady floor's length 1, no Anderson mixing, i-j-k factors.
   cfg.cfl = 20.0;
+  cfg.cfl_start = 0.0;
+  cfg.cfl_ramp = 0;
+  cfg.viscous_time_step_weight = 0.5;
+  cfg.unsteady_floor_length = 1.0;
+  cfg.anderson_depth = 0;
+  cfg.sweep_order = {0, 1, 2};
+  cfg.implicit = solver::ImplicitOperator::Block;
+  cfg.residual_norm = solver::ResidualNorm::Plain;
+  // Ur floors: eps = 1e-3 (every recorded figure), no stagnation floor, the steady floors in
+  // the Roe dissipation and in the far field.
   cfg.ur_epsilon = 1e-3;
+  cfg.ur_stagnation = 0.0;
+  cfg.dissipation_floors = solver::DissipationFloors::Steady;
+  cfg.far_field_ur = solver::FarFieldUr::Dissipation;
   cfg.unsteady = true;
   cfg.dt = 0.01;
   cfg.q_inf = solver::free_stream(cfg.gas, solver::Vec3(1, 0, 0));

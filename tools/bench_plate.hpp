@@ -1,5 +1,5 @@
 #pragma once
-// The benchmark flat plate of issue 4, shared by flapwing-bench-flow, flapwing-conv-study and the
+// The benchmark flat plate of the flow solver, shared by flapwing-bench-flow, flapwing-conv-study and the
 // pseudo-time convergence test (tests/solver_flow/test_pseudo_convergence.cpp): a box
 // [0, 1] x [0, 1] x [0, 0.5] of 32 x 96 x 64 cells (33 x 97 x 65 points, 196,608 cells), the
 // no-slip plate on y = 0 from x = 0 (or behind a symmetry lead-in), far field on the x and y
@@ -28,8 +28,9 @@ mesh::MultiBlock plate_zones(const PlateGrid& g);
 int lead_in_cells(const PlateGrid& g);  // i cells of the lead-in
 double first_spacing(const PlateGrid& g);
 
-// The recorded configuration: M 0.02, Re 1e5, eps = 1e-3 (every figure since session 1), CFL 20,
-// unsteady with dt = 0.01, free stream along x; the pseudo-time options at FlowConfig's defaults.
+// The recorded configuration: M 0.02, Re 1e5, eps = 1e-3 (every recorded figure), CFL 20,
+// unsteady with dt = 0.01, free stream along x, i-j-k factors, unsteady floor length 1, no
+// Anderson mixing (every field set here: FlowConfig has no defaults).
 solver::FlowConfig plate_config();
 
 // The benchmark's deformation amplitude (flapwing-bench-flow --wiggle).

@@ -22,6 +22,8 @@ set_tests_properties(example_cavity example_channel PROPERTIES LABELS "regressio
 
 flapwing_add_test(NAME coupling_accelerators SOURCES test_accelerators.cpp
                   LIBS flapwing::coupling LABELS unit)
+flapwing_add_test(NAME coupling_flow_setup SOURCES test_flow_setup.cpp
+                  LIBS flapwing::coupling LABELS unit)
 
 # The moving wing (issue 6): the three Heathcote examples shortened on the coarse grid, and the
 # flexible wing's restart and rank-count regression.

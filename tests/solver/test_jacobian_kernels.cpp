@@ -12,6 +12,7 @@
 #include "solver/residual.hpp"
 #include "solver/viscous_flux.hpp"
 #include "tests/solver/random_states.hpp"
+#include "tests/solver/recorded_config.hpp"
 
 using namespace flapwing::solver;
 using flapwing::solver::test::gas_at;
@@ -35,7 +36,7 @@ double block_err(const kernels::Block5& b, const Mat5& ref) {
 // The flow settings the face-Jacobian cases loop over (Sutherland or constant viscosity).
 FlowConfig face_config(double mach, bool precondition, double fix_conv, bool viscous,
                        DissipationFloors floors, bool sutherland) {
-  FlowConfig cfg;
+  FlowConfig cfg = flapwing::test::recorded_config();
   cfg.dissipation_floors = floors;
   cfg.gas = gas_at(mach);
   cfg.gas.reynolds = 50.0;
@@ -108,7 +109,7 @@ TEST_CASE("jacobian kernels: time term N = c_tau Gamma + c_t dW/dQ", "[solver][k
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   for (double mach : {0.02, 0.5})
     for (int n = 0; n < 100; ++n) {
-      FlowConfig cfg;
+      FlowConfig cfg = flapwing::test::recorded_config();
       cfg.gas = gas_at(mach);
       const kernels::Constants kc(cfg);
       const Vec5 q = random_state(rng, cfg.gas, 1.5);

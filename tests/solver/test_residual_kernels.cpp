@@ -12,6 +12,7 @@
 #include "solver/residual_lanes.hpp"
 #include "solver/viscous_flux.hpp"
 #include "tests/solver/random_states.hpp"
+#include "tests/solver/recorded_config.hpp"
 
 using namespace flapwing::solver;
 using flapwing::solver::test::gas_at;
@@ -22,7 +23,7 @@ using flapwing::solver::test::rel_err;
 namespace {
 
 FlowConfig config(double mach, bool sutherland, DissipationFloors floors, bool unsteady) {
-  FlowConfig cfg;
+  FlowConfig cfg = flapwing::test::recorded_config();
   cfg.gas = gas_at(mach);
   if (sutherland) cfg.gas.viscosity_law = ViscosityLaw::Sutherland;
   cfg.gas.reynolds = 50.0;  // nu/dx matters

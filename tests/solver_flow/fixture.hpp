@@ -9,6 +9,7 @@
 #include "mesh/metrics.hpp"
 #include "mesh/partition.hpp"
 #include "solver/flow_solver.hpp"
+#include "tests/solver/recorded_config.hpp"
 
 namespace flapwing::test {
 
@@ -36,7 +37,7 @@ struct FlowFixture {
 };
 
 inline solver::FlowConfig basic_config(double mach, double reynolds, bool viscous) {
-  solver::FlowConfig c;
+  solver::FlowConfig c = recorded_config();
   c.gas.mach = mach;
   c.gas.reynolds = reynolds;
   c.viscous = viscous;

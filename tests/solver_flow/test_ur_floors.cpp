@@ -7,13 +7,14 @@
 
 #include "solver/flow_config.hpp"
 #include "solver/residual.hpp"
+#include "tests/solver/recorded_config.hpp"
 
 using namespace flapwing::solver;
 
 namespace {
 
 FlowConfig unsteady_viscous(double reynolds, double dt) {
-  FlowConfig c;
+  FlowConfig c = flapwing::test::recorded_config();
   c.gas.mach = 0.05;
   c.gas.reynolds = reynolds;
   c.viscous = true;
@@ -57,12 +58,9 @@ TEST_CASE("Ur floors: each term dominates in turn; the dissipation modes drop th
     CHECK(dissipation_ur_floor(c, q, area, volume, -100.0 * rho) == Approx(10.0).epsilon(1e-14));
     CHECK(face_ur_floor(c, q, area, volume, 100.0 * rho) == Approx(10.0).epsilon(1e-14));
   }
-  // The default is the steady set.
-  CHECK(FlowConfig{}.dissipation_floors == DissipationFloors::Steady);
 }
 
-TEST_CASE("Ur floors: the unsteady floor's length of the pseudo-time iteration",
-          "[unit][flow]") {
+TEST_CASE("Ur floors: the unsteady floor's length of the pseudo-time iteration", "[unit][flow]") {
   const double area = 1e-2, volume = 1e-4;
   FlowConfig c = unsteady_viscous(3e4, 0.043);
   const Vec5 q = free_stream(c.gas, Vec3(1, 0, 0));
