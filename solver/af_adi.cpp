@@ -492,8 +492,8 @@ void start_lane_row(LaneLines& lanes, const BlockLine* lines, const int* src, in
   for (int l = 0; l < kL; ++l) lc[l] = &lines[src[l]].line[t];
   for (int i = 0; i < 5; ++i) {
     for (int j = 0; j < 5; ++j)
-      kernels::store4(a[i][j], kernels::pack4([&](int l) { return lc[l]->n.a[i][j]; }) - jr[i][j]);
-    kernels::store4(a[i][5], kernels::pack4([&](int l) { return lc[l]->rhs[i]; }));
+      kernels::pstore(a[i][j], kernels::pack4([&](int l) { return lc[l]->n.a[i][j]; }) - jr[i][j]);
+    kernels::pstore(a[i][5], kernels::pack4([&](int l) { return lc[l]->rhs[i]; }));
   }
 }
 // Completes the rows of the lanes with J_L of their right face (diagonal) and J_R (upper).
@@ -502,14 +502,14 @@ void finish_lane_row(LaneLines& lanes, const kernels::v4f (&jl)[5][5],
   auto& a = lanes.row.a;
   for (int i = 0; i < 5; ++i)
     for (int j = 0; j < 5; ++j) {
-      kernels::store4(a[i][j], kernels::load4(a[i][j]) + jl[i][j]);
-      kernels::store4(a[i][6 + j], jr[i][j]);
+      kernels::pstore(a[i][j], kernels::pload(a[i][j]) + jl[i][j]);
+      kernels::pstore(a[i][6 + j], jr[i][j]);
     }
 }
 // The lower block of the next row: J_L of the face before it.
 void copy_lower(LaneLines& lanes, const kernels::v4f (&jl)[5][5]) {
   for (int i = 0; i < 5; ++i)
-    for (int j = 0; j < 5; ++j) kernels::store4(lanes.lower.a[i][j], jl[i][j]);
+    for (int j = 0; j < 5; ++j) kernels::pstore(lanes.lower.a[i][j], jl[i][j]);
 }
 // Lane-packed copy of a double block per lane (b[l] for lane l).
 void pack_blocks(const kernels::Block5* b, const int* src, kernels::v4f (&out)[5][5]) {
@@ -592,7 +592,7 @@ void solve_block(const FlowConfig& cfg, double a0, const mesh::BlockMetrics& m,
             }
             for (int i = 0; i < 5; ++i)
               for (int j = 0; j < 5; ++j)
-                kernels::store4(lanes.row.a[i][j], kernels::load4(lanes.row.a[i][j]) + g[i][j]);
+                kernels::pstore(lanes.row.a[i][j], kernels::pload(lanes.row.a[i][j]) + g[i][j]);
           } else {
             const double *ql[kL], *qr[kL], *S[kL];
             const kernels::CellState *sl[kL], *sr[kL];

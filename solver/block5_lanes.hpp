@@ -11,6 +11,7 @@
 #include <cstring>
 
 #include "solver/block5.hpp"
+#include "solver/lanes.hpp"
 
 namespace flapwing::solver::block5 {
 
@@ -37,39 +38,20 @@ using LaneRow = LaneRowT<double>;
 using LaneBlock = LaneBlockT<double>;
 using LaneEliminated = LaneEliminatedT<double>;
 
-// One entry of all lanes as a GCC/Clang vector (16 bytes), loaded from and stored to the lane
-// arrays; the kernels below are written on these packets so that each operation is one SIMD
-// instruction whatever the compiler's loop vectoriser does.
-template <class T>
-struct Packet;
-template <>
-struct Packet<double> {
-  using type = double __attribute__((vector_size(16)));
-};
-template <>
-struct Packet<float> {
-  using type = float __attribute__((vector_size(16)));
-};
-template <class T>
-using packet_t = typename Packet<T>::type;
-template <class T>
-inline packet_t<T> pload(const T* p) {
-  packet_t<T> v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-template <class T>
-inline void pstore(T* p, packet_t<T> v) {
-  std::memcpy(p, &v, sizeof v);
-}
-// std::abs and std::max(a, b) = (a < b ? b : a) per lane (the same values, -0 aside).
+// One entry of all lanes is a packet (solver/lanes.hpp: packet_t<T>, 16 bytes), loaded from and
+// stored to the lane arrays; the kernels below are written on these packets so that each
+// operation is one SIMD instruction whatever the compiler's loop vectoriser does.
+using kernels::packet_t;
+using kernels::pload;
+using kernels::pstore;
+// |x| and std::max per lane (the pivot tests only compare magnitudes).
 template <class P>
 inline P pabs(P x) {
-  return x < 0 ? -x : x;
+  return kernels::lane_abs(x);
 }
 template <class P>
 inline P pmax(P a, P b) {
-  return a < b ? b : a;
+  return kernels::lane_max(a, b);
 }
 
 // [D | r] += L [U' | r'] per lane (schur_update).

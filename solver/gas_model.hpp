@@ -163,3 +163,21 @@ inline Vec5 free_stream(const GasModel& gas, const Vec3& direction) {
 }
 
 }  // namespace flapwing::solver
+
+namespace flapwing::solver::kernels {
+
+// The gas constants the closed-form kernels use, computed once (GasModel computes R and c_p on
+// every call) with each reciprocal taken once: R, c_p, gamma, gamma - 1, 1/c_p, 1/R, 1/(gamma R).
+struct GasConstants {
+  double R, cp, gamma, gm1, inv_cp, inv_R, inv_gR;
+  explicit GasConstants(const GasModel& gas)
+      : R(gas.gas_constant()),
+        cp(gas.cp()),
+        gamma(gas.gamma),
+        gm1(gas.gamma - 1.0),
+        inv_cp(1.0 / cp),
+        inv_R(1.0 / R),
+        inv_gR(1.0 / (gamma * R)) {}
+};
+
+}  // namespace flapwing::solver::kernels

@@ -6,7 +6,6 @@
 #include "solver/boundary.hpp"
 #include "solver/face_gradient.hpp"
 #include "solver/residual_kernels.hpp"
-#include "solver/residual_lanes.hpp"
 #include "solver/viscous_flux.hpp"
 
 namespace flapwing::solver {

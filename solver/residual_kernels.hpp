@@ -1,21 +1,21 @@
 #pragma once
-// Closed-form point kernels of the residual sweeps (solver/residual.cpp): the same formulas as
-// the layer-1 point functions (solver/roe.hpp, solver/weiss_smith.hpp, solver/residual.hpp), with
-// the gas constants computed once per sweep, each reciprocal taken once and Ur kept squared
-// (Ur enters Gamma and |Gamma^-1 A| only through Ur^2), so a face costs about a third of the
-// divisions and square roots. Results agree with the point functions to round-off (tested in
-// tests/solver/test_residual_kernels.cpp); those remain the reference implementation.
+// Closed-form point kernels of the residual sweeps (solver/residual.cpp): the Ur floors squared,
+// the preconditioned spectral radius and the viscous flux, with the gas constants computed once
+// per sweep, each reciprocal taken once and Ur kept squared (Ur enters Gamma and |Gamma^-1 A|
+// only through Ur^2). The Roe flux of the sweeps is kernels::roe_flux in solver/roe.hpp. The
+// layer-1 point functions they agree with to round-off (solver/weiss_smith.hpp,
+// solver/viscous_flux.hpp, solver/residual.hpp) remain the reference
+// (tests/solver/test_residual_kernels.cpp).
 #include <algorithm>
 #include <cmath>
 
 #include "solver/flow_config.hpp"
+#include "solver/lanes.hpp"
 
 namespace flapwing::solver::kernels {
 
-// Constants of the gas model and of the Ur floors for one sweep (GasModel computes R and c_p
-// on every call).
-struct Constants {
-  double R, cp, gamma, gm1, inv_cp, inv_R, inv_gR;  // inv_gR = 1/(gamma R)
+// Constants of the gas model (GasConstants) and of the Ur floors for one sweep.
+struct Constants : GasConstants {
   bool sutherland;
   double mu_const;      // mu* of the constant viscosity law
   double visc_radius;   // max(4/3, gamma/Pr) of viscous_spectral_radius
@@ -25,13 +25,7 @@ struct Constants {
   double cp_pr;         // c_p / Pr: conductivity k* = mu* c_p / Pr
   GasModel gas;
   explicit Constants(const FlowConfig& cfg)
-      : R(cfg.gas.gas_constant()),
-        cp(cfg.gas.cp()),
-        gamma(cfg.gas.gamma),
-        gm1(cfg.gas.gamma - 1.0),
-        inv_cp(1.0 / cp),
-        inv_R(1.0 / R),
-        inv_gR(1.0 / (gamma * R)),
+      : GasConstants(cfg.gas),
         sutherland(cfg.gas.viscosity_law == ViscosityLaw::Sutherland),
         mu_const(viscosity(cfg.gas, 1.0)),
         visc_radius(std::max(4.0 / 3.0, cfg.gas.gamma / cfg.gas.prandtl)),
@@ -79,75 +73,6 @@ inline double ur2(bool precondition, double c2, double u2, double U, double floo
   return std::min(c2, std::max(std::max(u2, U * U), floor2));
 }
 
-// Preconditioned Roe flux of PreconditionedRoe::flux in closed form: qL, qR the face states, S
-// the area vector (|S| = area), vgn the grid volume flux, floor2 the squared Ur floor.
-inline Vec5 roe_flux(const Constants& k, const RoeSettings& rs, const Vec5& qL, const Vec5& qR,
-                     const Vec3& S, double area, double vgn, double floor2) {
-  const Vec3 uL = velocity(qL), uR = velocity(qR);
-  const double rhoL = qL[kP] / (k.R * qL[kT]), rhoR = qR[kP] / (k.R * qR[kT]);
-  const double HL = k.cp * qL[kT] + 0.5 * uL.squaredNorm();
-  const double HR = k.cp * qR[kT] + 0.5 * uR.squaredNorm();
-  const double mL = rhoL * (uL.dot(S) - vgn), mR = rhoR * (uR.dot(S) - vgn);
-  // Central part 1/2 (F_L + F_R) (solver/inviscid_flux.hpp).
-  Vec5 f;
-  f[kRho] = 0.5 * (mL + mR);
-  f.segment<3>(kMomX) = 0.5 * ((mL * uL + qL[kP] * S) + (mR * uR + qR[kP] * S));
-  f[kRhoE] = 0.5 * ((mL * HL + qL[kP] * vgn) + (mR * HR + qR[kP] * vgn));
-  // Roe average (roe_average); rho~ = sqrt(rho_L rho_R).
-  const double sl = std::sqrt(rhoL), sr = std::sqrt(rhoR);
-  const double wl = sl / (sl + sr), wr = 1.0 - wl;
-  const Vec3 u = wl * uL + wr * uR;
-  const double H = wl * HL + wr * HR;
-  const double u2 = u.squaredNorm();
-  const double T = (H - 0.5 * u2) * k.inv_cp;
-  const double rho = sl * sr, inv_rho = 1.0 / rho, inv_T = 1.0 / T;
-  // dQ = (dW/dQ)^-1 (W_R - W_L) (dq_from_dw).
-  const double drho = rhoR - rhoL;
-  const Vec3 dm = rhoR * uR - rhoL * uL;
-  const double dE = (rhoR * HR - qR[kP]) - (rhoL * HL - qL[kP]);
-  const double dp = k.gm1 * (dE - u.dot(dm) + 0.5 * u2 * drho);
-  const Vec3 du = (dm - u * drho) * inv_rho;
-  const double dT = (dp - k.R * T * drho) * inv_rho * k.inv_R;
-  // Eigen-system of Gamma^-1 A (WeissSmithEigensystem) with Ur^2 (face_reference_velocity).
-  const double inv_area = 1.0 / area;
-  const Vec3 n = S * inv_area;
-  const double U = u.dot(n) - vgn * inv_area;
-  const double c2 = k.gamma * k.R * T, inv_c2 = k.inv_gR * inv_T;
-  const double ur_2 = ur2(rs.precondition, c2, u2, U, floor2);
-  const double b = std::min(1.0, ur_2 * inv_c2);
-  const double alpha = 0.5 * (1.0 - b);
-  const double up = U * (1.0 - alpha);
-  const double cpr = std::sqrt(alpha * alpha * U * U + b * c2);
-  const double phi = k.gm1 * T * inv_rho * inv_c2;
-  const double lp = up + cpr, lm = up - cpr;
-  // |.| with Harten's fix (abs_eigenvalues).
-  const double sr_ = std::abs(up) + cpr;
-  const double f0 = rs.entropy_fix_convective > 0.0 ? harten_abs(U, rs.entropy_fix_convective * sr_)
-                                                    : std::abs(U);
-  const double dac = rs.entropy_fix * sr_;
-  const double fp = rs.entropy_fix > 0.0 ? harten_abs(lp, dac) : std::abs(lp);
-  const double fm = rs.entropy_fix > 0.0 ? harten_abs(lm, dac) : std::abs(lm);
-  // |Gamma^-1 A| dQ (WeissSmithEigensystem::apply).
-  const double dun = n.dot(du);
-  const Vec3 dut = du - dun * n;
-  const double ds = dT - phi * dp;
-  const double inv2 = 0.5 * inv_rho / cpr;
-  const double ap = (dp + rho * (lp - b * U) * dun) * inv2;
-  const double am = -(dp + rho * (lm - b * U) * dun) * inv2;
-  const double pp = rho * (fp * ap * (lp - U) + fm * am * (lm - U));
-  const double un = fp * ap + fm * am;
-  const Vec3 xu = f0 * dut + un * n;
-  const double xT = f0 * ds + phi * pp;
-  // Gamma x (weiss_smith_apply), Theta = max(1/Ur^2, 1/c^2) + 1/(c_p T).
-  const double theta = std::max(1.0 / ur_2, inv_c2) + k.inv_cp * inv_T;
-  const double s = theta * pp - rho * inv_T * xT;
-  const double h = 0.5 * area;
-  f[kRho] -= h * s;
-  f.segment<3>(kMomX) -= h * (s * u + rho * xu);
-  f[kRhoE] -= h * (s * H - pp + rho * (u.dot(xu) + k.cp * xT));
-  return f;
-}
-
 // Preconditioned spectral radius |S| (|u'| + c') of one direction of a cell
 // (preconditioned_spectral_radius): U the relative normal velocity, ur_2 = Ur^2, c2 = c^2.
 inline double spectral_radius(double area, double U, double ur_2, double c2, double inv_c2) {
@@ -157,34 +82,70 @@ inline double spectral_radius(double area, double U, double ur_2, double c2, dou
 }
 
 // Viscous flux of viscous_flux() (solver/viscous_flux.hpp) with the face gradient of
-// corrected_face_gradient() (solver/face_gradient.hpp), written out: gl, gr the 12 cell
-// gradients (grad u, v, w, T) of the two cells, ql, qr their states, dr = x_R - x_L, S the face
-// area vector. The face state is the mean of ql and qr.
-inline Vec5 viscous_flux(const Constants& k, const double* gl, const double* gr, const Vec5& ql,
-                         const Vec5& qr, const Vec3& dr, const Vec3& S) {
-  const double inv_len = 1.0 / dr.norm();
-  const Vec3 t = dr * inv_len;
-  double g[4][3];  // g[a][b] = d q_a / d x_b at the face
+// corrected_face_gradient() (solver/face_gradient.hpp), written out, one face per lane: gl, gr
+// the 12 cell gradients (grad u, v, w, T) of the two cells, ql, qr their states, dr = x_R - x_L,
+// S the face area vector, mu the viscosity at the face state, the mean of ql and qr.
+template <class V>
+inline void viscous_flux(const Constants& k, const V (&gl)[12], const V (&gr)[12], const V (&ql)[5],
+                         const V (&qr)[5], const V (&dr)[3], const V (&S)[3], V mu, V (&f)[5]) {
+  const V inv_len = 1.0 / lane_sqrt(dr[0] * dr[0] + dr[1] * dr[1] + dr[2] * dr[2]);
+  V t[3];
+  for (int a = 0; a < 3; ++a) t[a] = dr[a] * inv_len;
+  V g[4][3];  // g[a][b] = d q_a / d x_b at the face
   for (int a = 0; a < 4; ++a) {
-    const Vec3 avg =
-        0.5 * (Eigen::Map<const Vec3>(gl + 3 * a) + Eigen::Map<const Vec3>(gr + 3 * a));
-    const double corr = avg.dot(t) - (qr[kU + a] - ql[kU + a]) * inv_len;
+    V avg[3];
+    for (int b = 0; b < 3; ++b) avg[b] = 0.5 * (gl[3 * a + b] + gr[3 * a + b]);
+    const V jump = qr[kU + a] - ql[kU + a];
+    const V corr = (avg[0] * t[0] + avg[1] * t[1] + avg[2] * t[2]) - jump * inv_len;
     for (int b = 0; b < 3; ++b) g[a][b] = avg[b] - corr * t[b];
   }
-  const double T = 0.5 * (ql[kT] + qr[kT]);
-  const double mu = k.mu(T);
-  const double div = g[0][0] + g[1][1] + g[2][2];
+  const V div = g[0][0] + g[1][1] + g[2][2];
   // tau S = mu (g + g^T) S - 2/3 mu div S (Stokes hypothesis).
-  Vec3 tS;
+  V tS[3];
   for (int a = 0; a < 3; ++a)
     tS[a] = mu * ((g[a][0] + g[0][a]) * S[0] + (g[a][1] + g[1][a]) * S[1] +
                   (g[a][2] + g[2][a]) * S[2] - (2.0 / 3.0) * div * S[a]);
-  const Vec3 uf = 0.5 * (velocity(ql) + velocity(qr));
-  Vec5 f;
-  f[kRho] = 0.0;
-  f.segment<3>(kMomX) = tS;
-  f[kRhoE] = uf.dot(tS) + mu * k.cp_pr * (g[3][0] * S[0] + g[3][1] * S[1] + g[3][2] * S[2]);
-  return f;
+  V uf[3];
+  for (int a = 0; a < 3; ++a) uf[a] = 0.5 * (ql[kU + a] + qr[kU + a]);
+  f[kRho] = splat<V>(0.0);
+  for (int a = 0; a < 3; ++a) f[kMomX + a] = tS[a];
+  f[kRhoE] = (uf[0] * tS[0] + uf[1] * tS[1] + uf[2] * tS[2]) +
+             mu * k.cp_pr * (g[3][0] * S[0] + g[3][1] * S[1] + g[3][2] * S[2]);
+}
+
+// One face (arguments as above; mu = k.mu of the mean temperature).
+inline Vec5 viscous_flux(const Constants& k, const double* gl, const double* gr, const Vec5& ql,
+                         const Vec5& qr, const Vec3& dr, const Vec3& S) {
+  double l[12], r[12], a[5], b[5], d[3], s[3], f[5];
+  for (int c = 0; c < 12; ++c) l[c] = gl[c], r[c] = gr[c];
+  for (int v = 0; v < 5; ++v) a[v] = ql[v], b[v] = qr[v];
+  for (int c = 0; c < 3; ++c) d[c] = dr[c], s[c] = S[c];
+  viscous_flux(k, l, r, a, b, d, s, k.mu(0.5 * (ql[kT] + qr[kT])), f);
+  return Vec5(f[0], f[1], f[2], f[3], f[4]);
+}
+
+// Two faces l = 0, 1 in the lanes of a v2d packet: gradients gl[l], gr[l] of the two cells,
+// their states ql[l], qr[l], dr[l] = x_R - x_L and the area vector S[l]; the fluxes to f[l].
+inline void viscous_flux2(const Constants& k, const double* const* gl, const double* const* gr,
+                          const Vec5* ql, const Vec5* qr, const Vec3* dr, const double* const* S,
+                          Vec5* f) {
+  v2d l[12], r[12], a[5], b[5], d[3], s[3], out[5];
+  for (int c = 0; c < 12; ++c) {
+    l[c] = v2d{gl[0][c], gl[1][c]};
+    r[c] = v2d{gr[0][c], gr[1][c]};
+  }
+  for (int v = 0; v < 5; ++v) {
+    a[v] = v2d{ql[0][v], ql[1][v]};
+    b[v] = v2d{qr[0][v], qr[1][v]};
+  }
+  for (int c = 0; c < 3; ++c) {
+    d[c] = v2d{dr[0][c], dr[1][c]};
+    s[c] = v2d{S[0][c], S[1][c]};
+  }
+  const v2d mu{k.mu(0.5 * (ql[0][kT] + qr[0][kT])), k.mu(0.5 * (ql[1][kT] + qr[1][kT]))};
+  viscous_flux(k, l, r, a, b, d, s, mu, out);
+  for (int lane = 0; lane < 2; ++lane)
+    for (int v = 0; v < 5; ++v) f[lane][v] = out[v][lane];
 }
 
 }  // namespace flapwing::solver::kernels

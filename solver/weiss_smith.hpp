@@ -28,6 +28,7 @@
 #include <cmath>
 
 #include "solver/gas_model.hpp"
+#include "solver/lanes.hpp"
 
 namespace flapwing::solver {
 
@@ -129,8 +130,7 @@ inline Vec5 weiss_smith_solve(const GasModel& gas, const Vec5& q, double ur, con
 
 // Harten's entropy fix: |lambda| -> (lambda^2 + delta^2)/(2 delta) for |lambda| < delta.
 inline double harten_abs(double lambda, double delta) {
-  const double a = std::abs(lambda);
-  return (a < delta) ? 0.5 * (lambda * lambda + delta * delta) / delta : a;
+  return kernels::lane_harten_abs(lambda, delta);
 }
 
 // Eigen-system of Gamma^{-1} A for a unit normal, frozen at state q (see header comment).

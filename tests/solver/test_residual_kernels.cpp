@@ -1,7 +1,9 @@
-// The closed-form kernels of the residual sweeps (solver/residual_kernels.hpp) agree with the
-// layer-1 point functions they replace to round-off: Roe flux and its dissipation, the two Ur
-// floors, the viscous face flux with the corrected face gradient and the spectral radius; the
-// two-face Roe flux (solver/residual_lanes.hpp) is bitwise roe_flux in each lane.
+// The closed-form kernels of the residual sweeps agree with the layer-1 point functions to
+// round-off: the Roe flux (solver/roe.hpp) and its dissipation against the eigen-system form
+// written with WeissSmithEigensystem and weiss_smith_apply, the two Ur floors, the viscous face
+// flux with the corrected face gradient and the spectral radius (solver/residual_kernels.hpp);
+// the two-face lane instantiations of the Roe and viscous fluxes are bitwise their one-face
+// instantiations in each lane.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
@@ -9,7 +11,7 @@
 #include "solver/face_gradient.hpp"
 #include "solver/residual.hpp"
 #include "solver/residual_kernels.hpp"
-#include "solver/residual_lanes.hpp"
+#include "solver/roe.hpp"
 #include "solver/viscous_flux.hpp"
 #include "tests/solver/random_states.hpp"
 #include "tests/solver/recorded_config.hpp"
@@ -60,7 +62,23 @@ TEST_CASE("residual kernels: Ur floors squared", "[solver][kernels]") {
         }
 }
 
-TEST_CASE("residual kernels: Roe flux and dissipation as PreconditionedRoe", "[solver][kernels]") {
+// |S| Gamma |Gamma^-1 A| dQ at the Roe state through the layer-1 functions: the reference of the
+// Roe flux's upwind part (the formula of solver/roe.hpp's header).
+Vec5 reference_dissipation(const GasModel& gas, const RoeSettings& rs, const Vec5& qL,
+                           const Vec5& qR, const Vec3& S, double vgn, double ur_floor) {
+  const Vec5 qa = roe_average(gas, qL, qR);
+  const Vec5 dq = dq_from_dw(gas, qa, to_conservative(gas, qR) - to_conservative(gas, qL));
+  const double area = S.norm();
+  const Vec3 n = S / area;
+  const double u_rel = velocity(qa).dot(n) - vgn / area;
+  const double ur = face_reference_velocity(gas, qa, u_rel, ur_floor, rs.precondition);
+  const WeissSmithEigensystem es(gas, qa, n, u_rel, ur);
+  return area * weiss_smith_apply(gas, qa, ur,
+                                  es.apply_abs(dq, rs.entropy_fix, rs.entropy_fix_convective));
+}
+
+TEST_CASE("residual kernels: Roe flux and dissipation against the eigen-system form",
+          "[solver][kernels]") {
   std::mt19937 rng(12);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   double worst_flux = 0.0, worst_diss = 0.0;
@@ -83,17 +101,21 @@ TEST_CASE("residual kernels: Roe flux and dissipation as PreconditionedRoe", "[s
           const double area = S.norm();
           const double vgn = n % 4 == 0 ? 0.0 : 0.3 * (u01(rng) - 0.5) * area;
           const double floor = 0.5 * u01(rng) * (n % 5 == 0 ? 1e-3 : 1.0);
-          const Vec5 ref = roe.flux(qL, qR, S, vgn, floor);
-          const Vec5 f = kernels::roe_flux(kc, rs, qL, qR, S, area, vgn, floor * floor);
-          worst_flux = std::max(worst_flux, rel_err(f, ref));
           const Vec5 central =
               0.5 * (inviscid_flux(cfg.gas, qL, S, vgn) + inviscid_flux(cfg.gas, qR, S, vgn));
-          const Vec5 diss = roe.dissipation(qL, qR, S, vgn, floor);
+          const Vec5 diss = reference_dissipation(cfg.gas, rs, qL, qR, S, vgn, floor);
+          const Vec5 ref = central - 0.5 * diss;
+          const Vec5 f = kernels::roe_flux(kc, rs, qL, qR, S, area, vgn, floor * floor);
+          CHECK(roe.flux(qL, qR, S, vgn, floor) == f);  // the point function is the kernel
+          worst_flux = std::max(worst_flux, rel_err(f, ref));
           // Relative to the dissipation, or to the flux where that cancels (1/(gamma M^2) in p).
           const double scale =
               std::max(diss.cwiseAbs().maxCoeff(), 1e-3 * ref.cwiseAbs().maxCoeff() * mach * mach);
           worst_diss =
               std::max(worst_diss, (2.0 * (central - f) - diss).cwiseAbs().maxCoeff() / scale);
+          worst_diss = std::max(
+              worst_diss,
+              (roe.dissipation(qL, qR, S, vgn, floor) - diss).cwiseAbs().maxCoeff() / scale);
         }
   CHECK(worst_flux < 1e-13);
   CHECK(worst_diss < 1e-9);
