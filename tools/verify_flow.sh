@@ -14,11 +14,14 @@
 #   flow_mms           [.mms64] MMS orders on 16/32/64 cells per block, a 0.1 band
 #                               (~30 min CPU each; only with FLAPWING_VERIFY_MMS64=1)
 # (the [.solver-bug] ones only with FLAPWING_VERIFY_KNOWN_BUGS=1)
-# Usage: tools/verify_flow.sh [build-dir]   (default build-verify); FLAPWING_VERBOSE=1 for
-# residual histories. Expect ~10-15 min on one core.
+# Usage: tools/verify_flow.sh [build-dir [--param NAME=VALUE ...]]   (default build-verify);
+# the parameters go to every case (tests/test_params.hpp), e.g. --param verbose for residual
+# histories. Expect ~10-15 min on one core.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build-verify}
+[[ $# -gt 0 ]] && shift
+params=("$@")
 targets="flow_cavity flow_mms flow_cylinder_mach flow_flat_plate flow_diagonal_adi"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release > /dev/null
 cmake --build "$build" --target $targets -j2
@@ -28,7 +31,7 @@ run() {
   local exe=$1 spec=$2
   echo "=== $exe $spec"
   local t0=$SECONDS
-  "$bin/$exe" "$spec" || status=1
+  "$bin/$exe" "$spec" "${params[@]}" || status=1
   echo "=== $exe $spec: $((SECONDS - t0)) s"
 }
 run flow_cavity "[.long]"

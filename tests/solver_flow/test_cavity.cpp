@@ -20,6 +20,7 @@
 #include "solver/roe.hpp"
 #include "tests/solver_flow/fixture.hpp"
 #include "tests/solver_flow/slab_grid.hpp"
+#include "tests/test_params.hpp"
 
 using namespace flapwing;
 
@@ -42,33 +43,31 @@ constexpr double kGhiaV[][3] = {
     {0.0938, 0.12317, 0.32627},   {0.0781, 0.10890, 0.30353},   {0.0703, 0.10091, 0.29012},
     {0.0625, 0.09233, 0.27485},   {0.0000, 0.00000, 0.00000}};
 
-// Diagnostic switches (environment; none set = the CI cases): CAV_MAXIT / CAV_DROP override the
-// iteration limit and the target drop, CAV_CFL the CFL, CAV_LIMITER = none / vanalbada / minmod,
-// CAV_FIRST = 1 first order, CAV_FIX / CAV_FIXC the acoustic / convective entropy fix, CAV_EPS
-// ur_epsilon, CAV_IMPERMEABLE = 0 the wall mass flux of the ghost states (the leak: a residual
-// floor of 1.150e-4 at Re 100, solver/README.md branch cav), CAV_ADIABATIC = 1 adiabatic walls
-// (no steady state: the lid heats the fluid), CAV_ANDERSON = m Anderson depth, CAV_LOCATE = 1
-// prints every 50 iterations the mean pressure, the mass, the walls' mass outflow and per equation
-// the rms, the sum and the largest |R/V| cells (solver/README.md branch cav).
-double env_or(const char* name, double fallback) {
-  const char* v = std::getenv(name);
-  return v ? std::atof(v) : fallback;
-}
+// Diagnostic switches (--param, tests/test_params.hpp; none set = the CI cases): CAV_MAXIT /
+// CAV_DROP override the iteration limit and the target drop, CAV_CFL the CFL, CAV_LIMITER = none /
+// vanalbada / minmod, CAV_FIRST = 1 first order, CAV_FIX / CAV_FIXC the acoustic / convective
+// entropy fix, CAV_EPS ur_epsilon, CAV_IMPERMEABLE = 0 the wall mass flux of the ghost states (the
+// leak: a residual floor of 1.150e-4 at Re 100), CAV_ADIABATIC = 1 adiabatic walls (no steady
+// state: the lid heats the fluid), CAV_ANDERSON = m Anderson depth, CAV_LOCATE = 1 prints every 50
+// iterations the mean pressure, the mass, the walls' mass outflow and per equation the rms, the sum
+// and the largest |R/V| cells.
 
 void apply_diagnostic_switches(solver::FlowConfig& cfg) {
-  cfg.cfl = env_or("CAV_CFL", cfg.cfl);
-  if (const char* l = std::getenv("CAV_LIMITER")) {
+  cfg.cfl = flapwing::test::param_or("CAV_CFL", cfg.cfl);
+  if (const char* l = flapwing::test::param("CAV_LIMITER")) {
     const std::string s(l);
     cfg.muscl.limiter = s == "vanalbada" ? solver::Limiter::VanAlbada
                         : s == "minmod"  ? solver::Limiter::Minmod
                                          : solver::Limiter::None;
   }
-  if (env_or("CAV_FIRST", 0.0) > 0.0) cfg.second_order = false;
-  cfg.roe.entropy_fix = env_or("CAV_FIX", cfg.roe.entropy_fix);
-  cfg.roe.entropy_fix_convective = env_or("CAV_FIXC", cfg.roe.entropy_fix_convective);
-  cfg.ur_epsilon = env_or("CAV_EPS", cfg.ur_epsilon);
-  if (const char* w = std::getenv("CAV_IMPERMEABLE")) cfg.impermeable_walls = std::atoi(w) != 0;
-  cfg.anderson_depth = int(env_or("CAV_ANDERSON", cfg.anderson_depth));
+  if (flapwing::test::param_or("CAV_FIRST", 0.0) > 0.0) cfg.second_order = false;
+  cfg.roe.entropy_fix = flapwing::test::param_or("CAV_FIX", cfg.roe.entropy_fix);
+  cfg.roe.entropy_fix_convective =
+      flapwing::test::param_or("CAV_FIXC", cfg.roe.entropy_fix_convective);
+  cfg.ur_epsilon = flapwing::test::param_or("CAV_EPS", cfg.ur_epsilon);
+  if (const char* w = flapwing::test::param("CAV_IMPERMEABLE"))
+    cfg.impermeable_walls = std::atoi(w) != 0;
+  cfg.anderson_depth = int(flapwing::test::param_or("CAV_ANDERSON", cfg.anderson_depth));
 }
 
 // Net mass flux out of the domain through the four walls (i min, i max, j min, j max): the Roe
@@ -150,14 +149,14 @@ CavityResult run_cavity(double re, int n, double beta, int max_iter, double drop
   const auto zones = test::cavity_slab(n, beta, depth);
   auto cfg = test::basic_config(0.05, re, true);
   cfg.wall_temperature = {{"lid", 1.0}, {"wall", 1.0}};
-  if (env_or("CAV_ADIABATIC", 0.0) > 0.0) cfg.wall_temperature.clear();
+  if (flapwing::test::param_or("CAV_ADIABATIC", 0.0) > 0.0) cfg.wall_temperature.clear();
   cfg.wall_velocity = {{"lid", solver::Vec3(1, 0, 0)}};
   cfg.muscl.limiter = solver::Limiter::None;
   cfg.cfl = cfl;
   cfg.impermeable_walls = true;  // a closed domain: no mass through the walls (see above)
   apply_diagnostic_switches(cfg);
-  max_iter = int(env_or("CAV_MAXIT", max_iter));
-  drop = env_or("CAV_DROP", drop);
+  max_iter = int(flapwing::test::param_or("CAV_MAXIT", max_iter));
+  drop = flapwing::test::param_or("CAV_DROP", drop);
   test::FlowFixture fx(zones, cfg);
   REQUIRE(fx.metrics.size() == 1);
   REQUIRE(fx.piece(0).cells == mesh::Ijk{n, n, 1});
@@ -166,14 +165,14 @@ CavityResult run_cavity(double re, int n, double beta, int max_iter, double drop
   test::Stopwatch sw;
   CavityResult out;
   double peak = 0.0, last = 0.0;
-  const bool verbose = std::getenv("FLAPWING_VERBOSE") != nullptr;
+  const bool verbose = flapwing::test::param("verbose") != nullptr;
   while (out.iterations < max_iter) {
     const auto r = fx.flow->solve(50, 99.0);
     out.iterations += r.iterations;
     peak = std::max({peak, r.first.total(), r.last.total()});
     last = r.last.total();
     if (verbose) std::printf("  it %d residual %.3e\n", out.iterations, last);
-    if (std::getenv("CAV_LOCATE")) print_locate(fx, r.last);
+    if (flapwing::test::param("CAV_LOCATE")) print_locate(fx, r.last);
     if (std::log10(peak / last) >= drop) break;
   }
   out.seconds = sw.seconds();

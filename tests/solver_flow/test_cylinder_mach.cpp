@@ -20,7 +20,7 @@
 // ramp from 1), CYL_DIAG=1 (diagonal operator), CYL_SWEEP=102 (FlowConfig::sweep_order j, i, k),
 // CYL_ITER (iterations), CYL_HISTORY=n (residuals every n iterations), CYL_MODES=i0,i1,j0,n with
 // CYL_MODES_CFL (eigenvalues of the linearised iteration map on cells i0..i1 x j0..j0+n-1 at the
-// final state, tests/solver_flow/iteration_map.hpp), FLAPWING_VERBOSE=1 (C_p table).
+// final state, tests/solver_flow/iteration_map.hpp), --param verbose (C_p table).
 #include <catch2/catch.hpp>
 
 #include <cstdio>
@@ -29,6 +29,7 @@
 #include "tests/solver_flow/fixture.hpp"
 #include "tests/solver_flow/iteration_map.hpp"
 #include "tests/solver_flow/slab_grid.hpp"
+#include "tests/test_params.hpp"
 
 using namespace flapwing;
 
@@ -49,7 +50,9 @@ mesh::MultiBlock cylinder_ogrid(int ni, int nj, double r_far, double ratio) {
         double* p = blk.node(i, j, k);
         p[0] = r * std::cos(t);
         p[1] = r * std::sin(t);
-        p[2] = (std::getenv("CYL_DEPTH") ? std::atof(std::getenv("CYL_DEPTH")) : 0.05) * k;
+        p[2] = (flapwing::test::param("CYL_DEPTH") ? std::atof(flapwing::test::param("CYL_DEPTH"))
+                                                   : 0.05) *
+               k;
       }
   using mesh::BcKind;
   using mesh::Face;
@@ -91,29 +94,33 @@ CylinderResult run_cylinder(double mach, bool precondition, int max_iter, double
     cfg.cfl_start = 1.0;
     cfg.cfl_ramp = ramp;
   }
-  if (std::getenv("CYL_STAG")) cfg.ur_stagnation = std::atof(std::getenv("CYL_STAG"));
-  if (std::getenv("CYL_FIRST")) cfg.second_order = false;
-  if (std::getenv("CYL_RAMP")) {
+  if (flapwing::test::param("CYL_STAG"))
+    cfg.ur_stagnation = std::atof(flapwing::test::param("CYL_STAG"));
+  if (flapwing::test::param("CYL_FIRST")) cfg.second_order = false;
+  if (flapwing::test::param("CYL_RAMP")) {
     cfg.cfl_start = 1.0;
-    cfg.cfl_ramp = std::atol(std::getenv("CYL_RAMP"));
+    cfg.cfl_ramp = std::atol(flapwing::test::param("CYL_RAMP"));
   }
-  if (std::getenv("CYL_EPS")) cfg.ur_epsilon = std::atof(std::getenv("CYL_EPS"));
-  if (std::getenv("CYL_NOPREC")) cfg.roe.precondition = false;
-  if (std::getenv("CYL_DIAG")) cfg.implicit = solver::ImplicitOperator::Diagonal;
-  if (const char* o = std::getenv("CYL_SWEEP"))  // e.g. 102: j, i, k
+  if (flapwing::test::param("CYL_EPS"))
+    cfg.ur_epsilon = std::atof(flapwing::test::param("CYL_EPS"));
+  if (flapwing::test::param("CYL_NOPREC")) cfg.roe.precondition = false;
+  if (flapwing::test::param("CYL_DIAG")) cfg.implicit = solver::ImplicitOperator::Diagonal;
+  if (const char* o = flapwing::test::param("CYL_SWEEP"))  // e.g. 102: j, i, k
     cfg.sweep_order = {o[0] - '0', o[1] - '0', o[2] - '0'};
-  if (std::getenv("CYL_ITER")) max_iter = std::atoi(std::getenv("CYL_ITER"));
-  if (std::getenv("CYL_EFIX")) cfg.roe.entropy_fix = std::atof(std::getenv("CYL_EFIX"));
-  if (std::getenv("CYL_EFIXC"))
-    cfg.roe.entropy_fix_convective = std::atof(std::getenv("CYL_EFIXC"));
-  if (std::getenv("CYL_LIM"))
-    cfg.muscl.limiter = solver::Limiter(std::atoi(std::getenv("CYL_LIM")));
-  cfg.cfl = std::getenv("CYL_CFL") ? std::atof(std::getenv("CYL_CFL")) : cfl;
+  if (flapwing::test::param("CYL_ITER")) max_iter = std::atoi(flapwing::test::param("CYL_ITER"));
+  if (flapwing::test::param("CYL_EFIX"))
+    cfg.roe.entropy_fix = std::atof(flapwing::test::param("CYL_EFIX"));
+  if (flapwing::test::param("CYL_EFIXC"))
+    cfg.roe.entropy_fix_convective = std::atof(flapwing::test::param("CYL_EFIXC"));
+  if (flapwing::test::param("CYL_LIM"))
+    cfg.muscl.limiter = solver::Limiter(std::atoi(flapwing::test::param("CYL_LIM")));
+  cfg.cfl = flapwing::test::param("CYL_CFL") ? std::atof(flapwing::test::param("CYL_CFL")) : cfl;
   test::FlowFixture fx(zones, cfg);
   REQUIRE(fx.metrics.size() == 1);
   test::Stopwatch sw;
   solver::PseudoReport rep;  // FlowSolver::solve, with an optional history (CYL_HISTORY=n)
-  const int every = std::getenv("CYL_HISTORY") ? std::atoi(std::getenv("CYL_HISTORY")) : 0;
+  const int every =
+      flapwing::test::param("CYL_HISTORY") ? std::atoi(flapwing::test::param("CYL_HISTORY")) : 0;
   for (int it = 0; it < max_iter; ++it) {
     const auto r = fx.flow->iterate();
     if (it == 0) rep.first = r;
@@ -124,14 +131,17 @@ CylinderResult run_cylinder(double mach, bool precondition, int max_iter, double
                   r.rms[0], r.rms[1], r.rms[2], r.rms[4]);
     if (rep.drop_decades() >= drop) break;
   }
-  if (const char* w = std::getenv("CYL_MODES")) {  // "i0,i1,j0,n": cells i0..i1, j0..j0+n-1
+  if (const char* w =
+          flapwing::test::param("CYL_MODES")) {  // "i0,i1,j0,n": cells i0..i1, j0..j0+n-1
     int i0 = 0, i1 = 0, j0 = 0, nw = 0;
     std::sscanf(w, "%d,%d,%d,%d", &i0, &i1, &j0, &nw);  // CYL_ITER=0: the initial state
     std::vector<std::array<int, 2>> cells;
     for (int j = j0; j < j0 + nw; ++j)
       for (int i = i0; i <= i1; ++i) cells.push_back({i, (j + nj) % nj});
     auto c2 = cfg;
-    c2.cfl = std::getenv("CYL_MODES_CFL") ? std::atof(std::getenv("CYL_MODES_CFL")) : cfg.cfl;
+    c2.cfl = flapwing::test::param("CYL_MODES_CFL")
+                 ? std::atof(flapwing::test::param("CYL_MODES_CFL"))
+                 : cfg.cfl;
     c2.cfl_ramp = 0;
     test::FlowFixture f2(zones, c2);
     std::printf("  iteration modes at CFL %g (state after %d iterations):\n", c2.cfl,
@@ -156,7 +166,7 @@ CylinderResult run_cylinder(double mach, bool precondition, int max_iter, double
     const double e = std::abs(cp - (1.0 - ur * ur - ut * ut));
     out.cp_err_potential = std::max(out.cp_err_potential, e);
     if (std::abs(th) >= 0.5 * M_PI) out.cp_err_front = std::max(out.cp_err_front, e);
-    if (std::getenv("FLAPWING_VERBOSE"))
+    if (flapwing::test::param("verbose"))
       std::printf("  theta %7.2f r %.4f Cp %+.4f potential %+.4f\n", th * 180 / M_PI, std::sqrt(r2),
                   cp, 1.0 - ur * ur - ut * ut);
   }
@@ -177,7 +187,8 @@ CylinderResult run_cylinder(double mach, bool precondition, int max_iter, double
 // 1e-3 criterion is applied between 0.01 and 0.001 (O(M^2) = 1e-4) and 0.1 vs 0.01 is bounded
 // by 0.05 (and must be above 5e-3: a scheme that lost the physical compressibility would fail).
 void mach_independence(double ur_epsilon, double cfl, double ur_stagnation = 0.0, long ramp = 0) {
-  const double drop = std::getenv("CYL_DROP") ? std::atof(std::getenv("CYL_DROP")) : 8.0;
+  const double drop =
+      flapwing::test::param("CYL_DROP") ? std::atof(flapwing::test::param("CYL_DROP")) : 8.0;
   std::vector<CylinderResult> r;
   for (double mach : {0.1, 0.01, 0.001})
     r.push_back(run_cylinder(mach, true, 3000, drop, cfl, ur_epsilon, ur_stagnation, ramp));

@@ -10,6 +10,7 @@
 
 #include "tests/solver_flow/fixture.hpp"
 #include "tests/solver_flow/slab_grid.hpp"
+#include "tests/test_params.hpp"
 
 using namespace flapwing;
 
@@ -26,7 +27,7 @@ Converged converge(test::FlowFixture& fx, int max_iter, double drop) {
   test::Stopwatch sw;
   Converged out;
   double peak = 0.0, last = 0.0;
-  const bool verbose = std::getenv("FLAPWING_VERBOSE") != nullptr;
+  const bool verbose = flapwing::test::param("verbose") != nullptr;
   while (out.iterations < max_iter) {
     const auto r = fx.flow->solve(50, 99.0);
     out.iterations += r.iterations;
@@ -94,8 +95,9 @@ TEST_CASE("flow: diagonal AF-ADI converges to the block operator's cavity soluti
   cfg.wall_velocity = {{"lid", solver::Vec3(1, 0, 0)}};
   cfg.muscl.limiter = solver::Limiter::None;
   cfg.cfl = 10.0;
-  cfg.impermeable_walls =
-      std::getenv("CAV_IMPERMEABLE") ? std::atoi(std::getenv("CAV_IMPERMEABLE")) != 0 : true;
+  cfg.impermeable_walls = flapwing::test::param("CAV_IMPERMEABLE")
+                              ? std::atoi(flapwing::test::param("CAV_IMPERMEABLE")) != 0
+                              : true;
   const double p0 = cfg.gas.free_stream_pressure();
   // op 2: the block operator with its factors in the order k, j, i (FlowConfig::sweep_order,
   // solver/README.md branch conv3): another factorisation error, the same fixed point.
@@ -158,8 +160,10 @@ TEST_CASE("flow: diagonal AF-ADI converges to the block operator's flat-plate so
   cfg.muscl.limiter = solver::Limiter::VanAlbada;
   cfg.cfl = 10.0;
   cfg.ur_epsilon = 1.0;
-  const int max_iter = std::getenv("PLATE_ITER") ? std::atoi(std::getenv("PLATE_ITER")) : 4000;
-  const double drop = std::getenv("PLATE_DROP") ? std::atof(std::getenv("PLATE_DROP")) : 7.0;
+  const int max_iter =
+      flapwing::test::param("PLATE_ITER") ? std::atoi(flapwing::test::param("PLATE_ITER")) : 4000;
+  const double drop =
+      flapwing::test::param("PLATE_DROP") ? std::atof(flapwing::test::param("PLATE_DROP")) : 7.0;
   Converged res[2];
   for (int op = 0; op < 2; ++op) {
     cfg.implicit = op == 0 ? solver::ImplicitOperator::Block : solver::ImplicitOperator::Diagonal;

@@ -17,7 +17,7 @@
 // 1.55 %; CFL 2: 1.34 decades, 15 %); with the stagnation floor ur_stagnation = 1: ~3.5 decades
 // in 3000 iterations, 4.88 in 6000, c_f 1.14 % (hidden [.long] case). Knobs: PLATE_ITER,
 // PLATE_CFL, PLATE_NOPREC=1, PLATE_EPS, PLATE_STAG, PLATE_RAMP=<iterations> (CFL ramp from 1),
-// FLAPWING_VERBOSE=1 (c_f table).
+// --param verbose (c_f table).
 #include <catch2/catch.hpp>
 
 #include <cstdio>
@@ -25,6 +25,7 @@
 
 #include "tests/solver_flow/fixture.hpp"
 #include "tests/solver_flow/slab_grid.hpp"
+#include "tests/test_params.hpp"
 
 using namespace flapwing;
 
@@ -33,7 +34,8 @@ namespace {
 void flat_plate(double ur_epsilon, double ur_stagnation = 0.0, int iterations = 3000) {
   const int nu = 12, np = 56, nj = 56;
   const double re = 2e5, plate = 1.2;
-  const double height = std::getenv("PLATE_H") ? std::atof(std::getenv("PLATE_H")) : 0.5;
+  const double height =
+      flapwing::test::param("PLATE_H") ? std::atof(flapwing::test::param("PLATE_H")) : 0.5;
   const double rx = 1.06, ry = 1.12, ru = 1.25;
   const double dx1 = plate * (rx - 1) / (std::pow(rx, np) - 1);
   auto xnode = [&](int i) {
@@ -58,21 +60,25 @@ void flat_plate(double ur_epsilon, double ur_stagnation = 0.0, int iterations = 
       {"upstream", "symmetry", mesh::BcKind::Symmetry, mesh::Face::JMin, {{0, 0, 0}, {nu, 0, 1}}});
   auto cfg = test::basic_config(0.2, re, true);
   cfg.muscl.limiter = solver::Limiter::VanAlbada;
-  cfg.cfl = std::getenv("PLATE_CFL") ? std::atof(std::getenv("PLATE_CFL")) : 10.0;
-  if (std::getenv("PLATE_NOPREC")) cfg.roe.precondition = false;
+  cfg.cfl =
+      flapwing::test::param("PLATE_CFL") ? std::atof(flapwing::test::param("PLATE_CFL")) : 10.0;
+  if (flapwing::test::param("PLATE_NOPREC")) cfg.roe.precondition = false;
   cfg.ur_epsilon = ur_epsilon;
-  if (std::getenv("PLATE_EPS")) cfg.ur_epsilon = std::atof(std::getenv("PLATE_EPS"));
+  if (flapwing::test::param("PLATE_EPS"))
+    cfg.ur_epsilon = std::atof(flapwing::test::param("PLATE_EPS"));
   cfg.ur_stagnation = ur_stagnation;
-  if (std::getenv("PLATE_STAG")) cfg.ur_stagnation = std::atof(std::getenv("PLATE_STAG"));
-  if (std::getenv("PLATE_RAMP")) {
+  if (flapwing::test::param("PLATE_STAG"))
+    cfg.ur_stagnation = std::atof(flapwing::test::param("PLATE_STAG"));
+  if (flapwing::test::param("PLATE_RAMP")) {
     cfg.cfl_start = 1.0;
-    cfg.cfl_ramp = std::atol(std::getenv("PLATE_RAMP"));
+    cfg.cfl_ramp = std::atol(flapwing::test::param("PLATE_RAMP"));
   }
   test::FlowFixture fx(zones, cfg);
   REQUIRE(fx.metrics.size() == 1);
   test::Stopwatch sw;
-  const int max_iter =
-      std::getenv("PLATE_ITER") ? std::atoi(std::getenv("PLATE_ITER")) : iterations;
+  const int max_iter = flapwing::test::param("PLATE_ITER")
+                           ? std::atoi(flapwing::test::param("PLATE_ITER"))
+                           : iterations;
   const auto rep = fx.flow->solve(max_iter, 5.0);
   const auto& m = fx.metrics[0];
   const auto& q = fx.flow->blocks()[0].q;
@@ -90,7 +96,7 @@ void flat_plate(double ur_epsilon, double ur_stagnation = 0.0, int iterations = 
     const double err = cf / blasius - 1.0;
     worst = std::max(worst, std::abs(err));
     ++checked;
-    if (std::getenv("FLAPWING_VERBOSE"))
+    if (flapwing::test::param("verbose"))
       std::printf("  x %.4f Re_x %.3e cf %.5e Blasius %.5e err %+.4f\n", x, re * x, cf, blasius,
                   err);
   }

@@ -23,6 +23,7 @@
 #include "tests/solver_flow/fixture.hpp"
 #include "tests/solver_flow/mms.hpp"
 #include "tests/solver_flow/slab_grid.hpp"
+#include "tests/test_params.hpp"
 
 using namespace flapwing;
 
@@ -44,7 +45,7 @@ void wiggle_orthogonal_at_boundary(mesh::MultiBlock& mb, const std::array<double
       for (int d = 0; d < 3; ++d) s[d] = (x[d] - lo[d]) / (hi[d] - lo[d]);
       double bump = std::sin(M_PI * s[0]) * std::sin(M_PI * s[1]) * std::sin(M_PI * s[2]);
       bump *= bump;
-      if (std::getenv("MMS_BUMP_CUBED")) bump *= std::sqrt(bump);  // diagnosis: bump^3
+      if (flapwing::test::param("MMS_BUMP_CUBED")) bump *= std::sqrt(bump);  // diagnosis: bump^3
       x[0] += amp * (hi[0] - lo[0]) * bump * std::sin(2 * M_PI * s[1]);
       x[1] += amp * (hi[1] - lo[1]) * bump * std::sin(2 * M_PI * s[2]);
       x[2] += amp * (hi[2] - lo[2]) * bump * std::sin(2 * M_PI * s[0]);
@@ -68,7 +69,7 @@ void wiggle_orthogonal_at_boundary(mesh::MultiBlock& mb, const std::array<double
 enum class Closure { Dirichlet, Characteristic, CharP };
 
 Closure closure_from_env(Closure c) {
-  if (const char* e = std::getenv("MMS_BC")) {
+  if (const char* e = flapwing::test::param("MMS_BC")) {
     const std::string v = e;
     return v == "characteristic" ? Closure::Characteristic
            : v == "charp"        ? Closure::CharP
@@ -122,31 +123,35 @@ MmsResult run_mms(int n, bool viscous, int max_iter, double kappa, bool truncati
   spec.cells = {2 * n, n, n};
   spec.blocks = {2, 1, 1};
   for (auto& bc : spec.bc) bc = {mesh::BcKind::Farfield, "farfield"};
-  const bool rotate = !std::getenv("MMS_NOROT");
+  const bool rotate = !flapwing::test::param("MMS_NOROT");
   spec.orientation = [rotate](int bi, int, int) {
     return bi == 0 || !rotate ? mesh::Transform{{1, 2, 3}} : mesh::Transform{{2, 3, 1}};
   };
   mesh::MultiBlock zones = mesh::make_box_grid(spec);
-  const double amp = std::getenv("MMS_AMP") ? std::atof(std::getenv("MMS_AMP")) : 0.04;
-  if (std::getenv("MMS_LINEAR_BUMP"))
+  const double amp =
+      flapwing::test::param("MMS_AMP") ? std::atof(flapwing::test::param("MMS_AMP")) : 0.04;
+  if (flapwing::test::param("MMS_LINEAR_BUMP"))
     test::wiggle(zones, spec.lo, spec.hi, amp);
   else
     wiggle_orthogonal_at_boundary(zones, spec.lo, spec.hi, amp);
-  auto cfg = test::basic_config(0.3, std::getenv("MMS_RE") ? std::atof(std::getenv("MMS_RE")) : re,
-                                viscous);
+  auto cfg = test::basic_config(
+      0.3, flapwing::test::param("MMS_RE") ? std::atof(flapwing::test::param("MMS_RE")) : re,
+      viscous);
   cfg.muscl.limiter = solver::Limiter::None;
-  cfg.muscl.kappa = std::getenv("MMS_KAPPA") ? std::atof(std::getenv("MMS_KAPPA")) : kappa;
+  cfg.muscl.kappa =
+      flapwing::test::param("MMS_KAPPA") ? std::atof(flapwing::test::param("MMS_KAPPA")) : kappa;
   cfg.cfl = 5.0;
-  if (const char* e = std::getenv("MMS_CFL")) cfg.cfl = std::atof(e);
-  if (const char* e = std::getenv("MMS_ITER")) max_iter = std::atoi(e);
-  if (std::getenv("MMS_NOPREC")) cfg.roe.precondition = false;  // diagnosis: plain Roe
+  if (const char* e = flapwing::test::param("MMS_CFL")) cfg.cfl = std::atof(e);
+  if (const char* e = flapwing::test::param("MMS_ITER")) max_iter = std::atoi(e);
+  if (flapwing::test::param("MMS_NOPREC")) cfg.roe.precondition = false;  // diagnosis: plain Roe
   if (ur_epsilon > 0.0) {
     cfg.ur_epsilon = ur_epsilon;
     cfg.dissipation_floors = solver::DissipationFloors::Inviscid;
   }
   // Diagnosis: a grid-independent Ur floor eps U_inf (e.g. 1.6 = nu/dx of the 32 grid at Re 20).
-  if (const char* e = std::getenv("MMS_UR_EPS")) cfg.ur_epsilon = std::atof(e);
-  if (const char* e = std::getenv("MMS_DISS")) {  // diagnosis: floors of the Roe dissipation
+  if (const char* e = flapwing::test::param("MMS_UR_EPS")) cfg.ur_epsilon = std::atof(e);
+  if (const char* e =
+          flapwing::test::param("MMS_DISS")) {  // diagnosis: floors of the Roe dissipation
     const std::string v = e;
     cfg.dissipation_floors = v == "inviscid"  ? solver::DissipationFloors::Inviscid
                              : v == "precond" ? solver::DissipationFloors::Preconditioner
@@ -170,7 +175,7 @@ MmsResult run_mms(int n, bool viscous, int max_iter, double kappa, bool truncati
   };
   for (std::size_t l = 0; l < fx.metrics.size(); ++l)
     set_exact(int(l), fx.flow->blocks()[l].q.view(), false);
-  const bool p_out = std::getenv("MMS_POUT") != nullptr;
+  const bool p_out = flapwing::test::param("MMS_POUT") != nullptr;
   fx.flow->ghost_hook = [&](int slot, const mesh::CellView& q) {
     set_exact(slot, q, true);
     if (closure != Closure::Dirichlet)
@@ -223,13 +228,14 @@ MmsResult run_mms(int n, bool viscous, int max_iter, double kappa, bool truncati
         for (int i = 0; i < m.cells[0]; ++i)
           Eigen::Map<solver::Vec5>(res(i, j, k)) -= src[slot][c++];
   };
-  if (const char* region = std::getenv("MMS_TAU_REGION")) {
+  if (const char* region = flapwing::test::param("MMS_TAU_REGION")) {
     // Diagnosis: remove the truncation error tau = R(Q_exact) - S V from the cells of a region
     // (boundary: within 2 cells of the box boundary; interior: the others; all) for the
     // equations in MMS_TAU_EQ (digits 0-4, default all), so that the remaining solution error is
     // the response to the truncation error elsewhere.
     const std::string reg = region;
-    const std::string eqs = std::getenv("MMS_TAU_EQ") ? std::getenv("MMS_TAU_EQ") : "01234";
+    const std::string eqs =
+        flapwing::test::param("MMS_TAU_EQ") ? flapwing::test::param("MMS_TAU_EQ") : "01234";
     fx.flow->residual();
     std::vector<std::vector<solver::Vec5>> tau(fx.metrics.size());
     for (std::size_t l = 0; l < fx.metrics.size(); ++l) {
@@ -251,7 +257,7 @@ MmsResult run_mms(int n, bool viscous, int max_iter, double kappa, bool truncati
     for (std::size_t l = 0; l < fx.metrics.size(); ++l)
       for (std::size_t c = 0; c < src[l].size(); ++c) src[l][c] += tau[l][c];
   }
-  if (const char* e = std::getenv("MMS_MASS_SOURCE")) {
+  if (const char* e = flapwing::test::param("MMS_MASS_SOURCE")) {
     // Diagnosis: a uniform mass source (per unit volume) on top of the exact source, for the
     // response of the discrete solution (with MMS_TAU_REGION=all: the response alone).
     const double eps = std::atof(e);
@@ -284,7 +290,8 @@ MmsResult run_mms(int n, bool viscous, int max_iter, double kappa, bool truncati
             s2[5] += v;
           }
     }
-    if (std::getenv("MMS_TRUNC_LAYERS")) {  // diagnosis: max by distance from the boundary
+    if (flapwing::test::param(
+            "MMS_TRUNC_LAYERS")) {  // diagnosis: max by distance from the boundary
       double mx[4][5] = {};
       for (std::size_t l = 0; l < fx.metrics.size(); ++l) {
         const auto& m = fx.metrics[l];
@@ -302,7 +309,7 @@ MmsResult run_mms(int n, bool viscous, int max_iter, double kappa, bool truncati
         std::printf("  n %d layer %d: %.3e %.3e %.3e %.3e %.3e\n", n, d, mx[d][0], mx[d][1],
                     mx[d][2], mx[d][3], mx[d][4]);
     }
-    if (std::getenv("MMS_TRUNC_LAYERS")) {  // diagnosis: the global sums of R - S V
+    if (flapwing::test::param("MMS_TRUNC_LAYERS")) {  // diagnosis: the global sums of R - S V
       double g[5] = {};
       for (std::size_t l = 0; l < fx.metrics.size(); ++l) {
         const auto& m = fx.metrics[l];
@@ -348,9 +355,10 @@ MmsResult run_mms(int n, bool viscous, int max_iter, double kappa, bool truncati
         }
   }
   const auto t = fx.comm.sum_ordered(s);
-  if (std::getenv("MMS_ERR_LAYERS")) std::printf("  n %d mean p error %.3e\n", n, t[6] / t[5]);
+  if (flapwing::test::param("MMS_ERR_LAYERS"))
+    std::printf("  n %d mean p error %.3e\n", n, t[6] / t[5]);
   for (int c = 0; c < 5; ++c) out.l2[c] = std::sqrt(t[c] / t[5]);
-  if (std::getenv("MMS_ERR_LAYERS")) {
+  if (flapwing::test::param("MMS_ERR_LAYERS")) {
     // Diagnosis: max |error| and L2 by distance (in cells) from the box boundary (layers 0..3,
     // 4: deeper) and within two cells of the block interface x = 1 (row 5).
     double mx[6][5] = {}, l2[6][6] = {};
@@ -406,7 +414,7 @@ void check_orders(bool viscous, const std::vector<int>& ns, double kappa, double
                   double ur_epsilon = 0.0) {
   std::vector<MmsResult> r;
   std::vector<int> grids = ns;
-  if (const char* e = std::getenv("MMS_GRIDS")) {  // diagnosis: other grids, e.g. "32,64"
+  if (const char* e = flapwing::test::param("MMS_GRIDS")) {  // diagnosis: other grids, e.g. "32,64"
     grids.clear();
     for (const char* c = e; *c;) {
       char* end = nullptr;
@@ -434,7 +442,8 @@ void check_orders(bool viscous, const std::vector<int>& ns, double kappa, double
 // cancellation on this smooth grid, not a defect; the solution-order tests are two-sided.
 // (The max norm is printed: 1.1-2.2 on 16/32, lowest for the w momentum.)
 void check_truncation(bool viscous, int n) {
-  if (const char* e = std::getenv("MMS_TRUNC_N")) n = std::atoi(e);  // diagnosis: n and 2n
+  if (const char* e = flapwing::test::param("MMS_TRUNC_N"))
+    n = std::atoi(e);  // diagnosis: n and 2n
   const auto a = run_mms(n, viscous, 0, 1.0 / 3.0, true);
   const auto b = run_mms(2 * n, viscous, 0, 1.0 / 3.0, true);
   for (int c = 0; c < 5; ++c) {
