@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "coupling/flat_state.hpp"
 #include "coupling/iqn_ils.hpp"
 #include "coupling/relaxation.hpp"
 #include "mesh/error.hpp"
@@ -16,6 +17,29 @@ std::string str(double v) {
   return s.str();
 }
 }  // namespace
+
+void Accelerator::check_size(const Eigen::VectorXd& x, const Eigen::VectorXd& xt) {
+  FLAPWING_ASSERT(x.size() == xt.size());
+  if (size_ < 0) size_ = x.size();
+  FLAPWING_ASSERT(x.size() == size_);
+}
+
+std::vector<double> Accelerator::save() const {
+  detail::FlatWriter w;
+  w.put(tag_);
+  w.put(static_cast<double>(size_ + 1));  // 0: no update yet
+  w.put(last_);
+  save_state(w);
+  return w.take();
+}
+
+void Accelerator::restore(const std::vector<double>& data) {
+  detail::FlatReader r(data, tag_, name_);
+  size_ = r.get_count() - 1;
+  last_ = r.get();
+  restore_state(r);
+  r.finish();
+}
 
 std::unique_ptr<Accelerator> make_accelerator(const AcceleratorOptions& o) {
   // Written so that NaN fails every check.

@@ -19,6 +19,7 @@
 // Settings keys (section [coupling]): accelerator = the method, relaxation, max_relaxation,
 // reuse, filter; errors name them as "coupling.<key>".
 #include <Eigen/Dense>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -41,6 +42,11 @@ struct AcceleratorOptions {
   double filter = 1e-8;
 };
 
+namespace detail {
+class FlatWriter;
+class FlatReader;
+}  // namespace detail
+
 class Accelerator {
  public:
   virtual ~Accelerator() = default;
@@ -53,12 +59,29 @@ class Accelerator {
   // Full state for checkpoints (flat vector); restore() continues bit for bit. The data start
   // with a tag of the method: restoring another method's state (a restart whose settings
   // changed coupling.accelerator) or a truncated vector is an InputError.
-  virtual std::vector<double> save() const = 0;
-  virtual void restore(const std::vector<double>& data) = 0;
-  virtual std::string name() const = 0;
+  std::vector<double> save() const;
+  void restore(const std::vector<double>& data);
+  const std::string& name() const { return name_; }
   // omega used in the last update; IQN-ILS: NaN when the quasi-Newton step was taken, its
   // relaxation when it had no columns. NaN before the first update.
-  virtual double last_relaxation() const = 0;
+  double last_relaxation() const { return last_; }
+
+ protected:
+  // name: the method's coupling.accelerator value; tag: its mark in checkpoints.
+  Accelerator(std::string name, double tag) : name_(std::move(name)), tag_(tag) {}
+  // Fixes the interface size at the first update; FLAPWING_ASSERT that x, xt keep it.
+  void check_size(const Eigen::VectorXd& x, const Eigen::VectorXd& xt);
+
+  long size_ = -1;  // interface size, fixed by the first update
+  double last_ = std::numeric_limits<double>::quiet_NaN();  // see last_relaxation()
+
+ private:
+  // The method's own state, after the common head of a checkpoint (tag, size + 1, last_).
+  virtual void save_state(detail::FlatWriter& w) const = 0;
+  virtual void restore_state(detail::FlatReader& r) = 0;
+
+  std::string name_;
+  double tag_;
 };
 
 // InputError naming "coupling.accelerator" and the value for an unknown method, and naming the

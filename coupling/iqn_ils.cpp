@@ -8,7 +8,6 @@
 namespace flapwing::coupling {
 
 namespace {
-constexpr double kIqnIlsTag = 3.0;
 
 void put_columns(detail::FlatWriter& w, const std::vector<Eigen::VectorXd>& v,
                  const std::vector<Eigen::VectorXd>& wc) {
@@ -27,10 +26,7 @@ int IqnIls::columns() const {
 }
 
 Eigen::VectorXd IqnIls::update(const Eigen::VectorXd& x, const Eigen::VectorXd& xt) {
-  FLAPWING_ASSERT(x.size() == xt.size());
-  if (size_ < 0) size_ = x.size();
-  FLAPWING_ASSERT(x.size() == size_);
-
+  check_size(x, xt);
   const Eigen::VectorXd r = xt - x;  // r_k
   if (r_prev_.size() != 0) {
     current_.v.insert(current_.v.begin(), r - r_prev_);    // r_k - r_{k-1}
@@ -107,22 +103,16 @@ void IqnIls::end_step() {
   xt_prev_.resize(0);
 }
 
-std::vector<double> IqnIls::save() const {
-  detail::FlatWriter w;
-  w.put(kIqnIlsTag);
-  w.put(static_cast<double>(size_ + 1));
-  w.put(last_);
+void IqnIls::save_state(detail::FlatWriter& w) const {
   w.put(static_cast<double>(filtered_));
   w.put_vector(r_prev_);
   w.put_vector(xt_prev_);
   put_columns(w, current_.v, current_.w);
   w.put(static_cast<double>(past_.size()));
   for (const auto& s : past_) put_columns(w, s.v, s.w);
-  return w.take();
 }
 
-void IqnIls::restore(const std::vector<double>& data) {
-  detail::FlatReader r(data, kIqnIlsTag, name());
+void IqnIls::restore_state(detail::FlatReader& r) {
   auto get_columns = [&](Columns& set) {
     const long n = r.get_count();
     set = Columns{};
@@ -131,8 +121,6 @@ void IqnIls::restore(const std::vector<double>& data) {
       set.w.push_back(r.get_vector());
     }
   };
-  size_ = r.get_count() - 1;
-  last_ = r.get();
   filtered_ = r.get_count();
   r_prev_ = r.get_vector();
   xt_prev_ = r.get_vector();
@@ -140,7 +128,6 @@ void IqnIls::restore(const std::vector<double>& data) {
   const long steps = r.get_count();
   past_.clear();
   for (long s = 0; s < steps; ++s) get_columns(past_.emplace_back());
-  r.finish();
   auto fits = [&](const Eigen::VectorXd& v, bool may_be_empty) {
     return v.size() == size_ || (may_be_empty && v.size() == 0);
   };

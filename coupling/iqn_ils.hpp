@@ -32,13 +32,9 @@ namespace flapwing::coupling {
 class IqnIls final : public Accelerator {
  public:
   IqnIls(double relaxation, int reuse, double filter)
-      : omega_(relaxation), reuse_(reuse), filter_(filter) {}
+      : Accelerator("iqn-ils", 3.0), omega_(relaxation), reuse_(reuse), filter_(filter) {}
   Eigen::VectorXd update(const Eigen::VectorXd& x, const Eigen::VectorXd& xt) override;
   void end_step() override;
-  std::vector<double> save() const override;
-  void restore(const std::vector<double>& data) override;
-  std::string name() const override { return "iqn-ils"; }
-  double last_relaxation() const override { return last_; }
 
   // Columns of V now held (current step and reused steps), after the filter of the last
   // update; and how many the filter has deleted so far. For tests and logs.
@@ -46,6 +42,8 @@ class IqnIls final : public Accelerator {
   long filtered() const { return filtered_; }
 
  private:
+  void save_state(detail::FlatWriter& w) const override;
+  void restore_state(detail::FlatReader& r) override;
   struct Columns {
     std::vector<Eigen::VectorXd> v, w;  // newest first
   };
@@ -56,8 +54,6 @@ class IqnIls final : public Accelerator {
   double omega_;
   int reuse_;
   double filter_;
-  long size_ = -1;
-  double last_ = std::numeric_limits<double>::quiet_NaN();
   long filtered_ = 0;
   Eigen::VectorXd r_prev_, xt_prev_;  // r_{k-1}, x~_{k-1}; empty at the start of a step
   Columns current_;

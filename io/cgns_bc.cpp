@@ -52,19 +52,9 @@ std::string bc_type_name(CGNS_ENUMT(BCType_t) type) {
 }
 
 std::string default_family(BcKind kind) {
-  switch (kind) {
-    case BcKind::Wall:
-      return "Wall";
-    case BcKind::Symmetry:
-      return "Symmetry";
-    case BcKind::Farfield:
-      return "Farfield";
-    case BcKind::Outlet:
-      return "Outlet";
-    case BcKind::Inlet:
-      return "Inlet";
-  }
-  return "Unknown";
+  std::string name = mesh::bc_name(kind);  // "wall" -> "Wall"
+  name[0] = char(name[0] - 'a' + 'A');
+  return name;
 }
 
 }  // namespace flapwing::io::detail

@@ -1,6 +1,7 @@
 #include "mesh/comm.hpp"
 
 #include <algorithm>
+#include <type_traits>
 #include <utility>
 
 #include <mpi.h>
@@ -12,11 +13,28 @@
 namespace flapwing::mesh {
 
 namespace {
-MPI_Comm mpi(void* h) { return static_cast<MPI_Comm>(h); }
+MPI_Comm mpi(void* h) {
+  return static_cast<MPI_Comm>(h);
+}
+
+// MPI_Allreduce of one value of type double, long or int with op.
+template <class T>
+T allreduce(void* comm, T x, MPI_Op op) {
+  const MPI_Datatype type = std::is_same_v<T, double> ? MPI_DOUBLE
+                            : std::is_same_v<T, long> ? MPI_LONG
+                                                      : MPI_INT;
+  T r;
+  MPI_Allreduce(&x, &r, 1, type, op, mpi(comm));
+  return r;
+}
 }  // namespace
 
-MpiSession::MpiSession(int& argc, char**& argv) { MPI_Init(&argc, &argv); }
-MpiSession::~MpiSession() { MPI_Finalize(); }
+MpiSession::MpiSession(int& argc, char**& argv) {
+  MPI_Init(&argc, &argv);
+}
+MpiSession::~MpiSession() {
+  MPI_Finalize();
+}
 void MpiSession::abort(int code) {
   MPI_Abort(MPI_COMM_WORLD, code);
   std::abort();
@@ -33,7 +51,9 @@ Comm Comm::world() {
   return c;
 }
 
-void Comm::barrier() const { MPI_Barrier(mpi(comm_)); }
+void Comm::barrier() const {
+  MPI_Barrier(mpi(comm_));
+}
 
 double Comm::sum(double x) const {
   // Ordered: gather to root, add in rank order, broadcast (bitwise reproducible).
@@ -41,29 +61,19 @@ double Comm::sum(double x) const {
   return sum_ordered(v)[0];
 }
 double Comm::max(double x) const {
-  double r;
-  MPI_Allreduce(&x, &r, 1, MPI_DOUBLE, MPI_MAX, mpi(comm_));
-  return r;
+  return allreduce(comm_, x, MPI_MAX);
 }
 double Comm::min(double x) const {
-  double r;
-  MPI_Allreduce(&x, &r, 1, MPI_DOUBLE, MPI_MIN, mpi(comm_));
-  return r;
+  return allreduce(comm_, x, MPI_MIN);
 }
 long Comm::sum(long x) const {
-  long r;
-  MPI_Allreduce(&x, &r, 1, MPI_LONG, MPI_SUM, mpi(comm_));
-  return r;
+  return allreduce(comm_, x, MPI_SUM);
 }
 long Comm::max(long x) const {
-  long r;
-  MPI_Allreduce(&x, &r, 1, MPI_LONG, MPI_MAX, mpi(comm_));
-  return r;
+  return allreduce(comm_, x, MPI_MAX);
 }
 int Comm::max(int x) const {
-  int r;
-  MPI_Allreduce(&x, &r, 1, MPI_INT, MPI_MAX, mpi(comm_));
-  return r;
+  return allreduce(comm_, x, MPI_MAX);
 }
 
 std::vector<double> Comm::sum_ordered(const std::vector<double>& x) const {

@@ -47,18 +47,24 @@ RbfOptions rbf_options(const MultiBlock& ref, const DeformOptions& o) {
   return r;
 }
 
-}  // namespace
-
-std::vector<Vec3> unique_wall_nodes(const MultiBlock& mb) {
-  std::vector<Vec3> all;
+// The nodes of every patch of this kind (shared nodes repeated).
+std::vector<Vec3> patch_nodes(const MultiBlock& mb, BcKind kind) {
+  std::vector<Vec3> pts;
   for (const Block& b : mb.blocks) {
     if (!b.has_coordinates()) continue;
     for (const Patch& p : b.patches)
-      if (p.kind == BcKind::Wall)
+      if (p.kind == kind)
         for_patch_nodes(b, p, [&](long n) {
-          all.push_back({b.xyz[3 * n], b.xyz[3 * n + 1], b.xyz[3 * n + 2]});
+          pts.push_back({b.xyz[3 * n], b.xyz[3 * n + 1], b.xyz[3 * n + 2]});
         });
   }
+  return pts;
+}
+
+}  // namespace
+
+std::vector<Vec3> unique_wall_nodes(const MultiBlock& mb) {
+  std::vector<Vec3> all = patch_nodes(mb, BcKind::Wall);
   const double tol = 1e-9 * grid_size(mb);
   std::sort(all.begin(), all.end());
   std::vector<Vec3> out;
@@ -76,15 +82,7 @@ std::vector<Vec3> unique_wall_nodes(const MultiBlock& mb) {
 }
 
 bool symmetry_plane_of(const MultiBlock& mb, SymmetryPlane& plane) {
-  std::vector<Vec3> pts;
-  for (const Block& b : mb.blocks) {
-    if (!b.has_coordinates()) continue;
-    for (const Patch& p : b.patches)
-      if (p.kind == BcKind::Symmetry)
-        for_patch_nodes(b, p, [&](long n) {
-          pts.push_back({b.xyz[3 * n], b.xyz[3 * n + 1], b.xyz[3 * n + 2]});
-        });
-  }
+  const std::vector<Vec3> pts = patch_nodes(mb, BcKind::Symmetry);
   if (pts.empty()) return false;
   // Normal along the coordinate axis in which the symmetry nodes do not vary (the planes of
   // generated and imported grids are coordinate planes); anything else is reported.

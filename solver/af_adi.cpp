@@ -297,12 +297,20 @@ void solve_diagonal(const FlowConfig& cfg, double a0, const mesh::BlockMetrics& 
         // Acoustic pair: 2x2 block Thomas algorithm. Cell t:
         // (C + Lambda+_t - Lambda-_t + V_lo + V_hi + ends) y_t - (Lambda+_t-1 + V_lo) y_t-1
         // + (Lambda-_t+1 - V_hi) y_t+1 = w_t.
-        for (int t = 0; t < len; ++t) {
-          DiagonalCell& dc = line[t];
-          const DiagonalCell* prev = t > 0 ? &line[t - 1] : nullptr;
-          const DiagonalCell* next = t + 1 < len ? &line[t + 1] : nullptr;
+        // Cell t of the line, its neighbours (null beyond the ends) and its boundary terms.
+        struct Around {
+          DiagonalCell& dc;
+          const DiagonalCell *prev, *next;
           CharBoundary extra;
-          end_terms(t, extra);
+        };
+        auto around = [&](int t) {
+          Around a{line[t], t > 0 ? &line[t - 1] : nullptr, t + 1 < len ? &line[t + 1] : nullptr,
+                   CharBoundary{}};
+          end_terms(t, a.extra);
+          return a;
+        };
+        for (int t = 0; t < len; ++t) {
+          auto [dc, prev, next, extra] = around(t);
           const ViscousRow lo = viscous_row(gas, dc, sigma[t]);
           const double a_lo = face_area[t], a_hi = face_area[t + 1];
           const double vn_lo = lo.normal, vn_hi = (4.0 / 3.0) * sigma[t + 1];
@@ -344,11 +352,7 @@ void solve_diagonal(const FlowConfig& cfg, double a0, const mesh::BlockMetrics& 
         }
         // Shear (w_0..2) and entropy (w_3): scalar Thomas algorithm.
         for (int t = 0; t < len; ++t) {
-          DiagonalCell& dc = line[t];
-          const DiagonalCell* prev = t > 0 ? &line[t - 1] : nullptr;
-          const DiagonalCell* next = t + 1 < len ? &line[t + 1] : nullptr;
-          CharBoundary extra;
-          end_terms(t, extra);
+          auto [dc, prev, next, extra] = around(t);
           const ViscousRow lo = viscous_row(gas, dc, sigma[t]),
                            hi = viscous_row(gas, dc, sigma[t + 1]);
           const double a_lo = face_area[t], a_hi = face_area[t + 1];

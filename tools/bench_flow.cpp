@@ -51,20 +51,13 @@ std::string largest_residuals(const solver::FlowSolver& flow,
   double best[5] = {0, 0, 0, 0, 0};
   mesh::Ijk where[5]{};
   std::size_t piece[5] = {0, 0, 0, 0, 0};
-  for (std::size_t l = 0; l < flow.blocks().size(); ++l) {
-    const mesh::Ijk& n = metrics[l].cells;
-    for (int k = 0; k < n[2]; ++k)
-      for (int j = 0; j < n[1]; ++j)
-        for (int i = 0; i < n[0]; ++i)
-          for (int e = 0; e < 5; ++e) {
-            const double r =
-                std::abs(flow.blocks()[l].res(i, j, k)[e]) / metrics[l].volume(i, j, k, 0);
-            if (r <= best[e]) continue;
-            best[e] = r;
-            where[e] = {i, j, k};
-            piece[e] = l;
-          }
-  }
+  bench::for_each_scaled_residual(flow, metrics,
+                                  [&](std::size_t l, int i, int j, int k, int e, double r) {
+                                    if (r <= best[e]) return;
+                                    best[e] = r;
+                                    where[e] = {i, j, k};
+                                    piece[e] = l;
+                                  });
   // Where the mass norm sits: shares of the sum of (R/V)^2 by wall-normal band and by i band
   // (i_lead: the plate's first cell; one piece along i assumed, as with 1 rank).
   const int jb[4] = {1, 4, 16, 1 << 30};

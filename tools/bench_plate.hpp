@@ -1,15 +1,16 @@
 #pragma once
-// The benchmark flat plate of the flow solver, shared by flapwing-bench-flow, flapwing-conv-study and the
-// pseudo-time convergence test (tests/solver_flow/test_pseudo_convergence.cpp): a box
-// [0, 1] x [0, 1] x [0, 0.5] of 32 x 96 x 64 cells (33 x 97 x 65 points, 196,608 cells), the
-// no-slip plate on y = 0 from x = 0 (or behind a symmetry lead-in), far field on the x and y
-// faces, symmetry planes at z = 0 and z = 0.5, first wall spacing 2e-4 with geometric
-// stretching; Re = 1e5 per unit length, M = 0.02, preconditioned, dual time stepping with
-// dt = 0.01 on a grid whose interior nodes wiggle sinusoidally.
+// The benchmark flat plate of the flow solver, shared by flapwing-bench-flow, flapwing-conv-study
+// and the pseudo-time convergence test (tests/solver_flow/test_pseudo_convergence.cpp): a box [0,
+// 1] x [0, 1] x [0, 0.5] of 32 x 96 x 64 cells (33 x 97 x 65 points, 196,608 cells), the no-slip
+// plate on y = 0 from x = 0 (or behind a symmetry lead-in), far field on the x and y faces,
+// symmetry planes at z = 0 and z = 0.5, first wall spacing 2e-4 with geometric stretching; Re = 1e5
+// per unit length, M = 0.02, preconditioned, dual time stepping with dt = 0.01 on a grid whose
+// interior nodes wiggle sinusoidally.
 #include <vector>
 
 #include "mesh/block.hpp"
 #include "solver/flow_config.hpp"
+#include "solver/flow_solver.hpp"
 
 namespace flapwing::bench {
 
@@ -39,5 +40,21 @@ inline constexpr double kWiggleAmplitude = 1e-3;
 void wiggle(std::vector<double>& x, const std::vector<double>& x0, double amp);
 // The amplitude of step s of the benchmark, amp sin(s / 2).
 double wiggle_amplitude(double amp, int step);
+
+// Calls fn(piece, i, j, k, e, |R_e / V|) for every equation e of every interior cell of the
+// local pieces (the residual the last iteration started from).
+template <class Fn>
+void for_each_scaled_residual(const solver::FlowSolver& flow,
+                              const std::vector<mesh::BlockMetrics>& metrics, Fn&& fn) {
+  for (std::size_t l = 0; l < flow.blocks().size(); ++l) {
+    const mesh::Ijk& n = metrics[l].cells;
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i)
+          for (int e = 0; e < 5; ++e)
+            fn(l, i, j, k, e,
+               std::abs(flow.blocks()[l].res(i, j, k)[e]) / metrics[l].volume(i, j, k, 0));
+  }
+}
 
 }  // namespace flapwing::bench

@@ -67,21 +67,14 @@ std::string largest_residual(const solver::FlowSolver& flow,
                              const std::vector<mesh::BlockMetrics>& metrics) {
   double best = 0.0;
   std::ostringstream o;
-  for (std::size_t l = 0; l < flow.blocks().size(); ++l) {
-    const mesh::Ijk& n = metrics[l].cells;
-    for (int k = 0; k < n[2]; ++k)
-      for (int j = 0; j < n[1]; ++j)
-        for (int i = 0; i < n[0]; ++i)
-          for (int e = 0; e < 5; ++e) {
-            const double r =
-                std::abs(flow.blocks()[l].res(i, j, k)[e]) / metrics[l].volume(i, j, k, 0);
-            if (r <= best) continue;
-            best = r;
-            o.str("");
-            o << "max |R/V| " << r << " piece " << l << " cell (" << i << ", " << j << ", " << k
-              << ") equation " << e;
-          }
-  }
+  bench::for_each_scaled_residual(flow, metrics,
+                                  [&](std::size_t l, int i, int j, int k, int e, double r) {
+                                    if (r <= best) return;
+                                    best = r;
+                                    o.str("");
+                                    o << "max |R/V| " << r << " piece " << l << " cell (" << i
+                                      << ", " << j << ", " << k << ") equation " << e;
+                                  });
   return o.str();
 }
 

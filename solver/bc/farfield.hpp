@@ -15,16 +15,27 @@
 
 namespace flapwing::solver {
 
-// qi: interior state, q_inf: free-stream state (absolute velocity), S: outward area vector,
-// vgn: grid volume flux x_t . S of the face, ur_floor: as for the Roe flux.
-inline Vec5 ghost_far_field(const GasModel& gas, const Vec5& qi, const Vec5& q_inf, const Vec3& S,
-                            double vgn, double ur_floor, bool precondition) {
+// The waves of the boundary face: the eigen-system of Gamma^-1 A_n frozen at the interior state
+// qi, for the outward area vector S, the grid volume flux vgn = x_t . S and the Ur floor.
+inline WeissSmithEigensystem far_field_waves(const GasModel& gas, const Vec5& qi, const Vec3& S,
+                                             double vgn, double ur_floor, bool precondition) {
   const double area = S.norm();
   const Vec3 n = S / area;
   const double u_rel = velocity(qi).dot(n) - vgn / area;
   const double ur = face_reference_velocity(gas, qi, u_rel, ur_floor, precondition);
-  const WeissSmithEigensystem es(gas, qi, n, u_rel, ur);
-  auto incoming = [](double lambda) { return lambda < 0.0 ? 1.0 : 0.0; };
+  return WeissSmithEigensystem(gas, qi, n, u_rel, ur);
+}
+
+// 1 for a wave that enters the domain (eigenvalue < 0 for the outward normal), else 0.
+inline double incoming(double lambda) {
+  return lambda < 0.0 ? 1.0 : 0.0;
+}
+
+// qi: interior state, q_inf: free-stream state (absolute velocity), S: outward area vector,
+// vgn: grid volume flux x_t . S of the face, ur_floor: as for the Roe flux.
+inline Vec5 ghost_far_field(const GasModel& gas, const Vec5& qi, const Vec5& q_inf, const Vec3& S,
+                            double vgn, double ur_floor, bool precondition) {
+  const WeissSmithEigensystem es = far_field_waves(gas, qi, S, vgn, ur_floor, precondition);
   return qi +
          es.apply(q_inf - qi, incoming(es.convective()), incoming(es.plus()), incoming(es.minus()));
 }

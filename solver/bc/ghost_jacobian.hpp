@@ -36,12 +36,7 @@ inline Mat5 ghost_symmetry_jacobian(const Vec3& S) {
 // projects onto the incoming preconditioned waves. Exact derivative at Q_i = Q_inf.
 inline Mat5 ghost_far_field_jacobian(const GasModel& gas, const Vec5& qi, const Vec3& S, double vgn,
                                      double ur_floor, bool precondition) {
-  const double area = S.norm();
-  const Vec3 n = S / area;
-  const double u_rel = velocity(qi).dot(n) - vgn / area;
-  const double ur = face_reference_velocity(gas, qi, u_rel, ur_floor, precondition);
-  const WeissSmithEigensystem es(gas, qi, n, u_rel, ur);
-  auto incoming = [](double lambda) { return lambda < 0.0 ? 1.0 : 0.0; };
+  const WeissSmithEigensystem es = far_field_waves(gas, qi, S, vgn, ur_floor, precondition);
   const double f0 = incoming(es.convective()), fp = incoming(es.plus()), fm = incoming(es.minus());
   Mat5 j;
   for (int k = 0; k < 5; ++k) j.col(k) = Vec5::Unit(k) - es.apply(Vec5::Unit(k), f0, fp, fm);
