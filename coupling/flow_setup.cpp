@@ -95,4 +95,18 @@ long last_step(const io::Settings& s) {
   return std::max(1L, std::lround(periods / (f * time_step(s))));
 }
 
+StepOptions step_options(const io::Settings& s) {
+  StepOptions o;
+  o.max_iterations = int(s.integer("pseudo.max_iterations"));
+  o.drop = s.real("pseudo.drop");
+  o.max_subiterations = int(s.integer("coupling.max_subiterations"));
+  o.tolerance = s.real("coupling.tolerance");
+  o.fluid_drop = s.real("coupling.fluid_drop");
+  o.linear_predictor = s.text("coupling.predictor") == "linear";
+  o.log_subiterations = s.flag("coupling.log_subiterations");
+  const auto c = s.vec3("loads.moment_centre");
+  o.moment_centre = solver::Vec3(c[0], c[1], c[2]) / scales(s).length;
+  return o;
+}
+
 }  // namespace flapwing::coupling

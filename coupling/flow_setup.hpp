@@ -8,12 +8,26 @@ namespace flapwing::coupling {
 
 solver::FlowConfig flow_config(const io::Settings& s);
 
+// The settings a physical step of the moving wing reads (coupling/wing_coupling.cpp), typed
+// once: pseudo-time iteration, sub-iterations, predictor, the moment centre (non-dimensional).
+struct StepOptions {
+  int max_iterations;          // pseudo.max_iterations
+  double drop;                 // pseudo.drop, decades
+  int max_subiterations;       // coupling.max_subiterations
+  double tolerance;            // coupling.tolerance (interface residual)
+  double fluid_drop;           // coupling.fluid_drop, decades
+  bool linear_predictor;       // coupling.predictor = "linear"
+  bool log_subiterations;      // coupling.log_subiterations
+  solver::Vec3 moment_centre;  // loads.moment_centre over the reference length
+};
+StepOptions step_options(const io::Settings& s);
+
 // Reference scales from the [flow] settings.
 struct Scales {
-  double length;    // L, m (grid units)
-  double velocity;  // U, m/s
-  double density;   // rho, kg/m^3
-  double time() const { return length / velocity; }                    // s
+  double length;                                     // L, m (grid units)
+  double velocity;                                   // U, m/s
+  double density;                                    // rho, kg/m^3
+  double time() const { return length / velocity; }  // s
   double force() const { return density * velocity * velocity * length * length; }  // N
 };
 Scales scales(const io::Settings& s);

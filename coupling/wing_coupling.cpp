@@ -59,7 +59,7 @@ double relative_residual(const Eigen::VectorXd& x, const Eigen::VectorXd& xt) {
 }  // namespace
 
 WingCoupling::WingCoupling(CaseSetup& setup, solver::FlowSolver& flow, const mesh::Comm& comm)
-    : setup_(setup), flow_(flow), comm_(comm) {
+    : setup_(setup), flow_(flow), comm_(comm), options_(step_options(setup.settings)) {
   const io::Settings& s = setup.settings;
   const Scales sc = scales(s);
   length_ = sc.length;
@@ -195,13 +195,10 @@ Eigen::VectorXd WingCoupling::gathered_beam_loads(const std::vector<solver::Wall
 }
 
 CoupledStep WingCoupling::step(double t, double dt, std::ostream* log) {
-  const io::Settings& s = setup_.settings;
-  const int max_iter = int(s.integer("pseudo.max_iterations"));
-  const double drop = s.real("pseudo.drop");
-  const solver::Vec3 about = [&]() -> solver::Vec3 {
-    const auto c = s.vec3("loads.moment_centre");
-    return solver::Vec3(c[0], c[1], c[2]) / length_;
-  }();
+  const StepOptions& o = options_;
+  const int max_iter = o.max_iterations;
+  const double drop = o.drop;
+  const solver::Vec3& about = o.moment_centre;
   CoupledStep out;
   if (moving_ && !beam_) stage_grid(t + dt, dt, nullptr);
   if (!beam_) {  // a wing at rest or in prescribed rigid motion: one fluid solve
@@ -224,11 +221,11 @@ CoupledStep WingCoupling::step(double t, double dt, std::ostream* log) {
     return out;
   }
   // Flexible wing: implicit coupling sub-iterations.
-  const int max_sub = int(s.integer("coupling.max_subiterations"));
-  const double tol = s.real("coupling.tolerance");
-  const double fluid_drop = s.real("coupling.fluid_drop");
+  const int max_sub = o.max_subiterations;
+  const double tol = o.tolerance;
+  const double fluid_drop = o.fluid_drop;
   Eigen::VectorXd x = x_n_;
-  if (ale_->steps() >= 2 && s.text("coupling.predictor") == "linear") x = 2.0 * x_n_ - x_nm1_;
+  if (ale_->steps() >= 2 && o.linear_predictor) x = 2.0 * x_n_ - x_nm1_;
   double r0 = 0.0;
   std::vector<beam::Vec3> bx;
   std::vector<beam::Mat3> bR;
@@ -262,7 +259,7 @@ CoupledStep WingCoupling::step(double t, double dt, std::ostream* log) {
       const Eigen::VectorXd xt =
           beam_interface_vector(motion_, t + dt, length_, beam_->reference(), tr.x, tr.R);
       const double res = relative_residual(x, xt);
-      if (log && s.flag("coupling.log_subiterations"))
+      if (log && o.log_subiterations)
         *log << "    sub-iteration " << k << ": pseudo " << rep.iterations << ", fluid drop "
              << std::setprecision(3) << out.fluid_drop << ", |x| " << x.norm() << ", |x~| "
              << xt.norm() << ", residual " << res << ", |f| " << f.norm() << " N, beam Newton "

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "coupling/accelerator.hpp"
+#include "coupling/flow_setup.hpp"
 #include "coupling/setup.hpp"
 #include "coupling/transfer.hpp"
 #include "coupling/wing_beam.hpp"
@@ -83,6 +84,7 @@ class WingCoupling {
   CaseSetup& setup_;
   solver::FlowSolver& flow_;
   mesh::Comm comm_;
+  StepOptions options_;                       // the settings of a step, read once
   double length_, force_scale_, time_scale_;  // reference length m, force N, time s
   bool moving_ = false;
   mesh::RigidMotion motion_;

@@ -25,7 +25,7 @@ flapwing_add_test(NAME coupling_accelerators SOURCES test_accelerators.cpp
 flapwing_add_test(NAME coupling_flow_setup SOURCES test_flow_setup.cpp
                   LIBS flapwing::coupling LABELS unit)
 
-# The moving wing (issue 6): the three Heathcote examples shortened on the coarse grid, and the
+# The moving wing: the three Heathcote examples shortened on the coarse grid, and the
 # flexible wing's restart and rank-count regression.
 foreach(ex heathcote-rigid heathcote-flexible pitch-plunge)
   add_test(NAME example_${ex}

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regression (issue 6): the flexible Heathcote wing on the coarse grid, shortened to 4 steps
+# Regression: the flexible Heathcote wing on the coarse grid, shortened to 4 steps
 # with IQN-ILS reusing past steps. A run restarted at step 2 continues the history of the
 # uninterrupted run (to 1e-10) and ends in the same checkpoint (grid levels, beam, accelerator,
 # RBF centres: bit for bit); 1 and 2 ranks give the same history to 1e-10 (fixed pieces).

@@ -1,4 +1,4 @@
-// Discrete GCL in pure geometry (issue 5): face swept volumes and the BDF2 face grid flux
+// Discrete GCL in pure geometry: face swept volumes and the BDF2 face grid flux
 // against the cell volumes of mesh/metrics, and the rigid motion's exact velocities.
 #include <catch2/catch.hpp>
 #include <cmath>

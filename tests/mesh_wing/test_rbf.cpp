@@ -102,7 +102,7 @@ TEST_CASE("rbf: mirror images keep the symmetry plane", "[unit]") {
 }
 
 TEST_CASE("deform: 1 c tip deflection and 10 deg twist on the medium wing grid", "[verification]") {
-  // Acceptance (issue 5): every cell stays positive; the wall is within the tolerance.
+  // Acceptance: every cell stays positive; the wall is within the tolerance.
   const auto ref = mesh::make_wing_grid(mesh::wing_grid_spec(mesh::WingLevel::Medium));
   mesh::DeformOptions o;
   o.support_radius = 0.5;  // 5 c

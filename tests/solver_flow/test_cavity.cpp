@@ -216,7 +216,7 @@ TEST_CASE("flow: lid-driven cavity at Re = 100 matches Ghia et al. (1982)", "[fl
   // 10.0 decades below it (the energy residual, H times that of the mass equation, whose
   // pressure dissipation sees the absolute pressure's round-off). Without impermeable walls it
   // stalled at 5.75 decades (a residual of 1.150e-4 from iteration 450 on: the isothermal
-  // ghosts leak 3.5e-9 of mass, solver/README.md branch cav). Measured max |u - Ghia| 0.0033,
+  // ghosts leak 3.5e-9 of mass). Measured max |u - Ghia| 0.0033,
   // max |v - Ghia| 0.0071 (the same with and without).
   const auto r = run_cavity(100.0, 32, 0.0, 2000, 9.0, 10.0, 1);
   CHECK(r.drop >= 9.0);
@@ -227,7 +227,7 @@ TEST_CASE("flow: lid-driven cavity at Re = 100 matches Ghia et al. (1982)", "[fl
 // 64 x 64 cells clustered to all walls (tanh, beta = 1.2). Measured: 3650 iterations to 5.05
 // decades below the peak, 141 s on a shared core (viscous time-step weight 0.5; with the full
 // viscous radius, w = 1: 6000 iterations, the limit, 4.49 decades); max |u - Ghia| 0.0045,
-// max |v - Ghia| 0.0122. Impermeable walls (branch cav): the same 3650 iterations (5.06
+// max |v - Ghia| 0.0122. Impermeable walls: the same 3650 iterations (5.06
 // decades) and Ghia errors; in 8000 iterations 9.67 decades (0.0026 per iteration, still
 // falling) against a floor of 7.5e-5 at 6.53 decades with the ghost-state wall flux.
 TEST_CASE("flow: lid-driven cavity at Re = 1000 matches Ghia et al. (1982)",

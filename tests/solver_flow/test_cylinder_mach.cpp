@@ -9,7 +9,7 @@
 //
 // Two CI cases: ur_epsilon = 1 (Ur >= U_inf, the FlowConfig default) and the issue's 1e-3 with
 // the stagnation floor FlowConfig::ur_stagnation = 1 and a CFL ramp (below). With 1e-3 alone the
-// AF-ADI diverges at CFL 10 (solver/README.md, branch eps): at M = 0.1 the first update raises
+// AF-ADI diverges at CFL 10: at M = 0.1 the first update raises
 // the residual 581 -> 2.75e4, non-physical at cell (1, 3, 1) in iteration 2; CFL 5 converges at
 // M 0.1 / 0.01 (2446 / 1714 iterations to 8 decades; M 0.001: 7.62 decades in 3000); CFL 10
 // needs eps >= 0.7. Measured with eps = 1, CFL 10: 625 / 618 / 618 iterations to 8 decades;
@@ -221,10 +221,10 @@ TEST_CASE("flow: preconditioned cylinder flow is Mach independent", "[flow][cyli
 // The issue's floor eps = 1e-3 (FlowConfig::ur_epsilon defaults to 1). Alone, the AF-ADI diverges
 // at CFL 10 (M = 0.1, iteration 2; also with entropy_fix_convective = 0.1, first order, a CFL ramp,
 // the diagonal operator or the j, i, k factor order; CFL 5 converges at M = 0.1 and 0.01 only):
-// an unstable entropy mode at the rear stagnation point, where Ur = |u| -> 0 (solver/README.md,
-// branch eps). With the stagnation floor Ur >= sqrt(2 |p - p_inf| / rho) (FlowConfig::ur_stagnation
-// = 1) and a CFL ramp 1 -> 10 over 100 iterations (the floor is zero in the uniform start) it
-// passes the same criteria as eps = 1 (CYL_STAG=0 CYL_RAMP=0: the failing set-up).
+// an unstable entropy mode at the rear stagnation point, where Ur = |u| -> 0. With the stagnation
+// floor Ur >= sqrt(2 |p - p_inf| / rho) (FlowConfig::ur_stagnation = 1) and a CFL ramp 1 -> 10 over
+// 100 iterations (the floor is zero in the uniform start) it passes the same criteria as eps = 1
+// (CYL_STAG=0 CYL_RAMP=0: the failing set-up).
 TEST_CASE("flow: preconditioned cylinder with the default Ur floor", "[flow][cylinder]") {
   mach_independence(1e-3, 10.0, 1.0, 100);
 }

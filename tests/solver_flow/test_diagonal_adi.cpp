@@ -78,8 +78,8 @@ void compare(const Converged& a, const Converged& b, double* dp, double* du, dou
 // impermeable walls, M 0.05, CFL 10), 800 iterations with each operator: all three reach the
 // round-off floor 10.0 decades below the peak after about 700 (residual 6.1-6.5e-9, the energy
 // equation; ~1.6 s each). Without FlowConfig::impermeable_walls (CAV_IMPERMEABLE=0) they stall
-// at 5.75-5.8 decades: the isothermal ghosts leak mass (solver/README.md, branch cav).
-// Measured differences from the block operator (branch cav; the same with and without the
+// at 5.75-5.8 decades: the isothermal ghosts leak mass.
+// Measured differences from the block operator (the same with and without the
 // switch): diagonal: velocity 1.3e-6, pressure about its mean 4.1e-6 rho U^2, temperature
 // 5.5e-10; the mean pressure itself differs by 2.4e-3 rho U^2 (8e-6 of p): with impermeable
 // walls the mass residuals of a closed domain sum to zero, so R = 0 leaves the mass (the
@@ -99,8 +99,8 @@ TEST_CASE("flow: diagonal AF-ADI converges to the block operator's cavity soluti
                               ? std::atoi(flapwing::test::param("CAV_IMPERMEABLE")) != 0
                               : true;
   const double p0 = cfg.gas.free_stream_pressure();
-  // op 2: the block operator with its factors in the order k, j, i (FlowConfig::sweep_order,
-  // solver/README.md branch conv3): another factorisation error, the same fixed point.
+  // op 2: the block operator with its factors in the order k, j, i (FlowConfig::sweep_order):
+  // another factorisation error, the same fixed point.
   Converged res[3];
   const char* name[3] = {"block", "diagonal", "block k, j, i"};
   for (int op = 0; op < 3; ++op) {

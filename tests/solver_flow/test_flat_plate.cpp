@@ -13,7 +13,7 @@
 // ~15 s), max |c_f / Blasius - 1| = 0.0146 (at x = 1; 0.0015 at x = 0.1, growing downstream;
 // with the far field at y = 0.25 instead: 0.027). With the issue's ur_epsilon = 1e-3
 // (FlowConfig::ur_epsilon defaults to 1) alone the preconditioned AF-ADI does not converge
-// (branch eps: 3000 iterations, 1.62 decades, c_f 4.3 % off at CFL 10; CFL 5: 1.98 decades,
+// (3000 iterations, 1.62 decades, c_f 4.3 % off at CFL 10; CFL 5: 1.98 decades,
 // 1.55 %; CFL 2: 1.34 decades, 15 %); with the stagnation floor ur_stagnation = 1: ~3.5 decades
 // in 3000 iterations, 4.88 in 6000, c_f 1.14 % (hidden [.long] case). Knobs: PLATE_ITER,
 // PLATE_CFL, PLATE_NOPREC=1, PLATE_EPS, PLATE_STAG, PLATE_RAMP=<iterations> (CFL ramp from 1),
@@ -115,9 +115,8 @@ TEST_CASE("flow: laminar flat plate skin friction matches Blasius", "[flow][plat
   flat_plate(1.0);
 }
 
-// eps = 1e-3 with the stagnation floor FlowConfig::ur_stagnation = 1 (solver/README.md, branch
-// eps): 6000 iterations, 4.88 decades, c_f 1.14 % off, ~55 s (hidden: [.long],
-// tools/verify_flow.sh).
+// eps = 1e-3 with the stagnation floor FlowConfig::ur_stagnation = 1: 6000 iterations, 4.88
+// decades, c_f 1.14 % off, ~55 s (hidden: [.long], tools/verify_flow.sh).
 TEST_CASE("flow: laminar flat plate with the default Ur floor", "[.long][flow][plate]") {
   flat_plate(1e-3, 1.0, 6000);
 }

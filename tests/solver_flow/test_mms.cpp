@@ -493,7 +493,7 @@ TEST_CASE("flow: MMS solution second order on 8/16 - Navier-Stokes Re 20 - chara
 // [.mms64] cases below); here 8/16/32 with kappa = -1 (its orders approach 2 from below; kappa =
 // 1/3 gives 2.2-2.4 and kappa = 0 2.4-2.55 on 16/32) and a band of 0.3 on the finest pair 16/32,
 // which still rejects a first-order boundary closure (1.05-1.37 with test::wiggle). Measured
-// (2026-12-15, branch mms2), 16/32: p 2.083, u 1.883, v 1.756, w 1.941, T 1.848 (8/16: 1.84 2.04
+//, 16/32: p 2.083, u 1.883, v 1.756, w 1.941, T 1.848 (8/16: 1.84 2.04
 // 1.61 1.60 1.41); ~30 s on an idle core, 5-6 min on a shared one. v is pre-asymptotic, not a
 // regression: its order rises to 1.916 on 32/64 ([.mms64]), and the 1.97 that this case had
 // when it was written (band 0.2; 1.99 1.95 1.97 1.99 1.84) comes back exactly with the ghost-cell
@@ -531,10 +531,9 @@ TEST_CASE("flow: MMS three grids 16-32-64 per block - Navier-Stokes", "[.mms64][
   check_orders(true, {16, 32, 64}, -1.0, 0.1, 200.0, 8.0);
 }
 
-// Re = 20 (branch mms2, 2026-12-15; solver/README.md "MMS boundary closure (branch mms2, session
-// 8)"). With the Dirichlet closure (both ghost layers exact, all five variables on every face) the
-// pressure order on 16/32 is 1.49 (u 1.83, v 1.79, w 2.05, T 1.99; 8/16: 1.72 2.07 1.81 2.04
-// 1.91). Two causes (branch mms, README section "MMS at Re = 20"):
+// Re = 20. With the Dirichlet closure (both ghost layers exact, all five variables on every face)
+// the pressure order on 16/32 is 1.49 (u 1.83, v 1.79, w 2.05, T 1.99; 8/16: 1.72 2.07 1.81 2.04
+// 1.91). Two causes:
 //  1. The Dirichlet closure over-specifies the viscous problem: the O(h^2) net boundary-flux
 //     defect of kappa = -1 (mass: 8.4e-4 / 2.1e-4 on 16/32) has to be absorbed by a pressure level
 //     whose response to a mass imbalance grows like h^-1/2 (level error ~h^1.5; "inviscid" floors:

@@ -1,12 +1,12 @@
-// Pseudo-time convergence of the dual-time AF-ADI on issue 4's benchmark flat plate
+// Pseudo-time convergence of the dual-time AF-ADI on the benchmark flat plate
 // (tools/bench_plate.hpp: Re = 1e5 per unit length, M = 0.02, deforming grid, dt = 0.01) at half
 // size (16 x 48 x 32 cells, first wall spacing 4e-4): the sub-iterations each physical step needs
 // for a two-decade drop of the residual, each equation over its free-stream flux scale
 // (solver::ResidualNorm::Scaled; the plain total is 6250 x the mass residual at M 0.02).
-// Reference (issue 4): NASA CFL3D on this configuration drops 0.05-0.3 decades per single-grid
+// Reference: NASA CFL3D on this configuration drops 0.05-0.3 decades per single-grid
 // sub-iteration, i.e. it needs at least 2 / 0.3 = 6.7 sub-iterations for two decades. The
 // benchmark's pseudo-time settings (wall-normal factor last, CFL 60, unsteady floor length 0.05;
-// solver/README.md, session 9) need 3 at full size and here with Anderson depth 3, 4 here without;
+// tools/FIGURES.md) need 3 at full size and here with Anderson depth 3, 4 here without;
 // the recorded ones (i-j-k factors, CFL 20, floor length 1) need more than 20, so the test fails if
 // the iteration falls back into the anchor's band. On 2 ranks (two pieces, explicit interface)
 // the same bounds hold (measured 3 3 3 and 4 4 4, as on 1 rank).
