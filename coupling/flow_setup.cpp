@@ -70,15 +70,32 @@ solver::FlowConfig flow_config(const io::Settings& s) {
   return c;
 }
 
+namespace {
+
+// motion.frequency, which `key` = `value` needs: InputError when there is no prescribed motion.
+double needed_frequency(const io::Settings& s, const std::string& key, const std::string& value) {
+  const double f = s.real("motion.frequency");
+  if (!(f > 0.0))
+    throw InputError("settings: '" + key + "' = " + value +
+                     " needs a prescribed motion ('motion.frequency' > 0; it is " +
+                     std::to_string(f) + ")");
+  return f;
+}
+
+// The schema's default of a number key.
+double schema_default(const std::string& key) {
+  for (const io::KeySpec& k : io::settings_schema())
+    if (k.key == key) return std::stod(k.def);
+  throw InputError("settings: no key '" + key + "' in the schema");
+}
+
+}  // namespace
+
 double time_step(const io::Settings& s) {
   const long n = s.integer("time.steps_per_period");
   if (n == 0) return s.real("time.dt");
-  const double f = s.real("motion.frequency");
-  if (!(f > 0.0))
-    throw InputError("settings: 'time.steps_per_period' = " + std::to_string(n) +
-                     " needs a prescribed motion ('motion.frequency' > 0; it is " +
-                     std::to_string(f) + ")");
-  if (s.real("time.dt") != 0.01)  // the schema default
+  const double f = needed_frequency(s, "time.steps_per_period", std::to_string(n));
+  if (s.real("time.dt") != schema_default("time.dt"))
     throw InputError("settings: 'time.steps_per_period' = " + std::to_string(n) +
                      " and 'time.dt' = " + std::to_string(s.real("time.dt")) +
                      " both set the time step: remove one of them");
@@ -88,10 +105,7 @@ double time_step(const io::Settings& s) {
 long last_step(const io::Settings& s) {
   const double periods = s.real("time.periods");
   if (periods == 0.0) return s.integer("time.steps");
-  const double f = s.real("motion.frequency");
-  if (!(f > 0.0))
-    throw InputError("settings: 'time.periods' = " + std::to_string(periods) +
-                     " needs a prescribed motion ('motion.frequency' > 0)");
+  const double f = needed_frequency(s, "time.periods", std::to_string(periods));
   return std::max(1L, std::lround(periods / (f * time_step(s))));
 }
 
