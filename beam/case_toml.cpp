@@ -19,13 +19,21 @@ void check_keys(const toml::table& t, const std::string& name, const std::set<st
   }
 }
 
+namespace {
+// The node of `key` in table `name`; nullptr when it is absent and may be (a fallback exists),
+// an error naming the key when it is absent and may not.
+const toml::node* find_key(const toml::table& t, const std::string& key, const std::string& name,
+                           const std::string& src, bool optional) {
+  const toml::node* n = t.get(key);
+  if (!n && !optional) fail(src, "missing key '" + name + "." + key + "'");
+  return n;
+}
+}  // namespace
+
 double get_double(const toml::table& t, const std::string& key, const std::string& name,
                   const std::string& src, const double* fallback) {
-  const toml::node* n = t.get(key);
-  if (!n) {
-    if (fallback) return *fallback;
-    fail(src, "missing key '" + name + "." + key + "'");
-  }
+  const toml::node* n = find_key(t, key, name, src, fallback != nullptr);
+  if (!n) return *fallback;
   const auto v = n->value<double>();
   if (!v || !std::isfinite(*v)) fail(src, "'" + name + "." + key + "' must be a number");
   return *v;
@@ -54,11 +62,8 @@ Vec3 to_vec3(const toml::node& n, const std::string& name, const std::string& sr
 
 Vec3 get_vec3(const toml::table& t, const std::string& key, const std::string& name,
               const std::string& src, const Vec3* fallback) {
-  const toml::node* n = t.get(key);
-  if (!n) {
-    if (fallback) return *fallback;
-    fail(src, "missing key '" + name + "." + key + "'");
-  }
+  const toml::node* n = find_key(t, key, name, src, fallback != nullptr);
+  if (!n) return *fallback;
   return to_vec3(*n, name + "." + key, src);
 }
 

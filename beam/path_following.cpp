@@ -9,12 +9,6 @@
 namespace flapwing::beam {
 
 namespace {
-double free_norm(const Structure& st, const Eigen::VectorXd& r) {
-  double s = 0.0;
-  for (int i = 0; i < st.dofs(); ++i)
-    if (!st.fixed(i)) s += r[i] * r[i];
-  return std::sqrt(s);
-}
 
 // Dot product over the free translational DOFs (the arc-length metric).
 double translation_dot(const Structure& st, const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
@@ -22,11 +16,6 @@ double translation_dot(const Structure& st, const Eigen::VectorXd& a, const Eige
   for (int i = 0; i < st.dofs(); ++i)
     if (!st.fixed(i) && i % kNodeDofs < 3) s += a[i] * b[i];
   return s;
-}
-
-void zero_fixed(const Structure& st, Eigen::VectorXd& r) {
-  for (int i = 0; i < st.dofs(); ++i)
-    if (st.fixed(i)) r[i] = 0.0;
 }
 
 // Assembles and factorises the tangent at s (constrained rows by identity); f_int, the

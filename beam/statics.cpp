@@ -6,21 +6,6 @@
 
 namespace flapwing::beam {
 
-namespace {
-double free_norm(const Structure& st, const Eigen::VectorXd& r) {
-  double s = 0.0;
-  for (int i = 0; i < st.dofs(); ++i)
-    if (!st.fixed(i)) s += r[i] * r[i];
-  return std::sqrt(s);
-}
-
-void zero_fixed(const Structure& st, Eigen::VectorXd& r) {
-  for (int i = 0; i < st.dofs(); ++i)
-    if (st.fixed(i)) r[i] = 0.0;
-}
-
-}  // namespace
-
 double roundoff_floor(const BandMatrix& K, const BeamState& s) {
   double kmax = 0.0, xmax = 1e-300;
   for (int i = 0; i < K.size(); ++i) kmax = std::max(kmax, std::abs(K(i, i)));

@@ -4,6 +4,7 @@
 // displacement control (Batoz & Dhatt 1979) and Crisfield's (1981) cylindrical arc-length
 // method for paths with limit points and snap-backs.
 #include <Eigen/Dense>
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -30,6 +31,18 @@ struct StaticResult {
 
 // Newton stops when |r| <= max(tolerance * scale, floor): floor is the round-off level of the
 // residual, 8 eps max|K_ii| max|x| (positions are stored absolutely, so the stiffest DOF
+// |r| over the free (unconstrained) DOFs of st, and r with its constrained DOFs set to zero.
+inline double free_norm(const Structure& st, const Eigen::VectorXd& r) {
+  double s = 0.0;
+  for (int i = 0; i < st.dofs(); ++i)
+    if (!st.fixed(i)) s += r[i] * r[i];
+  return std::sqrt(s);
+}
+inline void zero_fixed(const Structure& st, Eigen::VectorXd& r) {
+  for (int i = 0; i < st.dofs(); ++i)
+    if (st.fixed(i)) r[i] = 0.0;
+}
+
 // turns their round-off into force noise).
 double roundoff_floor(const BandMatrix& K, const BeamState& s);
 

@@ -160,14 +160,14 @@ int main(int argc, char** argv) {
   app.add_option("--iterations", o.iterations, "pseudo-iterations per step")->capture_default_str();
   app.add_option("--cfl", o.cfl, "pseudo-time CFL")->capture_default_str();
   app.add_option("--dt", o.dt, "physical time step")->capture_default_str();
+  app.add_flag("--steady", o.steady, "steady (no physical time term)");
   app.add_option("--mach", o.mach, "free-stream Mach number")->capture_default_str();
   app.add_option("--ur-epsilon", o.ur_epsilon, "Ur floor eps U_inf")->capture_default_str();
+  app.add_flag("--no-precondition", o.no_precondition, "standard Roe (Ur = c)");
   app.add_option("--scale", o.scale, "divide the cell counts by this")->capture_default_str();
   app.add_option("--bi", o.blocks[0], "blocks along x (explicit interfaces)");
   app.add_option("--bj", o.blocks[1], "blocks along y (wall normal)");
   app.add_option("--verbose", o.verbose, "print every n-th iteration (0: none)");
-  app.add_flag("--steady", o.steady, "steady (no physical time term)");
-  app.add_flag("--no-precondition", o.no_precondition, "standard Roe (Ur = c)");
   app.add_flag("--first-order", o.first_order, "first-order residual");
   app.add_flag("--euler", o.euler, "inviscid");
   app.add_flag("--no-implicit-viscous", o.no_implicit_viscous, "no viscous Jacobians");
