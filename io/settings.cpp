@@ -104,14 +104,7 @@ std::string describe(const toml::node& n) {
 }  // namespace
 
 // A converted value (the fields of Settings::Value that convert fills).
-struct Converted {
-  double number = 0.0;
-  bool boolean = false;
-  std::string str;
-  std::array<double, 3> vec{0, 0, 0};
-  std::vector<std::string> strs;  // StringList
-  std::vector<double> list;       // RealList
-};
+using Converted = SettingValue;
 
 // Converts one TOML node to a checked value of `spec`; `where` prefixes every message.
 static void convert(const toml::node& n, const KeySpec& spec, const std::string& where,
@@ -141,6 +134,10 @@ static void convert(const toml::node& n, const KeySpec& spec, const std::string&
       for (const auto& c : spec.choices) allowed += (allowed.empty() ? "" : ", ") + c;
       throw InputError(at + " = \"" + x + "\" is not one of: " + allowed);
     }
+  };
+  auto array_of = [&](const toml::node& node) -> const toml::array& {
+    if (const toml::array* a = node.as_array()) return *a;
+    throw bad_type();
   };
   switch (spec.type) {
     case KeyType::Real:
@@ -182,42 +179,24 @@ static void convert(const toml::node& n, const KeySpec& spec, const std::string&
       }
       throw bad_type();
     case KeyType::StringList:
-      if (const toml::array* a = n.as_array()) {
-        out.strs.clear();
-        for (const toml::node& e : *a) {
-          if (!e.is_string()) throw bad_type();
-          out.strs.push_back(*e.value<std::string>());
-          check_choice(out.strs.back());
-        }
-        return;
+      out.strs.clear();
+      for (const toml::node& e : array_of(n)) {
+        if (!e.is_string()) throw bad_type();
+        out.strs.push_back(*e.value<std::string>());
+        check_choice(out.strs.back());
       }
-      throw bad_type();
+      return;
     case KeyType::RealList:
-      if (const toml::array* a = n.as_array()) {
-        out.list.clear();
-        for (const toml::node& e : *a) {
-          auto v = e.value<double>();
-          if (!v || !(e.is_floating_point() || e.is_integer())) throw bad_type();
-          out.list.push_back(*v);
-          check_range(*v);
-        }
-        return;
+      out.list.clear();
+      for (const toml::node& e : array_of(n)) {
+        auto v = e.value<double>();
+        if (!v || !(e.is_floating_point() || e.is_integer())) throw bad_type();
+        out.list.push_back(*v);
+        check_range(*v);
       }
-      throw bad_type();
+      return;
   }
 }
-
-namespace {
-void store(const Converted& c, double& number, bool& boolean, std::string& str,
-           std::array<double, 3>& vec, std::vector<std::string>& strs, std::vector<double>& list) {
-  number = c.number;
-  boolean = c.boolean;
-  str = c.str;
-  vec = c.vec;
-  strs = c.strs;
-  list = c.list;
-}
-}  // namespace
 
 Settings Settings::parse(const std::string& toml_text, const std::string& source,
                          const std::vector<std::string>& overrides) {
@@ -236,9 +215,7 @@ Settings Settings::parse(const std::string& toml_text, const std::string& source
     v.key = spec.key;
     v.type = spec.type;
     const toml::table def = toml::parse("v = " + spec.def);
-    Converted c;
-    convert(*def.get("v"), spec, "schema default", c);
-    store(c, v.number, v.boolean, v.str, v.vec, v.strs, v.list);
+    convert(*def.get("v"), spec, "schema default", v);
     out.values_.push_back(v);
   }
   auto assign = [&](const std::string& key, const toml::node& n, const std::string& where) {
@@ -246,9 +223,9 @@ Settings Settings::parse(const std::string& toml_text, const std::string& source
     if (!spec) throw InputError(unknown_key(where, key));
     for (Value& v : out.values_)
       if (v.key == key) {
-        Converted c{v.number, v.boolean, v.str, v.vec, v.strs, v.list};
+        Converted c = v;  // v changes only when the conversion succeeds
         convert(n, *spec, where, c);
-        store(c, v.number, v.boolean, v.str, v.vec, v.strs, v.list);
+        static_cast<SettingValue&>(v) = c;
       }
   };
   // Every leaf of the document must be a known key.

@@ -28,6 +28,16 @@ struct KeySpec {
 // The schema of every setting flapwing knows (io/settings_schema.cpp).
 const std::vector<KeySpec>& settings_schema();
 
+// The value of one setting, in the field of its type.
+struct SettingValue {
+  double number = 0.0;
+  bool boolean = false;
+  std::string str;
+  std::array<double, 3> vec{0, 0, 0};
+  std::vector<std::string> strs;  // StringList
+  std::vector<double> list;       // RealList
+};
+
 class Settings {
  public:
   // Parses `toml_text` (named `source` in messages), applies `overrides` ("a.b=value", the value
@@ -49,15 +59,9 @@ class Settings {
   static std::string schema_markdown();
 
  private:
-  struct Value {
+  struct Value : SettingValue {
     std::string key;
     KeyType type;
-    double number = 0.0;
-    bool boolean = false;
-    std::string str;
-    std::array<double, 3> vec{0, 0, 0};
-    std::vector<std::string> strs;  // StringList
-    std::vector<double> list;       // RealList
   };
   const Value& find(std::string_view key, KeyType type) const;
   std::vector<Value> values_;  // schema order

@@ -224,6 +224,22 @@ def plane(run, y, source=None):
 # Pictures
 
 
+def section_picture(run, y, t, array, preset, lo, hi, title, text, path):
+    """The picture of a point array on the plane at span y at time t, with the wing's outline and
+    a caption, saved to path (its range recorded); returns what save() returns."""
+    v = new_view()
+    s = plane(run, y)
+    d = pv.Show(s, v)
+    colour(d, v, array, "POINTS", preset, lo, hi, title)
+    wing_outline(run, v, y)
+    caption(v, text)
+    section_view(run, v, y)
+    record_range(path, s, array, t)
+    saved = save(v, path, t)
+    pv.Delete(v)
+    return saved
+
+
 def vorticity(run, a):
     run.need("VorticitySpan")
     out = []
@@ -233,19 +249,12 @@ def vorticity(run, a):
         row = []
         for f in a.spans:
             y = run.span_y(f)
-            v = new_view()
-            s = plane(run, y)
-            d = pv.Show(s, v)
-            colour(d, v, "VorticitySpan", "POINTS", VORTICITY_MAP, -a.vorticity_range,
-                   a.vorticity_range, "spanwise vorticity [1/s] (> 0: clockwise in this view)")
-            wing_outline(run, v, y)
-            caption(v, f"spanwise vorticity, {100 * f:.0f} % span, {when}")
-            section_view(run, v, y)
             path = os.path.join(a.out, f"vorticity_s{100 * f:.0f}_t{phase:.2f}.png")
-            record_range(path, s, "VorticitySpan", t)
-            out.append(save(v, path, t))
+            out.append(section_picture(
+                run, y, t, "VorticitySpan", VORTICITY_MAP, -a.vorticity_range, a.vorticity_range,
+                "spanwise vorticity [1/s] (> 0: clockwise in this view)",
+                f"spanwise vorticity, {100 * f:.0f} % span, {when}", path))
             row.append(path)
-            pv.Delete(v)
         sheet.append(row)
     out.append(contact_sheet(sheet, os.path.join(a.out, "vorticity.png"),
                              [f"{100 * f:.0f} % span" for f in a.spans],
@@ -283,17 +292,9 @@ def cp(run, a):
     f, phase = a.cp_span, a.cp_phase
     y = run.span_y(f)
     t, when = run.pick(phase, a.period)
-    v = new_view()
-    s = plane(run, y)
-    d = pv.Show(s, v)
-    colour(d, v, "CoefPressure", "POINTS", CP_MAP, a.cp_range[0], a.cp_range[1], "C_p")
-    wing_outline(run, v, y)
-    caption(v, f"pressure coefficient, {100 * f:.0f} % span, {when}")
-    section_view(run, v, y)
     path = os.path.join(a.out, f"cp_s{100 * f:.0f}_t{phase:.2f}.png")
-    record_range(path, s, "CoefPressure", t)
-    out.append(save(v, path, t))
-    pv.Delete(v)
+    out.append(section_picture(run, y, t, "CoefPressure", CP_MAP, a.cp_range[0], a.cp_range[1],
+                               "C_p", f"pressure coefficient, {100 * f:.0f} % span, {when}", path))
     ts, _ = run.pick(phase, a.period, run.surf_times)
     out += cp_curve(run, y, ts, when, os.path.join(a.out, f"cp_curve_s{100 * f:.0f}_t{phase:.2f}"),
                     f, a.cp_range)
