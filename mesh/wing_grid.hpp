@@ -1,5 +1,5 @@
 #pragma once
-// Multiblock C-H grids around a rectangular wing with a NACA 00xx section (issue 5).
+// Multiblock C-H grids around a rectangular wing with a NACA 00xx section.
 //
 // Axes: x downstream (chord), y spanwise (root symmetry plane y = 0, tip at y = b), z up (the
 // plunge direction). Topology (one C-H zone cut into blocks):
@@ -130,7 +130,7 @@ struct WingGridSpec {
 };
 
 // The spec of a named resolution level (Heathcote chord and span): cells, wall nodes and the
-// stretching each gives are listed in grid_quality's report and the issue-5 notes.
+// stretching each gives are listed in grid_quality's report and above.
 WingGridSpec wing_grid_spec(WingLevel level);
 
 // Builds the grid; validate_topology passes on the result. Throws InputError on a bad spec.

@@ -1,7 +1,6 @@
 // Wing grid generator: topology, geometry of the section and the tip, clustering and quality.
 #include <catch2/catch.hpp>
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include "mesh/naca.hpp"
@@ -172,7 +171,7 @@ double leading_edge_spacing(const mesh::MultiBlock& mb, const mesh::WingGridSpec
   return std::hypot(a[0] - c[0], a[2] - c[2]) / spec.chord;
 }
 
-// Issue 5: every stretching ratio (neighbouring face-to-face lengths, within blocks and across
+// Every stretching ratio (neighbouring face-to-face lengths, within blocks and across
 // every interface, as grid_quality measures it) below 1.2 in i, j and k.
 void check_stretching_below_1_2(const mesh::GridQuality& q) {
   for (int d = 0; d < 3; ++d) {
@@ -183,7 +182,7 @@ void check_stretching_below_1_2(const mesh::GridQuality& q) {
 }
 
 TEST_CASE("wing grid: medium level stretching below 1.2 everywhere", "[verification]") {
-  // Issue 5: smooth stretching, ratio of neighbouring face-to-face lengths below 1.2 along i,
+  // Smooth stretching: the ratio of neighbouring face-to-face lengths below 1.2 along i,
   // j and k, within the blocks and across every interface (block cuts, wake cut, the cut
   // beyond the tip with its leading-edge fold), as grid_quality measures it.
   const auto spec = mesh::wing_grid_spec(mesh::WingLevel::Medium);
@@ -211,12 +210,10 @@ TEST_CASE("wing grid: coarse level stretching below 1.2 and first cell", "[verif
   CHECK(q.max_first_cell <= 5e-4 * spec.chord);
 }
 
-TEST_CASE("wing grid: paper level, 390k cells, stretching below 1.2, built in < 10 s",
+TEST_CASE("wing grid: paper level, 390k cells, stretching below 1.2",
           "[verification]") {
   const auto spec = mesh::wing_grid_spec(mesh::WingLevel::Paper);
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto mb = mesh::make_wing_grid(spec);
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto mb = mesh::make_wing_grid(spec);  // generation time: bench_mesh_levels
   const auto q = mesh::grid_quality(mb);
   INFO(q.report(mb));
   CHECK(q.cells == 162 * 56 * 43);  // Cho et al. (2016), sec. 5: 389,400 cells
@@ -224,7 +221,6 @@ TEST_CASE("wing grid: paper level, 390k cells, stretching below 1.2, built in < 
   CHECK(q.min_volume > 0.0);
   check_stretching_below_1_2(q);  // 1.192 / 1.178 / 1.172 measured
   CHECK(q.max_first_cell <= 5e-4 * spec.chord);
-  CHECK(secs < 10.0);  // issue 5; 0.15 s measured
 }
 
 TEST_CASE("wing grid: partitions on 2 to 16 ranks within 10 % imbalance", "[unit]") {
