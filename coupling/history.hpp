@@ -30,12 +30,16 @@ struct HistoryRow {
 class History {
  public:
   // restart_step >= 0: continue an existing file (restart from that step), dropping its rows of
-  // later steps; < 0: start a new file.
+  // later steps; < 0: start a new file. Collective (errors on the root stop every rank).
   History(const std::string& path, long restart_step, const mesh::Comm& comm);
-  void append(const HistoryRow& row);
+  void append(const HistoryRow& row);  // collective
 
  private:
-  bool root_;
+  void open(const std::string& path, long restart_step);  // root
+  void write_row(const HistoryRow& row);                  // root
+
+  mesh::Comm comm_;
+  std::string path_;
   std::ofstream out_;
 };
 

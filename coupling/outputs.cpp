@@ -10,6 +10,7 @@
 #include "coupling/wing_coupling.hpp"
 #include "io/checkpoint.hpp"
 #include "mesh/error.hpp"
+#include "mesh/fault.hpp"
 #include "mesh/zone_data.hpp"
 
 namespace flapwing::coupling {
@@ -20,21 +21,7 @@ const std::vector<std::string> kVolumeVariables = {"Density",   "VelocityX", "Ve
                                                    "VelocityZ", "Pressure",  "Temperature"};
 const std::vector<std::string> kSurfaceVariables = {"Pressure", "CoefPressure"};
 
-// Runs `fn` on the root; an exception there is re-thrown on every rank (no rank is left
-// waiting in a collective).
-template <class Fn>
-void on_root(const mesh::Comm& comm, Fn&& fn) {
-  std::string msg;
-  if (comm.is_root()) {
-    try {
-      fn();
-    } catch (const std::exception& e) {
-      msg = e.what();
-    }
-  }
-  const std::string first = comm.first_message(msg, !msg.empty());
-  if (!first.empty()) throw RunError(first);
-}
+using mesh::on_root;
 
 // One field of every local block of the flow solver.
 std::vector<const mesh::CellField*> pointers(const State& st,
@@ -59,12 +46,30 @@ void tangential(mesh::Face f, int& t0, int& t1) {
   t1 = d == 2 ? 1 : 2;
 }
 
+// A restart continues the same kind of run: a steady field has no time levels to go on from,
+// and an unsteady run's step counter means nothing to a steady one.
+void check_time_mode(const io::Checkpoint& c, const std::string& path, const io::Settings& s) {
+  std::string then;
+  try {
+    then = io::Settings::parse(c.settings_toml, path + ": settings", {}).text("time.mode");
+  } catch (const InputError&) {
+    return;  // settings of another version: the field checks below still apply
+  }
+  const std::string now = s.text("time.mode");
+  if (then != now)
+    throw InputError(path + ": the checkpoint is of a " + then + " run (step " +
+                     std::to_string(c.step) + "), this run is " + now +
+                     " ('time.mode'): a restart continues the same kind of run");
+}
+
 }  // namespace
 
 Outputs::Outputs(const CaseSetup& setup, const mesh::Comm& comm, bool continue_series)
     : comm_(comm), continue_series_(continue_series) {
   const auto& s = setup.settings;
-  base_ = (std::filesystem::path(s.text("output.directory")) / s.text("output.prefix")).string();
+  base_ = (std::filesystem::path(s.text("output.directory")) / s.text("output.prefix"))
+              .lexically_normal()
+              .string();
   settings_toml_ = s.to_toml();
   fields_ = solver::OutputFieldSet::parse(s.texts("output.fields"));
   field_scales_.rate = s.real("flow.velocity") / s.real("flow.length");
@@ -78,7 +83,12 @@ Outputs::Outputs(const CaseSetup& setup, const mesh::Comm& comm, bool continue_s
   volume_variables_ = kVolumeVariables;
   for (const auto& n : solver::output_field_names(fields_)) volume_variables_.push_back(n);
   on_root(comm_, [&] {
-    std::filesystem::create_directories(s.text("output.directory"));
+    std::error_code ec;
+    std::filesystem::create_directories(s.text("output.directory"), ec);
+    if (ec)
+      throw InputError("output.directory '" + s.text("output.directory") + "': cannot create it (" +
+                       ec.message() + ")");
+    lock_ = std::make_unique<PrefixLock>(base_);
     const auto start = continue_series && std::filesystem::exists(volume_path()) &&
                                std::filesystem::exists(surface_path())
                            ? io::SeriesStart::Continue
@@ -251,8 +261,20 @@ std::string Outputs::write_checkpoint(const CaseSetup& setup, const State& st,
   return path;
 }
 
-io::Checkpoint restore_checkpoint(const std::string& path, const CaseSetup& setup, State& st) {
-  const io::Checkpoint c = io::read_checkpoint(path);
+io::Checkpoint restore_checkpoint(const std::string& path, const CaseSetup& setup, State& st,
+                                  const mesh::Comm& comm) {
+  io::Checkpoint c;
+  mesh::together(comm, [&] {  // a read may fail on one rank
+    if (fault_injected("read", path)) throw InputError(path + ": cannot read (injected fault)");
+    c = io::read_checkpoint(path);
+  });
+  mesh::together(comm, [&] { restore_checkpoint(c, path, setup, st); });
+  return c;
+}
+
+void restore_checkpoint(const io::Checkpoint& c, const std::string& path, const CaseSetup& setup,
+                        State& st) {
+  check_time_mode(c, path, setup.settings);
   const auto& zones = setup.file.grid;
   if (c.zone_names.size() != zones.blocks.size())
     throw InputError(path + ": checkpoint has " + std::to_string(c.zone_names.size()) +
@@ -302,7 +324,6 @@ io::Checkpoint restore_checkpoint(const std::string& path, const CaseSetup& setu
       throw InputError(path + ": " + e.what());
     }
   }
-  return c;
 }
 
 }  // namespace flapwing::coupling

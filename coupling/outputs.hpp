@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "coupling/prefix_lock.hpp"
 #include "coupling/setup.hpp"
 #include "coupling/state.hpp"
 #include "io/checkpoint.hpp"
@@ -43,6 +44,7 @@ class Outputs {
 
   mesh::Comm comm_;
   std::string base_;
+  std::unique_ptr<PrefixLock> lock_;  // root: this run owns the prefix
   std::string settings_toml_;
   solver::OutputFieldSet fields_;      // output.fields
   solver::OutputScales field_scales_;  // their units
@@ -56,6 +58,11 @@ class Outputs {
 // Loads a checkpoint into `st` (every rank reads the file and takes its pieces; st.wing, if
 // set, restores its grid levels, beam and accelerator). The zones of the checkpoint must be
 // those of the case. Returns the checkpoint (its settings text, ...).
-io::Checkpoint restore_checkpoint(const std::string& path, const CaseSetup& setup, State& st);
+// Collective: errors on any rank stop every rank with the same message.
+io::Checkpoint restore_checkpoint(const std::string& path, const CaseSetup& setup, State& st,
+                                  const mesh::Comm& comm);
+// The same from a checkpoint read already (`path` names it in messages).
+void restore_checkpoint(const io::Checkpoint& c, const std::string& path, const CaseSetup& setup,
+                        State& st);
 
 }  // namespace flapwing::coupling

@@ -15,9 +15,11 @@
 #include "coupling/periodic.hpp"
 #include "coupling/profile_report.hpp"
 #include "coupling/state.hpp"
+#include "coupling/stop.hpp"
 #include "coupling/wing_coupling.hpp"
 #include "flapwing_version.hpp"
 #include "mesh/error.hpp"
+#include "mesh/fault.hpp"
 #include "solver/loads.hpp"
 
 namespace flapwing::coupling {
@@ -113,7 +115,8 @@ void report_period(const PeriodSummary& p, const PeriodicMonitor& monitor, doubl
   if (!first.empty()) throw RunError(first);
 }
 
-void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) {
+// Returns the exit code: 0, or that of an early stop (coupling/stop.hpp).
+int run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) {
   const auto t0 = Clock::now();
   const bool root = comm.is_root();
   CaseSetup setup = setup_case(opt, comm);
@@ -129,7 +132,7 @@ void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) 
   check_phase_settings(s, cfg.unsteady);
   if (opt.check_only) {
     if (root) log << "  case checked: OK\n";
-    return;
+    return 0;
   }
   flow.set_uniform_state(cfg.q_inf);
   State st;
@@ -142,7 +145,7 @@ void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) 
   const bool periods = unsteady && wing.moving() && f > 0.0;
   if (periods) st.periodic = &periodic;
   if (!opt.restart.empty()) {
-    restore_checkpoint(opt.restart, setup, st);
+    restore_checkpoint(opt.restart, setup, st, comm);
     if (root)
       log << "  restarted from " << opt.restart << " at step " << st.step << ", t = " << st.time
           << " s\n";
@@ -181,10 +184,14 @@ void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) 
   mesh::Profile::instance().reset();
   ProfileReport profile(comm);
   const bool profile_steps = s.flag("output.profile");
+  StopControl stop(s.real("run.wall_time"), t0);
   long cell_iterations = 0, unconverged = 0;
   const double dt = unsteady ? time_step(s) : 0.0;
   for (long step = first + 1; step <= last; ++step) {
     const auto t_step = Clock::now();
+    // A fault outside every agreement point: Comm::agree's deadline has to stop the run.
+    if (fault_injected("step"))
+      throw RunError("step " + std::to_string(step) + ": injected fault on this rank alone");
     if (unsteady) flow.start_time_step();
     const CoupledStep cs = wing.step(st.time, dt, root ? &log : nullptr);
     st.step = step;
@@ -225,8 +232,10 @@ void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) 
     const long end = periodic_state ? st.step : last;
     const bool phase = std::binary_search(phase_steps.begin(), phase_steps.end(), st.step);
     const bool surface = phase || due(st.step, first, end, s.integer("output.surface_interval"));
-    out.write(setup, st, phase || due(st.step, first, end, s.integer("output.volume_interval")),
-              surface, due(st.step, first, end, s.integer("output.checkpoint_interval")));
+    const bool checkpoint = due(st.step, first, end, s.integer("output.checkpoint_interval"));
+    std::string written = out.write(
+        setup, st, phase || due(st.step, first, end, s.integer("output.volume_interval")),
+        surface, checkpoint);
     if (surface) out.index_beam(wing.write_beam(out.base(), st.step, st.time), st.time);
     if (root && profile_steps) profile.print_step(log);
     if (periodic_state) {
@@ -235,6 +244,14 @@ void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) 
             << ": mean C_T and tip amplitude changed by less than time.periodic_tolerance = "
             << periodic_tol << "; the run stops at step " << st.step << "\n";
       break;
+    }
+    if (step < last && stop.should_stop(seconds_since(t_step), comm)) {
+      if (!checkpoint) written = out.write(setup, st, false, false, true);
+      if (root)
+        log << "  stopped after step " << step << " of " << last << ": " << stop.reason()
+            << "\n  checkpoint " << written << " written; continue with --restart " << written
+            << "\n";
+      return stop.exit_code();
     }
   }
   const double t_iter = seconds_since(t_loop);
@@ -252,23 +269,36 @@ void run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) 
           << " us per cell and pseudo-iteration, x ranks)";
     log << "\n";
   }
+  return 0;
 }
 
 }  // namespace
 
 int run(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) {
-  std::string msg;
+  // Errors thrown by mesh::together() are agreed already (every rank has them); any other
+  // error is agreed here, which ends all ranks even when this one left the others waiting in a
+  // collective (Comm::agree).
+  mesh::Comm::Outcome mine, all;
+  bool agreed = false;
+  int code = 0;
   try {
-    run_case(opt, comm, log);
+    code = run_case(opt, comm, log);
   } catch (const InputError& e) {
-    msg = std::string("error: ") + e.what();
-  } catch (const RunError& e) {
-    msg = std::string("run stopped: ") + e.what() +
-          "\n  (the last checkpoint written, if any, is kept)";
+    mine = {mesh::Comm::Failure::Input, e.what()};
+    agreed = dynamic_cast<const AgreedError*>(&e) != nullptr;
+  } catch (const std::exception& e) {
+    mine = {mesh::Comm::Failure::Run, e.what()};
+    agreed = dynamic_cast<const AgreedError*>(&e) != nullptr;
   }
-  const std::string first = comm.first_message(msg, !msg.empty());
-  if (first.empty()) return 0;
-  if (comm.is_root()) std::cerr << "flapwing: " << first << "\n";
+  all = agreed ? mine : comm.agree(mine);
+  if (all.kind == mesh::Comm::Failure::None) return code;
+  if (comm.is_root())
+    std::cerr << "flapwing: "
+              << (all.kind == mesh::Comm::Failure::Input
+                      ? "error: " + all.message
+                      : "run stopped: " + all.message +
+                            "\n  (the last checkpoint written, if any, is kept)")
+              << "\n";
   return 1;
 }
 

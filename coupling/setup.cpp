@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <set>
 #include <sstream>
 
 #include "mesh/error.hpp"
@@ -10,9 +11,13 @@ namespace flapwing::coupling {
 
 CaseSetup setup_case(const RunOptions& opt, const mesh::Comm& comm) {
   CaseSetup s;
-  s.file = io::read_case(opt.input);
-  s.settings = io::Settings::parse(s.file.settings_toml,
-                                   opt.input + ":" + io::kSettingsDescriptor, opt.overrides);
+  // Every rank reads the same file, but a read can still fail on one alone (a file system).
+  mesh::together(comm, [&] {
+    s.file = io::read_case(opt.input);
+    s.settings = io::Settings::parse(s.file.settings_toml,
+                                     opt.input + ":" + io::kSettingsDescriptor, opt.overrides);
+    check_settings_against_case(s);
+  });
   mesh::PartitionOptions po;
   po.ranks = comm.size();
   po.min_pieces = int(s.settings.integer("partition.min_pieces"));
@@ -30,6 +35,28 @@ CaseSetup setup_case(const RunOptions& opt, const mesh::Comm& comm) {
   return s;
 }
 
+void check_settings_against_case(const CaseSetup& s) {
+  const std::string& prefix = s.settings.text("output.prefix");
+  if (prefix.empty())
+    throw InputError(
+        "settings: 'output.prefix' is empty (the outputs would be hidden files "
+        "named '.volume.cgns', ...): give the outputs a name");
+  if (prefix.find('/') != std::string::npos)
+    throw InputError("settings: 'output.prefix' = \"" + prefix +
+                     "\" holds a '/': put the directory in 'output.directory'");
+  const std::string& sliding = s.settings.text("bc.sliding_family");
+  if (sliding.empty()) return;
+  std::set<std::string> walls;
+  for (const auto& z : s.file.grid.blocks)
+    for (const auto& p : z.patches)
+      if (p.kind == mesh::BcKind::Wall) walls.insert(p.family);
+  if (walls.count(sliding)) return;
+  std::string list;
+  for (const auto& w : walls) list += (list.empty() ? "" : ", ") + w;
+  throw InputError("settings: 'bc.sliding_family' = \"" + sliding + "\" names no wall family of " +
+                   s.file.path + " (wall families: " + (list.empty() ? "none" : list) + ")");
+}
+
 void check_cell_volumes(const CaseSetup& s, const mesh::Comm& comm, const std::string& source) {
   std::string msg;
   for (std::size_t l = 0; l < s.metrics.size() && msg.empty(); ++l) {
@@ -44,8 +71,8 @@ void check_cell_volumes(const CaseSetup& s, const mesh::Comm& comm, const std::s
           const double* c = m.centre(i, j, k);
           std::ostringstream o;
           o << source << ": zone '" << z.name << "' cell (" << i + b.zone_offset[0] + 1 << ", "
-            << j + b.zone_offset[1] + 1 << ", " << k + b.zone_offset[2] + 1
-            << ") has volume " << v << " at (" << c[0] << ", " << c[1] << ", " << c[2]
+            << j + b.zone_offset[1] + 1 << ", " << k + b.zone_offset[2] + 1 << ") has volume " << v
+            << " at (" << c[0] << ", " << c[1] << ", " << c[2]
             << "): the grid is left-handed or folded there";
           msg = o.str();
         }

@@ -33,6 +33,10 @@ struct CaseSetup {
 // never hang), partitions it and computes metrics. Throws InputError.
 CaseSetup setup_case(const RunOptions& opt, const mesh::Comm& comm);
 
+// Settings that must agree with the case: a sliding family that is a wall family of the case,
+// an output prefix that names files. InputError naming the key and value.
+void check_settings_against_case(const CaseSetup& s);
+
 // Stops with an InputError naming the zone, cell and its volume if any cell volume is not
 // positive (a left-handed or folded grid).
 void check_cell_volumes(const CaseSetup& s, const mesh::Comm& comm, const std::string& source);

@@ -9,6 +9,7 @@
 #include "beam/case.hpp"
 #include "coupling/flow_setup.hpp"
 #include "mesh/error.hpp"
+#include "mesh/fault.hpp"
 #include "mesh/profile.hpp"
 #include "mesh/zone_data.hpp"
 
@@ -23,21 +24,8 @@ mesh::Vec3 to_array(const beam::Vec3& a) {
   return {a[0], a[1], a[2]};
 }
 
-// Runs fn on every rank; a RunError or InputError on any rank stops all of them with the
-// message of the lowest failing rank (no rank waits in a collective that never comes).
-template <class Fn>
-void together(const mesh::Comm& comm, Fn&& fn) {
-  std::string msg;
-  try {
-    fn();
-  } catch (const RunError& e) {
-    msg = e.what();
-  } catch (const InputError& e) {
-    msg = e.what();
-  }
-  const std::string first = comm.first_message(msg, !msg.empty());
-  if (!first.empty()) throw RunError(first);
-}
+using mesh::on_root;
+using mesh::together;
 
 AcceleratorOptions accelerator_options(const io::Settings& s) {
   AcceleratorOptions o;
@@ -98,7 +86,7 @@ void WingCoupling::start(double t0) {
   together(comm_, [&] { x0 = grid_->place(t0, nullptr); });
   ale_->restore(x0, x0, x0, 0, 1.0);
   if (beam_) {
-    if (comm_.is_root()) beam_->start(t0);
+    on_root(comm_, [&] { beam_->start(t0); });
     x_n_.setZero();
     x_nm1_.setZero();
   }
@@ -253,7 +241,10 @@ CoupledStep WingCoupling::step(double t, double dt, std::ostream* log) {
     const Eigen::VectorXd f = gathered_beam_loads(faces, bx);
     // Rank 0: beam step, residual, next interface value; broadcast [status, residual, x].
     std::vector<double> msg;
-    if (comm_.is_root()) {
+    on_root(comm_, [&] {
+      if (fault_injected("beam"))
+        throw RunError("beam: the HHT-alpha step failed at t = " + std::to_string(t + dt) +
+                       " s (injected fault)");
       const beam::StepReport br = beam_->solve(dt, f);
       const beam::BeamState& tr = beam_->trial();
       const Eigen::VectorXd xt =
@@ -271,7 +262,7 @@ CoupledStep WingCoupling::step(double t, double dt, std::ostream* log) {
       msg[0] = !br.converged ? 2.0 : done ? 1.0 : 0.0;
       msg[1] = res;
       msg.insert(msg.end(), next.data(), next.data() + next.size());
-    }
+    });
     comm_.broadcast(msg);
     if (msg[0] == 2.0)
       throw RunError("beam: the HHT-alpha Newton iterations did not converge at t = " +
@@ -291,10 +282,10 @@ CoupledStep WingCoupling::step(double t, double dt, std::ostream* log) {
     out.loads = solver::integrate_loads(faces, about, comm_);
   }
   ale_->accept();
-  if (comm_.is_root()) {
+  on_root(comm_, [&] {
     beam_->accept();
     accelerator_->end_step();
-  }
+  });
   x_nm1_ = x_n_;
   x_n_ = x;
   set_tip(t + dt, &x_n_);
@@ -304,7 +295,7 @@ CoupledStep WingCoupling::step(double t, double dt, std::ostream* log) {
 }
 
 std::string WingCoupling::write_beam(const std::string& base, long step, double t) const {
-  if (!beam_ || !comm_.is_root()) return {};
+  if (!beam_) return {};
   std::ostringstream path;
   path << base << ".beam_" << std::setw(8) << std::setfill('0') << step << ".vtk";
   std::ostringstream title;
@@ -319,8 +310,11 @@ std::string WingCoupling::write_beam(const std::string& base, long step, double 
     twist.values.push_back(x_n_.segment<3>(kInterfaceNodeDofs * i + 3).dot(span) * 180.0 / M_PI);
     for (int c = 0; c < 3; ++c) elastic.values.push_back(length_ * u[c]);
   }
-  beam::write_vtk(path.str(), beam_->structure(), beam_->accepted(), title.str(), {twist, elastic});
-  return path.str();
+  on_root(comm_, [&] {
+    beam::write_vtk(path.str(), beam_->structure(), beam_->accepted(), title.str(),
+                    {twist, elastic});
+  });
+  return comm_.is_root() ? path.str() : std::string();
 }
 
 void WingCoupling::save(io::Checkpoint& c) const {
@@ -383,7 +377,7 @@ void WingCoupling::restore(const io::Checkpoint& c, double dt) {
   if (c.global.find("interface_n") == c.global.end()) {
     // A checkpoint of the rigid wing continued as a flexible one: the beam starts undeformed,
     // moving rigidly with its root at the checkpoint's time, from the rigid run's flow and grid.
-    if (comm_.is_root()) beam_->start(c.time);
+    on_root(comm_, [&] { beam_->start(c.time); });
     x_n_.setZero();
     x_nm1_.setZero();
     started_from_rigid_ = true;
@@ -400,10 +394,10 @@ void WingCoupling::restore(const io::Checkpoint& c, double dt) {
   std::vector<int> centres;
   for (double v : need(c.global, "rbf_centres")) centres.push_back(int(v));
   grid_->set_rbf_centres(centres);
-  if (comm_.is_root()) {
+  on_root(comm_, [&] {
     beam_->restore(need(c.global, "beam"));
     accelerator_->restore(need(c.global, "accelerator"));
-  }
+  });
   set_tip(c.time, &x_n_);
 }
 

@@ -1,6 +1,7 @@
 # io: CGNS case files, CGNS time-series solution output and HDF5 checkpoints. Only this module
 # includes cgnslib.h / hdf5.h.
 set(FLAPWING_IO_SOURCES
+    atomic_file.cpp
     cgns_file.cpp
     cgns_bc.cpp
     cgns_ranges.cpp

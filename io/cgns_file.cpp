@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "io/atomic_file.hpp"
 #include "mesh/error.hpp"
 
 namespace flapwing::io::detail {
@@ -48,15 +49,19 @@ void require_cgns_file(const std::string& path) {
 
 }  // namespace
 
-CgnsFile::CgnsFile(std::string path, int mode) : path_(std::move(path)) {
+CgnsFile::CgnsFile(std::string path, int mode, std::string shown)
+    : path_(std::move(path)), shown_(shown.empty() ? path_ : std::move(shown)) {
   silence_hdf5_errors();
   if (mode != CG_MODE_WRITE) require_cgns_file(path_);
   if (mode == CG_MODE_WRITE) cg_set_file_type(CG_FILE_HDF5);
   if (cg_open(path_.c_str(), mode, &fn_) != CG_OK) {
     fn_ = -1;
+    // The operating system's reason (permission denied, no such directory, name too long)
+    // says more than the library's "File-open error".
+    const std::string why = mode == CG_MODE_READ ? std::string() : create_error(path_);
     const char* action =
         mode == CG_MODE_WRITE ? "cannot create CGNS file" : "cannot open CGNS file";
-    throw InputError(path_ + ": " + action + " (" + library_message() + ")");
+    throw InputError(shown_ + ": " + action + " (" + (why.empty() ? library_message() : why) + ")");
   }
 }
 
@@ -68,14 +73,14 @@ void CgnsFile::close() {
   const int fn = fn_;
   fn_ = -1;
   if (cg_close(fn) != CG_OK) {
-    throw InputError(path_ + ": cannot write CGNS file (" + library_message() + ")");
+    throw InputError(shown_ + ": cannot write CGNS file (" + library_message() + ")");
   }
 }
 
 void CgnsFile::flush() const {
   int cgio = 0;
   if (cg_get_cgio(fn_, &cgio) != CG_OK || cgio_flush_to_disk(cgio) != CG_OK) {
-    throw InputError(path_ + ": cannot write CGNS file (" + library_message() + ")");
+    throw InputError(shown_ + ": cannot write CGNS file (" + library_message() + ")");
   }
 }
 
@@ -84,7 +89,7 @@ void CgnsFile::check(int ier, const std::string& node, const std::string& what) 
 }
 
 void CgnsFile::fail(const std::string& node, const std::string& what) const {
-  throw InputError(path_ + ": " + node + ": " + what);
+  throw InputError(shown_ + ": " + node + ": " + what);
 }
 
 std::string cgns_name(const char* buffer) {

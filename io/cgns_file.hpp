@@ -15,14 +15,15 @@ void silence_hdf5_errors();
 class CgnsFile {
  public:
   // mode: CG_MODE_READ, CG_MODE_WRITE or CG_MODE_MODIFY. For reading and modifying, the file
-  // must exist and be a CGNS file; otherwise InputError naming the file.
-  CgnsFile(std::string path, int mode);
+  // must exist and be a CGNS file; otherwise InputError naming the file. `shown` (default:
+  // path) names the file in messages, e.g. the series file while its temporary copy is open.
+  CgnsFile(std::string path, int mode, std::string shown = "");
   ~CgnsFile();
   CgnsFile(const CgnsFile&) = delete;
   CgnsFile& operator=(const CgnsFile&) = delete;
 
   int fn() const { return fn_; }
-  const std::string& path() const { return path_; }
+  const std::string& path() const { return shown_; }  // as named in messages
   // Closes the file (writing it out); throws if the library reports a failure.
   void close();
   // Writes everything to disk, leaving the file open (complete on disk for other readers).
@@ -34,6 +35,7 @@ class CgnsFile {
 
  private:
   std::string path_;
+  std::string shown_;
   int fn_ = -1;
 };
 

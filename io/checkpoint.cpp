@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <set>
 
+#include "io/atomic_file.hpp"
 #include "io/cgns_file.hpp"
 #include "io/h5_file.hpp"
 #include "mesh/error.hpp"
@@ -65,23 +66,18 @@ void write_content(const H5File& f, const Checkpoint& c) {
   for (const auto& [name, v] : c.integers) f.write_int64s("/integers/" + name, v);
 }
 
-// Flushes a closed file's data to disk (a rename must not overtake the data).
-void sync_path(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY);
-  if (fd < 0) return;
-  ::fsync(fd);
-  ::close(fd);
-}
-
 void write_file(const std::string& tmp, const Checkpoint& c) {
   H5File f{tmp,
            H5Handle(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose)};
-  if (!f.file.valid()) throw InputError(tmp + ": cannot create checkpoint file");
+  if (!f.file.valid()) {
+    const std::string why = detail::create_error(tmp);
+    throw InputError(tmp + ": cannot create checkpoint file" +
+                     (why.empty() ? "" : " (" + why + ")"));
+  }
   write_content(f, c);
   if (H5Fflush(f.file.get(), H5F_SCOPE_GLOBAL) < 0 || f.file.reset() < 0) {
     throw InputError(tmp + ": cannot write checkpoint file");
   }
-  sync_path(tmp);
 }
 
 }  // namespace
@@ -89,22 +85,10 @@ void write_file(const std::string& tmp, const Checkpoint& c) {
 void write_checkpoint(const std::string& path, const Checkpoint& c) {
   detail::silence_hdf5_errors();
   check_content(c, path);
-  const std::string tmp = path + ".tmp";
   std::error_code ec;
-  try {
-    write_file(tmp, c);
-  } catch (...) {
-    // Our half-written file goes; whatever else blocks the name (a directory) stays.
-    if (std::filesystem::is_regular_file(tmp, ec)) std::filesystem::remove(tmp, ec);
-    throw;
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    std::filesystem::remove(tmp, ec);
-    throw InputError(path + ": cannot rename " + tmp + " to it (" + why + ")");
-  }
-  const std::string dir = std::filesystem::path(path).parent_path().string();
-  sync_path(dir.empty() ? "." : dir);
+  if (std::filesystem::is_directory(path + ".tmp", ec))
+    throw InputError(path + ".tmp: cannot create checkpoint file (it is a directory)");
+  detail::replace_file(path, false, [&](const std::string& tmp) { write_file(tmp, c); });
 }
 
 namespace {

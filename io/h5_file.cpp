@@ -1,5 +1,6 @@
 #include "io/h5_file.hpp"
 
+#include <algorithm>
 #include <utility>
 
 #include "mesh/error.hpp"
@@ -43,7 +44,15 @@ template <class T>
 void write_vector(const H5File& f, const std::string& name, hid_t type, const std::vector<T>& v) {
   const hsize_t n = v.size();
   H5Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
-  H5Handle set(H5Dcreate2(f.file.get(), name.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT,
+  // Chunked with a Fletcher32 checksum per chunk, so that damaged data are detected on reading
+  // (HDF5 verifies it by default). Chunks of at most 2^20 values (8 MB of doubles).
+  H5Handle create(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  if (n > 0) {
+    const hsize_t chunk = std::min<hsize_t>(n, hsize_t(1) << 20);
+    if (H5Pset_chunk(create.get(), 1, &chunk) < 0 || H5Pset_fletcher32(create.get()) < 0)
+      f.fail(name, "cannot set up the checksum of the dataset");
+  }
+  H5Handle set(H5Dcreate2(f.file.get(), name.c_str(), type, space.get(), H5P_DEFAULT, create.get(),
                           H5P_DEFAULT),
                H5Dclose);
   if (!space.valid() || !set.valid()) f.fail(name, "cannot create dataset");
@@ -65,7 +74,16 @@ std::vector<T> read_vector(const H5File& f, const std::string& name, hid_t type)
   H5Sget_simple_extent_dims(space.get(), &n, nullptr);
   std::vector<T> v(n);
   if (n > 0 && H5Dread(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0) {
-    f.fail(name, "cannot read dataset (wrong type?)");
+    H5Handle create(H5Dget_create_plist(set.get()), H5Pclose);
+    unsigned flags = 0;
+    std::size_t nvalues = 0;
+    char filter[32];
+    const bool checked = create.valid() &&
+                         H5Pget_filter_by_id2(create.get(), H5Z_FILTER_FLETCHER32, &flags, &nvalues,
+                                              nullptr, sizeof filter, filter, nullptr) >= 0;
+    f.fail(name, checked ? "cannot read dataset: its data do not match their Fletcher32 "
+                           "checksum (the file is damaged)"
+                         : "cannot read dataset (wrong type?)");
   }
   return v;
 }

@@ -574,6 +574,15 @@ const std::vector<KeySpec>& settings_schema() {
        "periods output.phases applies to: every period of the run, or the last one (the period "
        "ending at the last step of time.steps or time.periods; a run that stops earlier at a "
        "periodic state writes none of them then)"},
+      // The run itself.
+      {"run.wall_time",
+       T::Real,
+       "0.0",
+       0.0,
+       1e9,
+       {},
+       "wall-clock limit, s (0: none): the run stops with a checkpoint (exit code 2) when the "
+       "next step, as long as the slowest so far, would end after it; for batch allocations"},
       // Partition.
       {"partition.min_pieces",
        T::Integer,

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "io/atomic_file.hpp"
 #include "io/cgns_write_parts.hpp"
 #include "io/solution_series.hpp"
 #include "mesh/error.hpp"
@@ -33,27 +34,31 @@ VolumeWriter::VolumeWriter(std::string path, const mesh::MultiBlock& zones,
   for (auto& b : zones_.blocks) b.xyz.clear();  // only the topology is kept
   std::error_code ec;
   if (start == SeriesStart::Continue && std::filesystem::exists(path_, ec)) {
-    file_ = std::make_unique<CgnsFile>(path_, CG_MODE_MODIFY);
-    detail::continue_series(*file_, 3, series_zones(zones_), settings_toml, steps_, times_);
+    detail::replace_file(path_, true, [&](const std::string& tmp) {
+      CgnsFile f(tmp, CG_MODE_MODIFY, path_);
+      detail::continue_series(f, 3, series_zones(zones_), settings_toml, steps_, times_);
+      f.close();
+    });
     rewind_ = true;
     return;
   }
-  CgnsFile f(path_, CG_MODE_WRITE);
-  const int B = detail::write_base(f, 3);
-  f.check(cg_simulation_type_write(f.fn(), B, CGNS_ENUMV(TimeAccurate)), "/Base",
-          "cannot write SimulationType");
-  detail::write_families(f, B, detail::families_of(f, zones_));
-  for (const auto& z : series_zones(zones_)) {
-    const int Z = detail::write_zone(f, B, z.name, z.nodes);
-    detail::write_patches(f, B, Z, zones_.blocks[Z - 1]);
-    if (zones.blocks[Z - 1].has_coordinates()) {
-      detail::write_coordinates(f, B, Z, z.name, "GridCoordinates", z.nodes,
-                                zones.blocks[Z - 1].xyz);
+  detail::replace_file(path_, false, [&](const std::string& tmp) {
+    CgnsFile f(tmp, CG_MODE_WRITE, path_);
+    const int B = detail::write_base(f, 3);
+    f.check(cg_simulation_type_write(f.fn(), B, CGNS_ENUMV(TimeAccurate)), "/Base",
+            "cannot write SimulationType");
+    detail::write_families(f, B, detail::families_of(f, zones_));
+    for (const auto& z : series_zones(zones_)) {
+      const int Z = detail::write_zone(f, B, z.name, z.nodes);
+      detail::write_patches(f, B, Z, zones_.blocks[Z - 1]);
+      if (zones.blocks[Z - 1].has_coordinates()) {
+        detail::write_coordinates(f, B, Z, z.name, "GridCoordinates", z.nodes,
+                                  zones.blocks[Z - 1].xyz);
+      }
     }
-  }
-  detail::write_settings_descriptor(f, B, settings_toml, false);
-  f.close();
-  file_ = std::make_unique<CgnsFile>(path_, CG_MODE_MODIFY);
+    detail::write_settings_descriptor(f, B, settings_toml, false);
+    f.close();
+  });
 }
 
 VolumeWriter::~VolumeWriter() = default;
@@ -61,8 +66,16 @@ VolumeWriter::VolumeWriter(VolumeWriter&&) noexcept = default;
 VolumeWriter& VolumeWriter::operator=(VolumeWriter&&) noexcept = default;
 
 void VolumeWriter::write(int step, double time, const std::vector<ZoneSolution>& data) {
-  detail::write_level(*file_, series_zones(zones_), variables_, steps_, times_, step, time, data,
-                      rewind_);
+  std::vector<int> steps = steps_;  // the writer's record changes only with the file
+  std::vector<double> times = times_;
+  detail::replace_file(path_, true, [&](const std::string& tmp) {
+    CgnsFile f(tmp, CG_MODE_MODIFY, path_);
+    detail::write_level(f, series_zones(zones_), variables_, steps, times, step, time, data,
+                        rewind_);
+    f.close();
+  });
+  steps_ = std::move(steps);
+  times_ = std::move(times);
   rewind_ = false;
 }
 

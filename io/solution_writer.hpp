@@ -4,9 +4,10 @@
 // (TimeValues, IterationValues) and ZoneIterativeData (GridCoordinatesPointers,
 // FlowSolutionPointers). A separate surface file holds the wall patches as 2D zones.
 // Only the writer rank (rank 0) uses these classes; the caller gathers zone data first.
-// Cost: a write takes time proportional to its own data only, but cgnslib keeps the node tree
-// of the open file in memory, about 25 kB per zone and output level with 6 variables (measured),
-// and reopening a long series (SeriesStart::Continue) reads that whole tree once.
+// Crash safety: every write goes to a copy of the file ("<path>.tmp") that then replaces it
+// (rename), so a kill or a failed write (full disk) at any moment leaves the series as it was
+// after the previous write, readable, with every earlier step. Cost: each write copies the
+// file and reads its node tree once (io/README.md has the figures).
 #include <array>
 #include <memory>
 #include <string>
@@ -51,10 +52,10 @@ class VolumeWriter {
   ~VolumeWriter();  // closes the file
   VolumeWriter(VolumeWriter&&) noexcept;
   VolumeWriter& operator=(VolumeWriter&&) noexcept;
-  // Appends one time level: data[z] for every zone. Safe to interrupt: the file is complete and
-  // valid after every call (BaseIterativeData rewritten each time; the writer keeps the file
-  // open and flushes it to disk, so a file has one writer at a time). Writing the last step
-  // again replaces that level; an earlier step is an InputError.
+  // Appends one time level: data[z] for every zone. Safe to interrupt: the file on disk is
+  // complete and valid at every moment (the previous one or the new one). Writing the last
+  // step again replaces that level; an earlier step is an InputError. A file has one writer at
+  // a time.
   void write(int step, double time, const std::vector<ZoneSolution>& data);
   const std::string& path() const { return path_; }
 
@@ -65,7 +66,6 @@ class VolumeWriter {
   std::vector<double> times_;
   bool rewind_ = false;  // continuing a file: the first write may go back in steps
   mesh::MultiBlock zones_;
-  std::unique_ptr<detail::CgnsFile> file_;  // open for modification between writes
 };
 
 // Surface output of the wall patches: one 2D structured zone (cell dimension 2, physical 3) per
@@ -94,7 +94,6 @@ class SurfaceWriter {
   bool rewind_ = false;
   std::vector<WallPatch> walls_;
   mesh::MultiBlock zones_;
-  std::unique_ptr<detail::CgnsFile> file_;
 };
 
 }  // namespace flapwing::io

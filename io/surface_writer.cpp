@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <set>
 
+#include "io/atomic_file.hpp"
 #include "io/cgns_write_parts.hpp"
 #include "io/solution_series.hpp"
 #include "io/solution_writer.hpp"
@@ -79,31 +80,35 @@ SurfaceWriter::SurfaceWriter(std::string path, const mesh::MultiBlock& zones,
   const auto series = surface_zones(zones_, walls_);
   std::error_code ec;
   if (start == SeriesStart::Continue && std::filesystem::exists(path_, ec)) {
-    file_ = std::make_unique<CgnsFile>(path_, CG_MODE_MODIFY);
-    detail::continue_series(*file_, 2, series, settings_toml, steps_, times_);
+    detail::replace_file(path_, true, [&](const std::string& tmp) {
+      CgnsFile f(tmp, CG_MODE_MODIFY, path_);
+      detail::continue_series(f, 2, series, settings_toml, steps_, times_);
+      f.close();
+    });
     rewind_ = true;
     return;
   }
-  CgnsFile f(path_, CG_MODE_WRITE);
-  const int B = detail::write_base(f, 2);
-  f.check(cg_simulation_type_write(f.fn(), B, CGNS_ENUMV(TimeAccurate)), "/Base",
-          "cannot write SimulationType");
-  detail::write_families(f, B, families);
-  for (std::size_t w = 0; w < walls_.size(); ++w) {
-    const int Z = detail::write_zone(f, B, series[w].name, series[w].nodes);
-    const std::string node = "/Base/" + series[w].name;
-    f.check(cg_goto(f.fn(), B, "Zone_t", Z, "end"), node, "cannot open the zone");
-    const auto& patch = zones_.blocks[walls_[w].zone].patches[walls_[w].patch];
-    detail::write_family_name(f, node, detail::family_of(patch));
-    const mesh::Block& block = zones.blocks[walls_[w].zone];
-    if (block.has_coordinates()) {
-      detail::write_coordinates(f, B, Z, series[w].name, "GridCoordinates", series[w].nodes,
-                                patch_coordinates(block, patch));
+  detail::replace_file(path_, false, [&](const std::string& tmp) {
+    CgnsFile f(tmp, CG_MODE_WRITE, path_);
+    const int B = detail::write_base(f, 2);
+    f.check(cg_simulation_type_write(f.fn(), B, CGNS_ENUMV(TimeAccurate)), "/Base",
+            "cannot write SimulationType");
+    detail::write_families(f, B, families);
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+      const int Z = detail::write_zone(f, B, series[w].name, series[w].nodes);
+      const std::string node = "/Base/" + series[w].name;
+      f.check(cg_goto(f.fn(), B, "Zone_t", Z, "end"), node, "cannot open the zone");
+      const auto& patch = zones_.blocks[walls_[w].zone].patches[walls_[w].patch];
+      detail::write_family_name(f, node, detail::family_of(patch));
+      const mesh::Block& block = zones.blocks[walls_[w].zone];
+      if (block.has_coordinates()) {
+        detail::write_coordinates(f, B, Z, series[w].name, "GridCoordinates", series[w].nodes,
+                                  patch_coordinates(block, patch));
+      }
     }
-  }
-  detail::write_settings_descriptor(f, B, settings_toml, false);
-  f.close();
-  file_ = std::make_unique<CgnsFile>(path_, CG_MODE_MODIFY);
+    detail::write_settings_descriptor(f, B, settings_toml, false);
+    f.close();
+  });
 }
 
 SurfaceWriter::~SurfaceWriter() = default;
@@ -111,8 +116,16 @@ SurfaceWriter::SurfaceWriter(SurfaceWriter&&) noexcept = default;
 SurfaceWriter& SurfaceWriter::operator=(SurfaceWriter&&) noexcept = default;
 
 void SurfaceWriter::write(int step, double time, const std::vector<ZoneSolution>& data) {
-  detail::write_level(*file_, surface_zones(zones_, walls_), variables_, steps_, times_, step, time,
-                      data, rewind_);
+  std::vector<int> steps = steps_;  // the writer's record changes only with the file
+  std::vector<double> times = times_;
+  detail::replace_file(path_, true, [&](const std::string& tmp) {
+    CgnsFile f(tmp, CG_MODE_MODIFY, path_);
+    detail::write_level(f, surface_zones(zones_, walls_), variables_, steps, times, step, time,
+                        data, rewind_);
+    f.close();
+  });
+  steps_ = std::move(steps);
+  times_ = std::move(times);
   rewind_ = false;
 }
 

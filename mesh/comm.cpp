@@ -1,12 +1,14 @@
 #include "mesh/comm.hpp"
 
-#include <algorithm>
-#include <type_traits>
-#include <utility>
-
 #include <mpi.h>
 
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <cstdlib>
+#include <thread>
+#include <type_traits>
+#include <utility>
 
 #include "mesh/error.hpp"
 
@@ -44,8 +46,15 @@ Comm Comm::world() {
   int init = 0;
   MPI_Initialized(&init);
   FLAPWING_ASSERT(init);
+  // The error channel: created once, collectively, by the first call (main, on every rank).
+  static MPI_Comm errors = [] {
+    MPI_Comm dup = MPI_COMM_NULL;
+    MPI_Comm_dup(MPI_COMM_WORLD, &dup);
+    return dup;
+  }();
   Comm c;
   c.comm_ = static_cast<void*>(MPI_COMM_WORLD);
+  c.errors_ = static_cast<void*>(errors);
   MPI_Comm_rank(MPI_COMM_WORLD, &c.rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &c.size_);
   return c;
@@ -157,6 +166,38 @@ std::string Comm::first_message(const std::string& msg, bool failed) const {
   std::string s = (rank_ == first) ? msg : std::string();
   broadcast(s, first);
   return s;
+}
+
+Comm::Outcome Comm::agree(const Outcome& mine) const {
+  const bool failed = mine.kind != Failure::None;
+  // Lowest failing rank and its kind in one reduction: rank * 4 + kind (size * 4: none).
+  int code = failed ? rank_ * 4 + int(mine.kind) : size_ * 4, first = 0;
+  MPI_Request request = MPI_REQUEST_NULL;
+  MPI_Iallreduce(&code, &first, 1, MPI_INT, MPI_MIN, mpi(errors_), &request);
+  if (!failed) {
+    MPI_Wait(&request, MPI_STATUS_IGNORE);
+  } else {
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(kAgreeSeconds);
+    int done = 0;
+    while (MPI_Test(&request, &done, MPI_STATUS_IGNORE) == MPI_SUCCESS && !done) {
+      if (std::chrono::steady_clock::now() > deadline) {
+        std::fprintf(stderr, "flapwing: %s%s\n(rank %d of %d; the other ranks did not stop)\n",
+                     mine.kind == Failure::Input ? "error: " : "run stopped: ",
+                     mine.message.c_str(), rank_, size_);
+        std::fflush(stderr);
+        MpiSession::abort(1);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  }
+  if (first == size_ * 4) return {};
+  Outcome out{static_cast<Failure>(first % 4), rank_ == first / 4 ? mine.message : ""};
+  long n = static_cast<long>(out.message.size());
+  MPI_Bcast(&n, 1, MPI_LONG, first / 4, mpi(errors_));
+  out.message.resize(n);
+  MPI_Bcast(out.message.data(), static_cast<int>(n), MPI_CHAR, first / 4, mpi(errors_));
+  return out;
 }
 
 }  // namespace flapwing::mesh

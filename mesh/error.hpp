@@ -22,6 +22,18 @@ class RunError : public std::runtime_error {
   explicit RunError(const std::string& what) : std::runtime_error(what) {}
 };
 
+// Marks an error that every rank has agreed on and throws at the same point (mesh::together):
+// it needs no further agreement before the program stops.
+struct AgreedError {};
+class AgreedInputError : public InputError, public AgreedError {
+ public:
+  using InputError::InputError;
+};
+class AgreedRunError : public RunError, public AgreedError {
+ public:
+  using RunError::RunError;
+};
+
 [[noreturn]] inline void assert_fail(const char* expr, const char* file, int line) {
   std::fprintf(stderr, "flapwing: internal error: assertion '%s' failed at %s:%d\n", expr, file,
                line);

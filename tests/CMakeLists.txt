@@ -6,7 +6,7 @@ target_compile_definitions(flapwing_test_main PUBLIC
   FLAPWING_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   FLAPWING_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
-foreach(module mesh mesh_wing io settings beam solver solver_flow coupling tools)
+foreach(module mesh mesh_wing io settings beam solver solver_flow coupling tools fault)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

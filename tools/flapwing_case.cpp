@@ -21,6 +21,9 @@ int main(int argc, char** argv) {
   app.add_option("--set", overrides, "override a setting: section.key=value (repeatable)");
   CLI11_PARSE(app, argc, argv);
   try {
+    std::error_code ec;
+    if (std::filesystem::equivalent(input, output, ec))
+      throw flapwing::InputError(output + ": is the case description itself; choose another -o");
     std::ifstream f(input);
     if (!f) throw flapwing::InputError(input + ": cannot open the case description");
     std::stringstream text;
@@ -28,8 +31,8 @@ int main(int argc, char** argv) {
     const auto dir = std::filesystem::absolute(input).parent_path().string();
     const auto built = flapwing::tools::build_case(text.str(), input, dir, overrides);
     flapwing::io::write_case(output, built.grid, built.settings_toml);
-    std::cout << "flapwing-case: wrote " << output << " (" << built.grid.blocks.size()
-              << " zones, " << built.grid.num_cells() << " cells)\n";
+    std::cout << "flapwing-case: wrote " << output << " (" << built.grid.blocks.size() << " zones, "
+              << built.grid.num_cells() << " cells)\n";
   } catch (const flapwing::InputError& e) {
     std::cerr << "flapwing-case: error: " << e.what() << "\n";
     return 1;
