@@ -15,14 +15,27 @@ quick=(--set time.mode=unsteady --set time.dt=0.01 --set pseudo.max_iterations=3
        --set output.volume_interval=1 --set output.surface_interval=1
        --set output.checkpoint_interval=1)
 fail() { echo "FAILED: $*"; exit 1; }
-# mpirun on 2 ranks; on SIGTERM it forwards the signal and waits up to 60 s for the ranks' clean
-# stop (its default is 1 s, then SIGKILL). Background runs: "${mpi[@]}" ... & and $! is mpirun.
-mpi=(mpirun --mca odls_base_sigkill_timeout 60 -np 2 --oversubscribe "$flapwing")
+# mpirun on 2 ranks. Signals go to the ranks, as a batch system sends them (Open MPI's mpirun
+# forwards its own SIGTERM but kills the ranks 1 s later, before a long step ends).
+# Background runs: "${mpi[@]}" ... & and $! is mpirun.
+mpi=(mpirun -np 2 --oversubscribe "$flapwing")
 run() {
   shift  # the rank count: always 2 here
   "${mpi[@]}" "$@"
 }
 ranks_of() { pgrep -P "$1"; }  # the rank processes of the mpirun with pid $1
+# wait_for <mpirun pid> <seconds>: waits for the background run; past the limit it kills it and
+# fails (a hang). Sets $rc to the run's exit code.
+wait_for() {
+  local pid=$1 limit=$2
+  (sleep "$limit"; touch "hang.$pid"; kill -9 $(ranks_of "$pid") "$pid" 2>/dev/null) &
+  local dog=$!
+  rc=0
+  wait "$pid" || rc=$?
+  kill "$dog" 2>/dev/null || true
+  wait "$dog" 2>/dev/null || true
+  [ ! -e "hang.$pid" ] || fail "run $pid did not stop within $limit s"
+}
 # Waits until file $1 has at least $2 lines (at most 30 s).
 wait_lines() {
   for _ in $(seq 300); do

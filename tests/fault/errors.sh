@@ -73,8 +73,8 @@ first=$!
 wait_lines l.history.csv 2
 expect_error $limit "output prefix 'l' is in use by another run (flapwing pid" \
   case.cgns "${quick[@]}" --set time.steps=3 --set output.prefix=l
-kill -TERM "$first"
-wait "$first" || true
+kill -TERM $(ranks_of "$first")
+wait_for "$first" 60
 grep -q "stopped after step" l1.log || { cat l1.log; fail "the first run did not stop cleanly"; }
 echo "  a run killed with -9 leaves no stuck lock"
 "${mpi[@]}" case.cgns "${quick[@]}" --set time.steps=100000 --set output.prefix=k > k1.log 2>&1 &

@@ -10,11 +10,10 @@ long=(--set time.steps=100000 --set output.volume_interval=0 --set output.surfac
 stop_with() {  # <signal> <rank> <exit code>
   local sig=$1 rank=$2 code=$3 p=$1$2
   "${mpi[@]}" case.cgns "${quick[@]}" "${long[@]}" --set output.prefix=$p > $p.log 2>&1 &
-  local mp=$! rc=0
+  local mp=$!
   wait_lines $p.history.csv 4
   kill -s "$sig" $(ranks_of $mp | sed -n "$((rank + 1))p")
-  timeout -s KILL 60 tail --pid=$mp -f /dev/null || fail "$sig: no stop within 60 s"
-  wait $mp || rc=$?
+  wait_for $mp 60
   # mpirun reports the first non-zero exit of a rank as its own only sometimes: the ranks'
   # code is in its report, the message in the log.
   grep -q "SIG$sig received" $p.log || { cat $p.log; fail "$sig: no message"; }
@@ -44,8 +43,7 @@ r1=$(ranks_of $mp | sed -n 2p)
 kill -TERM "$r1"
 sleep 0.2
 kill -TERM "$r1"
-timeout -s KILL 30 tail --pid=$mp -f /dev/null || fail "second signal: no stop"
-wait $mp || true
+wait_for $mp 30
 grep -q "second signal: stopping at once" twice.log || { cat twice.log; fail "second signal"; }
 echo "  ok"
 
