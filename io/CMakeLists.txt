@@ -10,6 +10,7 @@ set(FLAPWING_IO_SOURCES
     cgns_read_conn.cpp
     cgns_write_parts.cpp
     cgns_write.cpp
+    series_file.cpp
     solution_series.cpp
     solution_writer.cpp
     surface_writer.cpp

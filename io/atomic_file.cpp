@@ -28,12 +28,12 @@ bool telling(int err) {
          err == EACCES || err == EPERM;
 }
 
-std::string with_reason(const std::string& what, int err) {
+}  // namespace
+
+std::string with_os_reason(const std::string& what, int err) {
   if (!telling(err) || what.find(std::strerror(err)) != std::string::npos) return what;
   return what + " (" + std::strerror(err) + ")";
 }
-
-}  // namespace
 
 void replace_file(const std::string& path, bool copy_existing,
                   const std::function<void(const std::string& tmp)>& write) {
@@ -58,7 +58,7 @@ void replace_file(const std::string& path, bool copy_existing,
   } catch (const InputError& e) {
     const int err = errno;
     remove_tmp();
-    throw InputError(with_reason(e.what(), err));
+    throw InputError(with_os_reason(e.what(), err));
   } catch (...) {
     remove_tmp();
     throw;

@@ -17,6 +17,10 @@ void sync_path(const std::string& path);
 void replace_file(const std::string& path, bool copy_existing,
                   const std::function<void(const std::string& tmp)>& write);
 
+// `what` with " (<strerror(err)>)" added when err tells why a write failed (no space, quota,
+// read-only, I/O error, too large, permission) and `what` does not say it already.
+std::string with_os_reason(const std::string& what, int err);
+
 // The operating system's reason for a failed open(2)/creat(2) of `path` for writing, found by
 // trying it ("" when the file can be created: the failure lies elsewhere).
 std::string create_error(const std::string& path);

@@ -5,8 +5,8 @@
 
 #include <filesystem>
 
-#include "io/atomic_file.hpp"
 #include "io/cgns_write_parts.hpp"
+#include "io/series_file.hpp"
 #include "io/solution_series.hpp"
 #include "mesh/error.hpp"
 
@@ -34,16 +34,14 @@ VolumeWriter::VolumeWriter(std::string path, const mesh::MultiBlock& zones,
   for (auto& b : zones_.blocks) b.xyz.clear();  // only the topology is kept
   std::error_code ec;
   if (start == SeriesStart::Continue && std::filesystem::exists(path_, ec)) {
-    detail::replace_file(path_, true, [&](const std::string& tmp) {
-      CgnsFile f(tmp, CG_MODE_MODIFY, path_);
+    file_ = std::make_unique<detail::SeriesFile>(path_);
+    file_->update([&](const CgnsFile& f) {
       detail::continue_series(f, 3, series_zones(zones_), settings_toml, steps_, times_);
-      f.close();
     });
     rewind_ = true;
     return;
   }
-  detail::replace_file(path_, false, [&](const std::string& tmp) {
-    CgnsFile f(tmp, CG_MODE_WRITE, path_);
+  file_ = std::make_unique<detail::SeriesFile>(path_, [&](const CgnsFile& f) {
     const int B = detail::write_base(f, 3);
     f.check(cg_simulation_type_write(f.fn(), B, CGNS_ENUMV(TimeAccurate)), "/Base",
             "cannot write SimulationType");
@@ -57,7 +55,6 @@ VolumeWriter::VolumeWriter(std::string path, const mesh::MultiBlock& zones,
       }
     }
     detail::write_settings_descriptor(f, B, settings_toml, false);
-    f.close();
   });
 }
 
@@ -68,11 +65,9 @@ VolumeWriter& VolumeWriter::operator=(VolumeWriter&&) noexcept = default;
 void VolumeWriter::write(int step, double time, const std::vector<ZoneSolution>& data) {
   std::vector<int> steps = steps_;  // the writer's record changes only with the file
   std::vector<double> times = times_;
-  detail::replace_file(path_, true, [&](const std::string& tmp) {
-    CgnsFile f(tmp, CG_MODE_MODIFY, path_);
+  file_->update([&](const CgnsFile& f) {
     detail::write_level(f, series_zones(zones_), variables_, steps, times, step, time, data,
                         rewind_);
-    f.close();
   });
   steps_ = std::move(steps);
   times_ = std::move(times);

@@ -4,10 +4,11 @@
 // (TimeValues, IterationValues) and ZoneIterativeData (GridCoordinatesPointers,
 // FlowSolutionPointers). A separate surface file holds the wall patches as 2D zones.
 // Only the writer rank (rank 0) uses these classes; the caller gathers zone data first.
-// Crash safety: every write goes to a copy of the file ("<path>.tmp") that then replaces it
-// (rename), so a kill or a failed write (full disk) at any moment leaves the series as it was
-// after the previous write, readable, with every earlier step. Cost: each write copies the
-// file and reads its node tree once (io/README.md has the figures).
+// Crash safety (io/series_file.hpp): the name of the file always shows a complete version, so a
+// kill or a failed write (full disk) at any moment leaves the series as it was after the
+// previous write, readable, with every earlier step. Cost: each write copies the file once;
+// cgnslib keeps the node tree of the open file in memory (about 25 kB per zone and level with
+// 6 variables), and reopening a series (SeriesStart::Continue) reads that tree once.
 #include <array>
 #include <memory>
 #include <string>
@@ -18,7 +19,7 @@
 namespace flapwing::io {
 
 namespace detail {
-class CgnsFile;
+class SeriesFile;
 }
 
 // Cell-centred data of one zone, no ghosts, i fastest; one vector per variable.
@@ -66,6 +67,7 @@ class VolumeWriter {
   std::vector<double> times_;
   bool rewind_ = false;  // continuing a file: the first write may go back in steps
   mesh::MultiBlock zones_;
+  std::unique_ptr<detail::SeriesFile> file_;  // open for modification between writes
 };
 
 // Surface output of the wall patches: one 2D structured zone (cell dimension 2, physical 3) per
@@ -94,6 +96,7 @@ class SurfaceWriter {
   bool rewind_ = false;
   std::vector<WallPatch> walls_;
   mesh::MultiBlock zones_;
+  std::unique_ptr<detail::SeriesFile> file_;  // open for modification between writes
 };
 
 }  // namespace flapwing::io

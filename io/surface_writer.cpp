@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <set>
 
-#include "io/atomic_file.hpp"
 #include "io/cgns_write_parts.hpp"
+#include "io/series_file.hpp"
 #include "io/solution_series.hpp"
 #include "io/solution_writer.hpp"
 #include "mesh/error.hpp"
@@ -80,16 +80,14 @@ SurfaceWriter::SurfaceWriter(std::string path, const mesh::MultiBlock& zones,
   const auto series = surface_zones(zones_, walls_);
   std::error_code ec;
   if (start == SeriesStart::Continue && std::filesystem::exists(path_, ec)) {
-    detail::replace_file(path_, true, [&](const std::string& tmp) {
-      CgnsFile f(tmp, CG_MODE_MODIFY, path_);
+    file_ = std::make_unique<detail::SeriesFile>(path_);
+    file_->update([&](const CgnsFile& f) {
       detail::continue_series(f, 2, series, settings_toml, steps_, times_);
-      f.close();
     });
     rewind_ = true;
     return;
   }
-  detail::replace_file(path_, false, [&](const std::string& tmp) {
-    CgnsFile f(tmp, CG_MODE_WRITE, path_);
+  file_ = std::make_unique<detail::SeriesFile>(path_, [&](const CgnsFile& f) {
     const int B = detail::write_base(f, 2);
     f.check(cg_simulation_type_write(f.fn(), B, CGNS_ENUMV(TimeAccurate)), "/Base",
             "cannot write SimulationType");
@@ -107,7 +105,6 @@ SurfaceWriter::SurfaceWriter(std::string path, const mesh::MultiBlock& zones,
       }
     }
     detail::write_settings_descriptor(f, B, settings_toml, false);
-    f.close();
   });
 }
 
@@ -118,11 +115,9 @@ SurfaceWriter& SurfaceWriter::operator=(SurfaceWriter&&) noexcept = default;
 void SurfaceWriter::write(int step, double time, const std::vector<ZoneSolution>& data) {
   std::vector<int> steps = steps_;  // the writer's record changes only with the file
   std::vector<double> times = times_;
-  detail::replace_file(path_, true, [&](const std::string& tmp) {
-    CgnsFile f(tmp, CG_MODE_MODIFY, path_);
+  file_->update([&](const CgnsFile& f) {
     detail::write_level(f, surface_zones(zones_, walls_), variables_, steps, times, step, time,
                         data, rewind_);
-    f.close();
   });
   steps_ = std::move(steps);
   times_ = std::move(times);

@@ -8,7 +8,9 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <functional>
+#include <iterator>
 #include <limits>
 
 #include "io/checkpoint.hpp"
@@ -205,7 +207,22 @@ TEST_CASE("checkpoint read errors name the file and the dataset", "[io][hdf5]") 
   }
   SECTION("not a checkpoint") {
     edit(path, [](hid_t f) { REQUIRE(H5Adelete(f, "format") >= 0); });
-    CHECK_THROWS_WITH(io::read_checkpoint(path), Contains(path) && Contains("format missing"));
+    CHECK_THROWS_WITH(io::read_checkpoint(path),
+                      Contains(path) && Contains("not a flapwing checkpoint"));
+  }
+  SECTION("a flipped bit in the data is caught by the checksum") {
+    // The stored bytes of beam_q[0] = 1/3 (native little-endian doubles); one bit flipped.
+    std::ifstream in(path, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    in.close();
+    const double third = 1.0 / 3.0;
+    const std::string pattern(reinterpret_cast<const char*>(&third), sizeof third);
+    const auto at = bytes.find(pattern);
+    REQUIRE(at != std::string::npos);
+    bytes[at + 3] = char(bytes[at + 3] ^ 0x04);
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+    CHECK_THROWS_WITH(io::read_checkpoint(path), Contains(path) && Contains("/global/beam_q") &&
+                                                     Contains("Fletcher32 checksum"));
   }
   SECTION("truncated") {
     fs::resize_file(path, fs::file_size(path) / 2);
