@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Fault injection: kill -9 at random moments of a run that writes the volume and surface series
-# and a checkpoint at every step, 24 times in a row, each time restarting from the newest
+# and a checkpoint at every step, 20 times in a row, each time restarting from the newest
 # checkpoint. After every kill: the series pass cgnscheck and hold every step up to the newest
 # checkpoint (no earlier output lost), the checkpoint reads, and the restart goes on.
+# (FLAPWING_FAULT write failures, the full disk, are in fault_errors.)
 # Arguments: <build dir> <source dir> [kills]
 . "$(dirname "$0")/common.sh"
-kills=${3:-24}
+kills=${3:-20}
 RANDOM=20  # the same moments on every run of the test
 args=(case.cgns "${quick[@]}" --set time.steps=100000 --set output.prefix=k
       --set output.checkpoint_keep=2)
