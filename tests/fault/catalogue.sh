@@ -87,7 +87,7 @@ bad "text.h5: not an HDF5 file" $fw case.cgns --restart text.h5
 head -c 5000 u.checkpoint_00000002.h5 > truncated.h5
 bad "truncated.h5: cannot open HDF5 file (truncated?)" $fw case.cgns --restart truncated.h5
 bad "u.volume.cgns: not a flapwing checkpoint" $fw case.cgns --restart u.volume.cgns
-bad "the checkpoint is at step 2 and 'time.steps' = 2: nothing left to run" \
+bad "the run would do nothing: it starts at step 2 and ends at step 2" \
   $fw case.cgns "${unsteady[@]}" --set time.steps=2 --restart u.checkpoint_00000002.h5
 bad "the checkpoint is of a steady run (step 1), this run is unsteady ('time.mode')" \
   $fw case.cgns "${unsteady[@]}" --set time.steps=5 --restart s.checkpoint_00000001.h5
