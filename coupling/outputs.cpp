@@ -57,9 +57,8 @@ void check_time_mode(const io::Checkpoint& c, const std::string& path, const io:
   }
   const std::string now = s.text("time.mode");
   if (then != now)
-    throw InputError(path + ": the checkpoint is of " + (then == "unsteady" ? "an " : "a ") +
-                     then + " run (step " +
-                     std::to_string(c.step) + "), this run is " + now +
+    throw InputError(path + ": the checkpoint is of " + (then == "unsteady" ? "an " : "a ") + then +
+                     " run (step " + std::to_string(c.step) + "), this run is " + now +
                      " ('time.mode'): a restart continues the same kind of run");
 }
 

@@ -233,9 +233,9 @@ int run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) {
     const bool phase = std::binary_search(phase_steps.begin(), phase_steps.end(), st.step);
     const bool surface = phase || due(st.step, first, end, s.integer("output.surface_interval"));
     const bool checkpoint = due(st.step, first, end, s.integer("output.checkpoint_interval"));
-    std::string written = out.write(
-        setup, st, phase || due(st.step, first, end, s.integer("output.volume_interval")),
-        surface, checkpoint);
+    std::string written =
+        out.write(setup, st, phase || due(st.step, first, end, s.integer("output.volume_interval")),
+                  surface, checkpoint);
     if (surface) out.index_beam(wing.write_beam(out.base(), st.step, st.time), st.time);
     if (root && profile_steps) profile.print_step(log);
     if (periodic_state) {
