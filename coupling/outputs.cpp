@@ -103,11 +103,13 @@ Outputs::Outputs(const CaseSetup& setup, const mesh::Comm& comm, bool continue_s
 Outputs::~Outputs() = default;
 
 void Outputs::index_beam(const std::string& file, double time) {
-  if (file.empty()) return;
-  if (!beam_index_)  // a continued series keeps the entries before its first (restart) step
-    beam_index_ = std::make_unique<io::FileSeriesIndex>(
-        beam_index_path(), continue_series_ ? time : -std::numeric_limits<double>::infinity());
-  beam_index_->add(time, file);
+  on_root(comm_, [&] {  // collective: the file is named on the root only
+    if (file.empty()) return;
+    if (!beam_index_)  // a continued series keeps the entries before its first (restart) step
+      beam_index_ = std::make_unique<io::FileSeriesIndex>(
+          beam_index_path(), continue_series_ ? time : -std::numeric_limits<double>::infinity());
+    beam_index_->add(time, file);
+  });
 }
 
 std::string Outputs::write(const CaseSetup& setup, const State& st, bool volume, bool surface,

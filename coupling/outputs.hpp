@@ -30,8 +30,8 @@ class Outputs {
   std::string checkpoint_prefix() const { return base_ + ".checkpoint"; }
   std::string history_path() const { return base_ + ".history.csv"; }
   std::string beam_index_path() const { return base_ + ".beam.vtk.series"; }
-  // Adds a beam file written at `time` (s) to the beam's ParaView file-series index (root; an empty
-  // path, as on the other ranks or for a rigid wing, is ignored).
+  // Adds a beam file written at `time` (s) to the beam's ParaView file-series index (collective,
+  // written by the root; an empty path, as on the other ranks or for a rigid wing, is ignored).
   void index_beam(const std::string& file, double time);
 
  private:
