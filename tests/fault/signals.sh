@@ -34,17 +34,18 @@ stop_with TERM 1 143
 stop_with INT 0 130
 stop_with HUP 1 129
 
-echo "a second signal ends the run at once (long steps: 400 pseudo-iterations)"
-"${mpi[@]}" case.cgns "${quick[@]}" "${long[@]}" --set pseudo.max_iterations=400 \
-  --set pseudo.drop=15 --set output.prefix=twice > twice.log 2>&1 &
+echo "a second signal ends the run at once (long steps: up to 50000 pseudo-iterations)"
+"${mpi[@]}" case.cgns "${quick[@]}" "${long[@]}" --set pseudo.max_iterations=50000 \
+  --set pseudo.drop=20 --set output.prefix=twice > twice.log 2>&1 &
 mp=$!
-wait_lines twice.history.csv 2
+wait_lines twice.history.csv 1  # the header: step 1 (long) is under way
 r1=$(ranks_of $mp | sed -n 2p)
 kill -TERM "$r1"
 sleep 0.2
 kill -TERM "$r1"
 wait_for $mp 30
 grep -q "second signal: stopping at once" twice.log || { cat twice.log; fail "second signal"; }
+! grep -q "stopped after step" twice.log || { cat twice.log; fail "second signal: the step ended"; }
 echo "  ok"
 
 echo "run.wall_time = 4 s stops the run with a checkpoint"
