@@ -14,7 +14,7 @@ namespace {
 
 using cplx = std::complex<double>;
 
-// The root of w with Im >= 0 (branch cut along the positive real axis, i.e. the wake); points
+// The root of w with Im >= 0 (its cut along the positive real axis, i.e. the wake); points
 // of the upper surface have Im w >= 0 (round-off below 0 is clipped: the closed trailing edge).
 cplx upper_sqrt(cplx w) {
   const cplx r = std::sqrt(cplx(w.real(), std::max(0.0, w.imag())));
