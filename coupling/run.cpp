@@ -94,25 +94,18 @@ void print_progress(std::ostream& log, const HistoryRow& row, long last, bool un
 }
 
 // The log line of a completed period and the periods file (rank 0; an error there stops every
-// rank).
+// rank through the agreement of mesh::on_root).
 void report_period(const PeriodSummary& p, const PeriodicMonitor& monitor, double tolerance,
                    const std::string& path, const mesh::Comm& comm, std::ostream& log) {
-  std::string error;
-  if (comm.is_root()) {
+  mesh::on_root(comm, [&] {
     log << "  period " << p.period << ": mean CT " << std::setprecision(4) << p.mean_thrust
         << ", mean CL " << p.mean_lift << ", tip amplitude " << p.tip_amplitude()
         << " z0 (peak to peak " << p.tip_peak_to_peak() << ")";
     if (std::isfinite(p.change))
       log << ", change " << std::setprecision(3) << 100.0 * p.change << " %";
     log << "\n";
-    try {
-      write_periods_csv(path, monitor.periods(), tolerance);
-    } catch (const RunError& e) {
-      error = e.what();
-    }
-  }
-  const std::string first = comm.first_message(error, !error.empty());
-  if (!first.empty()) throw RunError(first);
+    write_periods_csv(path, monitor.periods(), tolerance);
+  });
 }
 
 // Returns the exit code: 0, or that of an early stop (coupling/stop.hpp).
