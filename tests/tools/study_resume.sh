@@ -43,10 +43,18 @@ for _ in $(seq 600); do
 done
 kill -9 -- -"$pid" 2>/dev/null || true
 wait "$pid" 2>/dev/null || true
+# Open MPI puts the ranks in process groups of their own: killing the driver's group orphans
+# them, and an orphan that outlives the kill holds the prefix lock (the resumed run is then
+# refused, as it should be). Kill them too, and wait until they are gone.
+for _ in $(seq 300); do
+  pkill -9 -f -- "$work/runs/rigid/case.cgns" 2>/dev/null || break
+  sleep 0.1
+done
+! pgrep -f -- "$work/runs/rigid/case.cgns" > /dev/null || fail "ranks of the killed run still alive"
 ls runs/rigid/run.checkpoint_*.h5 > /dev/null 2>&1 || fail "no checkpoint before the kill"
 [ ! -e runs/rigid/done ] || fail "the killed case is marked done"
 
-study > sit2.log 2>&1 || { cat sit2.log; tail -30 runs/*/run.log; fail "second sitting"; }
+study > sit2.log 2>&1 || { cat sit2.log; for f in runs/*/run.log; do echo "== $f"; tail -n 30 "$f"; done; fail "second sitting"; }
 grep -q "rigid: continues from rigid/run.checkpoint_" sit2.log || fail "rigid case not resumed"
 grep -q "restarted from" runs/rigid/run.log || fail "no restart in the rigid log"
 grep -q "flex: continues from rigid/run.checkpoint_00000008.h5" sit2.log ||
