@@ -19,14 +19,30 @@ double dist(const Vec3& a, const Vec3& b) {
                    (a[2] - b[2]) * (a[2] - b[2]));
 }
 
-// Solves the symmetric positive definite system A x = b (Cholesky; LU if round-off spoils it).
-Eigen::MatrixXd solve_spd(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  Eigen::LLT<Eigen::MatrixXd> llt(a);
-  if (llt.info() == Eigen::Success) return llt.solve(b);
-  return a.partialPivLu().solve(b);
-}
+// A factorised symmetric positive definite matrix: Cholesky, or LU if round-off spoils it.
+struct SpdFactor {
+  Eigen::LLT<Eigen::MatrixXd> llt;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  bool use_lu = false;
+  explicit SpdFactor(const Eigen::MatrixXd& a) : llt(a) {
+    if (llt.info() != Eigen::Success) {
+      use_lu = true;
+      llt = Eigen::LLT<Eigen::MatrixXd>();
+      lu.compute(a);
+    }
+  }
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& b) const {
+    return use_lu ? Eigen::MatrixXd(lu.solve(b)) : Eigen::MatrixXd(llt.solve(b));
+  }
+};
 
 }  // namespace
+
+struct RbfInterpolant::Factors {
+  std::vector<int> centres;  // the centre set factorised
+  std::vector<int> off;      // centres off the symmetry plane (they carry the odd part)
+  std::optional<SpdFactor> even, odd;
+};
 
 RbfInterpolant::RbfInterpolant(std::vector<Vec3> points, const RbfOptions& options)
     : points_(std::move(points)), opt_(options), phi_{options.support_radius} {
@@ -50,38 +66,59 @@ Vec3 RbfInterpolant::mirror(const Vec3& x) const {
   return {x[0] - 2 * h * s.normal[0], x[1] - 2 * h * s.normal[1], x[2] - 2 * h * s.normal[2]};
 }
 
+const RbfInterpolant::Factors& RbfInterpolant::factors() {
+  if (factors_ && factors_->centres == centres_) return *factors_;
+  const int n = int(centres_.size());
+  const bool sym = opt_.symmetry.has_value();
+  auto f = std::make_shared<Factors>();
+  f->centres = centres_;
+  {
+    Eigen::MatrixXd even(n, n);
+    for (int a = 0; a < n; ++a) {
+      const Vec3& xa = points_[centres_[a]];
+      for (int b = 0; b < n; ++b) {
+        const Vec3& xb = points_[centres_[b]];
+        even(a, b) = phi_(dist(xa, xb)) + (sym ? phi_(dist(xa, mirror(xb))) : 0.0);
+      }
+      if (sym && dist(xa, mirror(xa)) > 1e-9 * opt_.support_radius) f->off.push_back(a);
+    }
+    f->even.emplace(even);
+  }
+  if (!f->off.empty()) {
+    const int m = int(f->off.size());
+    Eigen::MatrixXd odd(m, m);
+    for (int a = 0; a < m; ++a) {
+      const Vec3& xa = points_[centres_[f->off[a]]];
+      for (int b = 0; b < m; ++b) {
+        const Vec3& xb = points_[centres_[f->off[b]]];
+        odd(a, b) = phi_(dist(xa, xb)) - phi_(dist(xa, mirror(xb)));
+      }
+    }
+    f->odd.emplace(odd);
+  }
+  factors_ = std::move(f);
+  return *factors_;
+}
+
 void RbfInterpolant::solve(const std::vector<Vec3>& d) {
   const int n = int(centres_.size());
   const bool sym = opt_.symmetry.has_value();
   const Vec3 nrm = sym ? opt_.symmetry->normal : Vec3{0, 0, 0};
-  Eigen::MatrixXd even(n, n), rhs(n, 3);
-  std::vector<int> off;  // centres off the symmetry plane carry the odd (normal) part
+  const Factors& f = factors();
+  Eigen::MatrixXd rhs(n, 3);
   for (int a = 0; a < n; ++a) {
-    const Vec3& xa = points_[centres_[a]];
-    for (int b = 0; b < n; ++b) {
-      const Vec3& xb = points_[centres_[b]];
-      even(a, b) = phi_(dist(xa, xb)) + (sym ? phi_(dist(xa, mirror(xb))) : 0.0);
-    }
     const Vec3& da = d[centres_[a]];
     const double dn = dot(da, nrm);
     for (int c = 0; c < 3; ++c) rhs(a, c) = da[c] - dn * nrm[c];
-    if (sym && dist(xa, mirror(xa)) > 1e-9 * opt_.support_radius) off.push_back(a);
   }
-  const Eigen::MatrixXd alpha = solve_spd(even, rhs);
+  const Eigen::MatrixXd alpha = f.even->solve(rhs);
   std::vector<double> beta(n, 0.0);
-  if (!off.empty()) {
-    const int m = int(off.size());
-    Eigen::MatrixXd odd(m, m), rn(m, 1);
-    for (int a = 0; a < m; ++a) {
-      const Vec3& xa = points_[centres_[off[a]]];
-      for (int b = 0; b < m; ++b) {
-        const Vec3& xb = points_[centres_[off[b]]];
-        odd(a, b) = phi_(dist(xa, xb)) - phi_(dist(xa, mirror(xb)));
-      }
-      rn(a, 0) = dot(d[centres_[off[a]]], nrm);
-    }
-    const Eigen::MatrixXd b = solve_spd(odd, rn);
-    for (int a = 0; a < m; ++a) beta[off[a]] = b(a, 0);
+  if (!f.off.empty()) {
+    const int m = int(f.off.size());
+    Eigen::MatrixXd rn(m, 1);
+    for (int a = 0; a < m; ++a) rn(a, 0) = dot(d[centres_[f.off[a]]], nrm);
+    const Eigen::MatrixXd b = f.odd->solve(rn);
+    for (int a = 0; a < m; ++a) beta[f.off[a]] = b(a, 0);
   }
   cx_.resize(n), cy_.resize(n), cz_.resize(n), mx_.resize(n), my_.resize(n), mz_.resize(n);
   ax_.resize(n), ay_.resize(n), az_.resize(n), an_.resize(n);

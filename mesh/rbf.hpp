@@ -15,6 +15,7 @@
 // phi(|x - x_c|) - phi(|x - x~_c|) (odd), so the normal displacement vanishes on the plane
 // and the field is smooth across it.
 #include <array>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -73,6 +74,11 @@ class RbfInterpolant {
   const RbfOptions& options() const { return opt_; }
 
  private:
+  // Cholesky factors of the even and odd systems of a centre set. The systems depend on the
+  // centres alone (their reference positions), so the factors are kept until the set changes:
+  // a fit whose centres suffice costs two triangular solves, not a factorisation (n^3 / 3).
+  struct Factors;
+  const Factors& factors();
   void solve(const std::vector<Vec3>& d);  // coefficients for the current centres
   void wall_errors(const std::vector<Vec3>& d, std::vector<double>& err) const;
   Vec3 mirror(const Vec3& x) const;
@@ -82,6 +88,7 @@ class RbfInterpolant {
   WendlandC2 phi_;
   std::vector<int> centres_;
   std::vector<char> is_centre_;
+  std::shared_ptr<const Factors> factors_;  // of the centres they name, or null
   // Centre data, structure of arrays: positions, mirror images, coefficients.
   std::vector<double> cx_, cy_, cz_, mx_, my_, mz_;
   std::vector<double> ax_, ay_, az_, an_;  // even (in-plane) and odd (normal) coefficients
