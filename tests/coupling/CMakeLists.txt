@@ -49,3 +49,9 @@ set_tests_properties(coupling_periodic_restart PROPERTIES LABELS "regression;mpi
                      RESOURCE_LOCK mpi ENVIRONMENT "${FLAPWING_MPIEXEC_ENV}")
 flapwing_add_test(NAME coupling_output_schedule SOURCES test_output_schedule.cpp
                   LIBS flapwing::coupling LABELS unit)
+# The default case's convergence settings against its tightly converged loads (10 steps).
+add_test(NAME coupling_converged_loads
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/converged_loads.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(coupling_converged_loads PROPERTIES LABELS "regression;mpi" RESOURCE_LOCK mpi
+                     ENVIRONMENT "${FLAPWING_MPIEXEC_ENV}")
