@@ -123,4 +123,31 @@ StepOptions step_options(const io::Settings& s) {
   return o;
 }
 
+mesh::RigidMotion rigid_motion(const io::Settings& s) {
+  mesh::RigidMotion m;
+  m.plunge_amplitude = s.real("motion.plunge_amplitude");
+  m.frequency = s.real("motion.frequency");
+  m.pitch_amplitude = s.real("motion.pitch_amplitude") * M_PI / 180.0;
+  m.pitch_phase = s.real("motion.pitch_phase") * M_PI / 180.0;
+  m.pivot = s.vec3("motion.pivot");
+  m.axis = s.vec3("motion.axis");
+  const auto& a = m.axis;
+  if (!(a[0] * a[0] + a[1] * a[1] + a[2] * a[2] > 0.0))
+    throw InputError("settings: 'motion.axis' = [0, 0, 0] is not a direction");
+  if ((m.plunge_amplitude != 0.0 || m.pitch_amplitude != 0.0) && m.frequency <= 0.0)
+    throw InputError("settings: 'motion.frequency' = " + std::to_string(m.frequency) +
+                     " but the plunge or pitch amplitude is not zero: give the frequency in Hz");
+  return m;
+}
+
+mesh::DeformOptions deform_options(const io::Settings& s) {
+  mesh::DeformOptions o;
+  o.support_radius = s.real("deform.support_radius");
+  o.tolerance = s.real("deform.tolerance");
+  o.max_centres = int(s.integer("deform.max_centres"));
+  o.interior = s.text("deform.interior") == "tfi" ? mesh::DeformOptions::Interior::Tfi
+                                                  : mesh::DeformOptions::Interior::Rbf;
+  return o;
+}
+
 }  // namespace flapwing::coupling

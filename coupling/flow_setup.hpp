@@ -2,6 +2,8 @@
 // Settings -> flow-solver configuration, and the unit conversions between the case (SI units,
 // grid in metres) and the solver (non-dimensional by rho_inf, U_inf, L; see solver/README.md).
 #include "io/settings.hpp"
+#include "mesh/deform.hpp"
+#include "mesh/motion.hpp"
 #include "solver/flow_config.hpp"
 
 namespace flapwing::coupling {
@@ -38,5 +40,10 @@ Scales scales(const io::Settings& s);
 double time_step(const io::Settings& s);
 // The last step of an unsteady run: time.steps, or the step nearest to time.periods periods.
 long last_step(const io::Settings& s);
+
+// The prescribed motion of the [motion] settings (SI, angles converted to radians).
+mesh::RigidMotion rigid_motion(const io::Settings& s);
+// The RBF options of the [deform] settings.
+mesh::DeformOptions deform_options(const io::Settings& s);
 
 }  // namespace flapwing::coupling

@@ -112,7 +112,8 @@ void report_period(const PeriodSummary& p, const PeriodicMonitor& monitor, doubl
 int run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) {
   const auto t0 = Clock::now();
   const bool root = comm.is_root();
-  CaseSetup setup = setup_case(opt, comm);
+  const std::unique_ptr<CaseSetup> owned_setup = setup_case(opt, comm);
+  CaseSetup& setup = *owned_setup;
   const io::Settings& s = setup.settings;
   const GridSummary grid = summarise_grid(setup, comm);  // collective
   if (root) print_header(opt, setup, grid, comm, log);
@@ -120,7 +121,7 @@ int run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) {
   cfg.gas.validate();
   solver::FlowSolver flow(setup.part, *setup.halo, comm, cfg);
   for (const auto& z : setup.file.grid.blocks) flow.zone_names.push_back(z.name);
-  flow.set_geometry(&setup.metrics, nullptr);
+  flow.set_geometry(*setup.grid);
   WingCoupling wing(setup, flow, comm);  // checks the motion, structure and coupling settings
   check_phase_settings(s, cfg.unsteady);
   if (opt.check_only) {

@@ -9,8 +9,9 @@
 
 namespace flapwing::coupling {
 
-CaseSetup setup_case(const RunOptions& opt, const mesh::Comm& comm) {
-  CaseSetup s;
+std::unique_ptr<CaseSetup> setup_case(const RunOptions& opt, const mesh::Comm& comm) {
+  auto owned = std::make_unique<CaseSetup>();
+  CaseSetup& s = *owned;
   // Every rank reads the same file, but a read can still fail on one alone (a file system).
   mesh::together(comm, [&] {
     s.file = io::read_case(opt.input);
@@ -24,15 +25,11 @@ CaseSetup setup_case(const RunOptions& opt, const mesh::Comm& comm) {
   po.max_imbalance = s.settings.real("partition.max_imbalance");
   po.min_cells = int(s.settings.integer("partition.min_cells"));
   s.part = mesh::partition(s.file.grid, po, comm.rank());
-  // The solver works in lengths non-dimensional by the reference length.
-  const double inv_length = 1.0 / s.settings.real("flow.length");
-  for (int p : s.part.local)
-    for (double& x : s.part.pieces.blocks[p].xyz) x *= inv_length;
   s.halo = std::make_unique<mesh::HaloExchange>(s.part, comm);
-  for (int p : s.part.local) s.metrics.push_back(mesh::compute_metrics(s.part.pieces.blocks[p]));
+  // The solver works in lengths non-dimensional by the reference length.
+  s.grid = std::make_unique<mesh::MovingGrid>(s.part, *s.halo, s.settings.real("flow.length"));
   check_cell_volumes(s, comm, opt.input);
-  mesh::exchange_ghost_geometry(s.metrics, *s.halo);
-  return s;
+  return owned;
 }
 
 void check_settings_against_case(const CaseSetup& s) {
@@ -59,9 +56,9 @@ void check_settings_against_case(const CaseSetup& s) {
 
 void check_cell_volumes(const CaseSetup& s, const mesh::Comm& comm, const std::string& source) {
   std::string msg;
-  for (std::size_t l = 0; l < s.metrics.size() && msg.empty(); ++l) {
+  for (std::size_t l = 0; l < s.metrics().size() && msg.empty(); ++l) {
     const mesh::Block& b = s.part.pieces.blocks[s.part.local[l]];
-    const mesh::BlockMetrics& m = s.metrics[l];
+    const mesh::BlockMetrics& m = s.metrics()[l];
     for (int k = 0; k < b.cells[2] && msg.empty(); ++k)
       for (int j = 0; j < b.cells[1] && msg.empty(); ++j)
         for (int i = 0; i < b.cells[0] && msg.empty(); ++i) {
@@ -84,14 +81,14 @@ void check_cell_volumes(const CaseSetup& s, const mesh::Comm& comm, const std::s
 GridSummary summarise_grid(const CaseSetup& s, const mesh::Comm& comm) {
   double vmin = std::numeric_limits<double>::infinity(), vmax = 0.0;
   long cells = 0;
-  for (std::size_t l = 0; l < s.metrics.size(); ++l) {
+  for (std::size_t l = 0; l < s.metrics().size(); ++l) {
     const mesh::Block& b = s.part.pieces.blocks[s.part.local[l]];
     cells += b.num_cells();
     for (int k = 0; k < b.cells[2]; ++k)
       for (int j = 0; j < b.cells[1]; ++j)
         for (int i = 0; i < b.cells[0]; ++i) {
-          vmin = std::min(vmin, s.metrics[l].volume(i, j, k, 0));
-          vmax = std::max(vmax, s.metrics[l].volume(i, j, k, 0));
+          vmin = std::min(vmin, s.metrics()[l].volume(i, j, k, 0));
+          vmax = std::max(vmax, s.metrics()[l].volume(i, j, k, 0));
         }
   }
   return {comm.min(vmin), comm.max(vmax), comm.sum(cells), comm.sum(s.halo->ghost_cells())};

@@ -1,6 +1,7 @@
 #pragma once
 // Everything a run sets up before time stepping: the case file and its settings, the partition
-// into pieces, halo exchange, and the grid metrics of the local pieces (with a quality check).
+// into pieces, halo exchange, and the grid of the local pieces (mesh/moving_grid.hpp: their
+// coordinates, metrics with a quality check, and later their motion).
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "mesh/comm.hpp"
 #include "mesh/halo.hpp"
 #include "mesh/metrics.hpp"
+#include "mesh/moving_grid.hpp"
 #include "mesh/partition.hpp"
 
 namespace flapwing::coupling {
@@ -22,16 +24,20 @@ struct RunOptions {
 };
 
 struct CaseSetup {
-  io::CaseFile file;          // zones with coordinates (every rank reads the file)
+  CaseSetup() = default;
+  CaseSetup(const CaseSetup&) = delete;  // the grid refers to part
+  CaseSetup& operator=(const CaseSetup&) = delete;
+  io::CaseFile file;  // zones with coordinates (every rank reads the file)
   io::Settings settings;
   mesh::Partition part;
   std::unique_ptr<mesh::HaloExchange> halo;
-  std::vector<mesh::BlockMetrics> metrics;  // per local piece
+  std::unique_ptr<mesh::MovingGrid> grid;  // the local pieces' geometry (at rest until moved)
+  const std::vector<mesh::BlockMetrics>& metrics() const { return grid->metrics(); }
 };
 
 // Reads and checks the case on every rank (all ranks see the same file, so they fail alike and
 // never hang), partitions it and computes metrics. Throws InputError.
-CaseSetup setup_case(const RunOptions& opt, const mesh::Comm& comm);
+std::unique_ptr<CaseSetup> setup_case(const RunOptions& opt, const mesh::Comm& comm);
 
 // Settings that must agree with the case: a sliding family that is a wall family of the case,
 // an output prefix that names files. InputError naming the key and value.

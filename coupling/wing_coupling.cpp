@@ -66,25 +66,27 @@ WingCoupling::WingCoupling(CaseSetup& setup, solver::FlowSolver& flow, const mes
     throw InputError(
         "settings: 'structure.model' = \"beam\" needs a prescribed root motion "
         "('motion.frequency' > 0)");
-  grid_ = std::make_unique<WingGrid>(
-      setup, motion_,
-      flexible ? std::optional<mesh::DeformOptions>(deform_options(s)) : std::nullopt);
-  ale_ = std::make_unique<solver::MovingGrid>(setup.part, setup.metrics, *setup.halo);
+  ale_ = setup.grid.get();
+  try {
+    ale_->set_motion(
+        setup.file.grid, motion_,
+        flexible ? std::optional<mesh::DeformOptions>(deform_options(s)) : std::nullopt);
+  } catch (const InputError& e) {
+    throw InputError(setup.file.path + ": " + e.what());
+  }
   if (flexible) {
     beam_ = std::make_unique<WingBeam>(s, motion_);
-    for (const auto& p : grid_->wall_points()) wall_reference_.push_back(to_eigen(p));
+    for (const auto& p : ale_->wall_points()) wall_reference_.push_back(to_eigen(p));
     wall_stations_ = stations_of(beam_->reference(), wall_reference_);
     if (comm.is_root()) accelerator_ = make_accelerator(accelerator_options(s));
     x_n_ = x_nm1_ = Eigen::VectorXd::Zero(6 * beam_->nodes());
   }
-  flow.set_geometry(&setup.metrics, &ale_->motion());
 }
 
 void WingCoupling::start(double t0) {
   if (!moving_) return;
-  std::vector<std::vector<double>> x0;
-  together(comm_, [&] { x0 = grid_->place(t0, nullptr); });
-  ale_->restore(x0, x0, x0, 0, 1.0);
+  together(comm_, [&] { ale_->place(t0, nullptr); });
+  ale_->start();
   if (beam_) {
     on_root(comm_, [&] { beam_->start(t0); });
     x_n_.setZero();
@@ -110,10 +112,9 @@ void WingCoupling::set_tip(double t, const Eigen::VectorXd* x) {
 
 void WingCoupling::stage_grid(double t_new, double dt, const Eigen::VectorXd* x,
                               std::vector<beam::Vec3>* beam_x, std::vector<beam::Mat3>* beam_R) {
-  std::vector<std::vector<double>> xyz;
   together(comm_, [&] {
     if (!x) {
-      xyz = grid_->place(t_new, nullptr);
+      ale_->place(t_new, nullptr);
       return;
     }
     const mesh::ProfileScope scope(mesh::Phase::Deformation);
@@ -123,9 +124,9 @@ void WingCoupling::stage_grid(double t_new, double dt, const Eigen::VectorXd* x,
     const auto d = body_frame_displacements(motion_, t_new, cur, wall_reference_);
     std::vector<mesh::Vec3> disp;
     for (const auto& v : d) disp.push_back(to_array(v));
-    xyz = grid_->place(t_new, &disp);
+    ale_->place(t_new, &disp);
   });
-  ale_->stage(xyz, dt / time_scale_);
+  ale_->stage(dt / time_scale_);
 }
 
 beam::Vec3 WingCoupling::reference_face_centre(const FaceKey& key) const {
@@ -193,8 +194,8 @@ CoupledStep WingCoupling::step(double t, double dt, std::ostream* log) {
     const solver::PseudoReport rep = flow_.solve(max_iter, drop);
     flow_.residual();
     const mesh::ProfileScope scope(mesh::Phase::Loads);
-    out.loads = solver::integrate_loads(solver::wall_face_loads(flow_, setup_.part, setup_.metrics),
-                                        about, comm_);
+    out.loads = solver::integrate_loads(
+        solver::wall_face_loads(flow_, setup_.part, setup_.metrics()), about, comm_);
     out.subiterations = 1;
     out.pseudo_iterations = rep.iterations;
     out.residual_first = rep.first.total();
@@ -229,7 +230,7 @@ CoupledStep WingCoupling::step(double t, double dt, std::ostream* log) {
     flow_.residual();
     {
       const mesh::ProfileScope scope(mesh::Phase::Loads);
-      faces = solver::wall_face_loads(flow_, setup_.part, setup_.metrics);
+      faces = solver::wall_face_loads(flow_, setup_.part, setup_.metrics());
     }
     out.subiterations = k;
     out.pseudo_iterations += rep.iterations;
@@ -336,7 +337,7 @@ void WingCoupling::save(io::Checkpoint& c) const {
   c.global["interface_n"] = std::vector<double>(x_n_.data(), x_n_.data() + x_n_.size());
   c.global["interface_nm1"] = std::vector<double>(x_nm1_.data(), x_nm1_.data() + x_nm1_.size());
   std::vector<double> centres;
-  for (int i : grid_->rbf_centres()) centres.push_back(double(i));
+  for (int i : ale_->rbf_centres()) centres.push_back(double(i));
   c.global["rbf_centres"] = centres;
   if (comm_.is_root()) {
     c.global["beam"] = beam_->save();
@@ -393,7 +394,7 @@ void WingCoupling::restore(const io::Checkpoint& c, double dt) {
   x_nm1_ = Eigen::Map<const Eigen::VectorXd>(xm.data(), Eigen::Index(xm.size()));
   std::vector<int> centres;
   for (double v : need(c.global, "rbf_centres")) centres.push_back(int(v));
-  grid_->set_rbf_centres(centres);
+  ale_->set_rbf_centres(centres);
   on_root(comm_, [&] {
     beam_->restore(need(c.global, "beam"));
     accelerator_->restore(need(c.global, "accelerator"));

@@ -21,11 +21,9 @@
 #include "coupling/setup.hpp"
 #include "coupling/transfer.hpp"
 #include "coupling/wing_beam.hpp"
-#include "coupling/wing_grid.hpp"
 #include "io/checkpoint.hpp"
 #include "solver/flow_solver.hpp"
 #include "solver/loads.hpp"
-#include "solver/moving_grid.hpp"
 
 namespace flapwing::coupling {
 
@@ -88,11 +86,10 @@ class WingCoupling {
   double length_, force_scale_, time_scale_;  // reference length m, force N, time s
   bool moving_ = false;
   mesh::RigidMotion motion_;
-  std::unique_ptr<WingGrid> grid_;
-  std::unique_ptr<solver::MovingGrid> ale_;
+  mesh::MovingGrid* ale_ = nullptr;           // *setup_.grid, once it moves
   std::unique_ptr<WingBeam> beam_;            // every rank has the geometry; rank 0 solves
   std::unique_ptr<Accelerator> accelerator_;  // rank 0
-  std::vector<beam::Vec3> wall_reference_;    // grid_->wall_points() as beam vectors
+  std::vector<beam::Vec3> wall_reference_;    // ale_->wall_points() as beam vectors
   std::vector<Station> wall_stations_;        // of the wall points
   std::map<FaceKey, Station> face_stations_;  // rank 0, filled on first use
   Eigen::VectorXd x_n_, x_nm1_;               // accepted interface vectors

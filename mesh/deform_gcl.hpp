@@ -41,6 +41,22 @@ struct FaceField {
 FaceField swept_face_volumes(const Block& b, const std::vector<double>& from,
                              const std::vector<double>& to);
 
+// Grid motion of a block at the current stage: per face (layout of BlockMetrics::s) the
+// grid volume flux vgn = x_t . S (GCL-consistent swept-volume rate), and the face grid velocity
+// on the block faces only (walls need it; 3 per face of the planes n_d = 0 and n_d = cells[d]).
+// Empty vectors: a grid at rest.
+struct GridMotion {
+  std::vector<double> vgn[3];    // 1 per face
+  std::vector<double> vface[3];  // 3 per face of the two boundary planes of direction d
+  bool moving() const { return !vgn[0].empty(); }
+  // Index of the velocity of the boundary face (d, fi) in vface[d] (fi[d] = 0 or cells[d]).
+  static long boundary_face_index(const Ijk& cells, int d, const Ijk& fi) {
+    const int t0 = d == 0 ? 1 : 0, t1 = d == 2 ? 1 : 2;
+    const long plane = long(cells[t0]) * cells[t1];
+    return (fi[d] == 0 ? 0 : plane) + fi[t0] + long(cells[t0]) * fi[t1];
+  }
+};
+
 // Face grid fluxes (m^3/s) of the BDF2 scheme from the swept volumes of the last two steps.
 FaceField bdf2_face_flux(const FaceField& dv_new, const FaceField& dv_old, double dt);
 // First step (backward Euler): dV^{n+1/2} / dt.

@@ -19,5 +19,5 @@ target_sources(flapwing_mesh PRIVATE ${CMAKE_CURRENT_LIST_DIR}/wing_plot3d.cpp)
 # The RBF evaluation loop vectorises only when sqrt need not set errno.
 set_source_files_properties(${CMAKE_CURRENT_LIST_DIR}/rbf.cpp PROPERTIES COMPILE_OPTIONS
                             "-fno-math-errno")
-target_sources(flapwing_mesh PRIVATE ${CMAKE_CURRENT_LIST_DIR}/motion_grid.cpp)
+target_sources(flapwing_mesh PRIVATE ${CMAKE_CURRENT_LIST_DIR}/moving_grid.cpp)
 target_sources(flapwing_mesh PRIVATE ${CMAKE_CURRENT_LIST_DIR}/deform_tfi.cpp)

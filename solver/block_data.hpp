@@ -2,6 +2,7 @@
 // Per-block arrays of the flow solver (layer 2 works on views of these).
 #include <vector>
 
+#include "mesh/deform_gcl.hpp"
 #include "mesh/field.hpp"
 #include "mesh/metrics.hpp"
 
@@ -9,21 +10,8 @@ namespace flapwing::solver {
 
 inline constexpr int kNumGradients = 12;  // grad u, grad v, grad w, grad T (x, y, z each)
 
-// Grid motion of a block at the current stage: per face (layout of mesh::BlockMetrics::s) the
-// grid volume flux vgn = x_t . S (GCL-consistent swept-volume rate), and the face grid velocity
-// on the block faces only (walls need it; 3 per face of the planes n_d = 0 and n_d = cells[d]).
-// Empty vectors: a grid at rest.
-struct GridMotion {
-  std::vector<double> vgn[3];    // 1 per face
-  std::vector<double> vface[3];  // 3 per face of the two boundary planes of direction d
-  bool moving() const { return !vgn[0].empty(); }
-  // Index of the velocity of the boundary face (d, fi) in vface[d] (fi[d] = 0 or cells[d]).
-  static long boundary_face_index(const mesh::Ijk& cells, int d, const mesh::Ijk& fi) {
-    const int t0 = d == 0 ? 1 : 0, t1 = d == 2 ? 1 : 2;
-    const long plane = long(cells[t0]) * cells[t1];
-    return (fi[d] == 0 ? 0 : plane) + fi[t0] + long(cells[t0]) * fi[t1];
-  }
-};
+// Grid motion of a block (face grid fluxes and boundary face velocities): mesh/deform_gcl.hpp.
+using GridMotion = mesh::GridMotion;
 
 // q and grad have ghost layers (stencils read them); the others are interior-only (no ghosts:
 // a third less memory on small pieces).

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "mesh/error.hpp"
+#include "mesh/moving_grid.hpp"
 #include "mesh/profile.hpp"
 #include "solver/residual.hpp"
 
@@ -38,6 +39,10 @@ void FlowSolver::configure_mixer() {
   // Weights of p, u, v, w, T (solver/anderson.hpp): rho U^2 = 1, U = 1, (gamma - 1) M^2.
   const double dt_ref = (cfg_.gas.gamma - 1.0) * cfg_.gas.mach * cfg_.gas.mach;
   mixer_.configure(cfg_.anderson_depth, {1.0, 1.0, 1.0, 1.0, 1.0 / dt_ref});
+}
+
+void FlowSolver::set_geometry(const mesh::MovingGrid& grid) {
+  set_geometry(&grid.metrics(), &grid.motion());
 }
 
 void FlowSolver::set_geometry(const std::vector<mesh::BlockMetrics>* metrics,

@@ -17,6 +17,10 @@
 #include "solver/boundary.hpp"
 #include "solver/flow_config.hpp"
 
+namespace flapwing::mesh {
+class MovingGrid;
+}
+
 namespace flapwing::solver {
 
 // Global residual norms: RMS over all cells of R_e / V for the five equations.
@@ -41,8 +45,12 @@ class FlowSolver {
 
   const FlowConfig& config() const { return cfg_; }
   FlowConfig& config() { return cfg_; }
-  // Geometry of the local pieces at the current (new) time level; the vectors must outlive the
-  // solver's use of them. motion may be null (grid at rest).
+  // The grid of the local pieces (mesh/moving_grid.hpp), read at its current (new) time level:
+  // metrics and grid motion. It must outlive the solver's use of it; set once, it follows every
+  // stage of a moving grid.
+  void set_geometry(const mesh::MovingGrid& grid);
+  // The same from bare arrays (tests: hand-made metrics or an altered grid motion); the vectors
+  // must outlive the solver's use of them. motion may be null (grid at rest).
   void set_geometry(const std::vector<mesh::BlockMetrics>* metrics,
                     const std::vector<GridMotion>* motion);
   const std::vector<mesh::BlockMetrics>& metrics() const { return *metrics_; }

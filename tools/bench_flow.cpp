@@ -21,9 +21,9 @@
 
 #include "mesh/comm.hpp"
 #include "mesh/halo.hpp"
+#include "mesh/moving_grid.hpp"
 #include "mesh/partition.hpp"
 #include "solver/flow_solver.hpp"
-#include "solver/moving_grid.hpp"
 #include "tools/bench_plate.hpp"
 
 using namespace flapwing;
@@ -192,9 +192,8 @@ int main(int argc, char** argv) {
   const mesh::Ijk plate_cells = zones.blocks[0].cells;
   zones = mesh::MultiBlock{};
   mesh::HaloExchange halo(part, comm);
-  std::vector<mesh::BlockMetrics> metrics;
-  for (int p : part.local) metrics.push_back(mesh::compute_metrics(part.pieces.blocks[p]));
-  mesh::exchange_ghost_geometry(metrics, halo);
+  mesh::MovingGrid grid(part, halo);  // metrics now, grid motion from the first step on
+  const std::vector<mesh::BlockMetrics>& metrics = grid.metrics();
 
   solver::FlowConfig cfg = bench::plate_config();
   cfg.cfl = cfl;
@@ -214,8 +213,7 @@ int main(int argc, char** argv) {
   cfg.far_field_ur =
       far_field_ur == "dissipation" ? solver::FarFieldUr::Dissipation : solver::FarFieldUr::Pseudo;
   solver::FlowSolver flow(part, halo, comm, cfg);
-  solver::MovingGrid grid(part, metrics, halo);
-  flow.set_geometry(&metrics, &grid.motion());
+  flow.set_geometry(grid);
   flow.set_uniform_state(cfg.q_inf);
   std::vector<std::vector<double>> x0, x;
   for (int p : part.local) x0.push_back(part.pieces.blocks[p].xyz);

@@ -6,7 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include "mesh/box_grid.hpp"
-#include "solver/moving_grid.hpp"
+#include "mesh/moving_grid.hpp"
 #include "tests/mesh/grids.hpp"
 #include "tests/solver_flow/fixture.hpp"
 
@@ -15,8 +15,7 @@ using namespace flapwing;
 namespace {
 
 // Node position at time t: the grid wiggled with an amplitude that varies in time.
-std::vector<double> deformed(const std::vector<double>& x0, const mesh::BoxGridSpec& s,
-                             double t) {
+std::vector<double> deformed(const std::vector<double>& x0, const mesh::BoxGridSpec& s, double t) {
   std::vector<double> x = x0;
   mesh::MultiBlock one;
   one.blocks.resize(1);
@@ -39,8 +38,8 @@ TEST_CASE("flow: free stream is preserved on a deforming grid (BDF2 GCL)", "[flo
     test::FlowFixture fx(zones, cfg, 9);
     std::vector<std::vector<double>> x0;
     for (int l = 0; l < int(fx.part.local.size()); ++l) x0.push_back(fx.piece(l).xyz);
-    solver::MovingGrid grid(fx.part, fx.metrics, *fx.halo);
-    fx.flow->set_geometry(&fx.metrics, &grid.motion());
+    mesh::MovingGrid grid(fx.part, *fx.halo);
+    fx.flow->set_geometry(grid);
     const double scale = cfg.gas.free_stream_pressure() / (0.6 / 16);
     double worst = 0.0;
     for (int step = 1; step <= 5; ++step) {
@@ -60,7 +59,7 @@ TEST_CASE("flow: free stream is preserved on a deforming grid (BDF2 GCL)", "[flo
     auto broken = grid.motion();
     for (auto& m : broken)
       for (auto& v : m.vgn) std::fill(v.begin(), v.end(), 0.0);
-    fx.flow->set_geometry(&fx.metrics, &broken);
+    fx.flow->set_geometry(&grid.metrics(), &broken);
     CHECK(fx.flow->residual().total() > 1e-6 * scale);
   }
 }

@@ -15,7 +15,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "solver/moving_grid.hpp"
+#include "mesh/moving_grid.hpp"
 #include "tests/solver_flow/fixture.hpp"
 #include "tools/bench_plate.hpp"
 
@@ -30,8 +30,8 @@ std::vector<int> iterations_to_two_decades(solver::FlowConfig cfg, int steps, in
   bench::PlateGrid g;
   g.scale = 2;
   test::FlowFixture fx(bench::plate_zones(g), cfg);
-  solver::MovingGrid grid(fx.part, fx.metrics, *fx.halo);
-  fx.flow->set_geometry(&fx.metrics, &grid.motion());
+  mesh::MovingGrid grid(fx.part, *fx.halo);
+  fx.flow->set_geometry(grid);
   std::vector<std::vector<double>> x0, x;
   for (int p : fx.part.local) x0.push_back(fx.part.pieces.blocks[p].xyz);
   x = x0;
