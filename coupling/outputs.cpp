@@ -115,17 +115,16 @@ void Outputs::index_beam(const std::string& file, double time) {
 std::string Outputs::write(const CaseSetup& setup, const State& st, bool volume, bool surface,
                            bool checkpoint) {
   if (!volume && !surface && !checkpoint) return {};
-  const ZoneNodes xyz = zone_nodes_si(setup, comm_);
+  ZoneNodes xyz = zone_nodes_si(setup, comm_);
   if (volume) write_volume(setup, st, xyz);
   if (surface) write_surface(setup, st, xyz);
-  return checkpoint ? write_checkpoint(setup, st, xyz) : std::string();
+  return checkpoint ? write_checkpoint(setup, st, std::move(xyz)) : std::string();
 }
 
 void Outputs::write_volume(const CaseSetup& setup, const State& st, const ZoneNodes& xyz) {
   const auto& zones = setup.file.grid;
-  const auto q =
-      mesh::gather_zone_cells(setup.part, zones, pointers(st, &solver::BlockFlow::q), comm_);
-  const auto derived = derived_fields(setup, st);
+  auto q = mesh::gather_zone_cells(setup.part, zones, pointers(st, &solver::BlockFlow::q), comm_);
+  auto derived = derived_fields(setup, st);
   const std::size_t nd = volume_variables_.size() - kVolumeVariables.size();
   const double gm2 =
       setup.settings.real("flow.gamma") * std::pow(setup.settings.real("flow.mach"), 2);
@@ -144,6 +143,8 @@ void Outputs::write_volume(const CaseSetup& setup, const State& st, const ZoneNo
         for (std::size_t v = 0; v < nd; ++v)
           data[z].fields[kVolumeVariables.size() + v][c] = derived[z][nd * c + v];
       }
+      q[z] = {};  // the root holds each field of the whole grid once at a time
+      if (nd > 0) derived[z] = {};
     }
     volume_->write(int(st.step), st.time, data);
   });
@@ -236,8 +237,7 @@ void Outputs::write_surface(const CaseSetup& setup, const State& st, const ZoneN
   });
 }
 
-std::string Outputs::write_checkpoint(const CaseSetup& setup, const State& st,
-                                      const ZoneNodes& xyz) {
+std::string Outputs::write_checkpoint(const CaseSetup& setup, const State& st, ZoneNodes xyz) {
   const auto& zones = setup.file.grid;
   io::Checkpoint c;
   c.step = st.step;
@@ -250,7 +250,7 @@ std::string Outputs::write_checkpoint(const CaseSetup& setup, const State& st,
       mesh::gather_zone_cells(setup.part, zones, pointers(st, &solver::BlockFlow::vw_n), comm_);
   c.zone_fields["vw_nm1"] =
       mesh::gather_zone_cells(setup.part, zones, pointers(st, &solver::BlockFlow::vw_nm1), comm_);
-  c.zone_fields["xyz"] = xyz;
+  c.zone_fields["xyz"] = std::move(xyz);
   c.integers["time_levels"] = {static_cast<std::int64_t>(st.flow->time_levels())};
   c.integers["pseudo_iterations_done"] = {st.flow->iterations_done()};
   if (st.wing) st.wing->save(c);

@@ -40,7 +40,7 @@ class Outputs {
   // output.fields of the local pieces, gathered to the root per zone (cells x fields).
   std::vector<std::vector<double>> derived_fields(const CaseSetup& setup, const State& st);
   void write_surface(const CaseSetup& setup, const State& st, const ZoneNodes& xyz);
-  std::string write_checkpoint(const CaseSetup& setup, const State& st, const ZoneNodes& xyz);
+  std::string write_checkpoint(const CaseSetup& setup, const State& st, ZoneNodes xyz);
 
   mesh::Comm comm_;
   std::string base_;

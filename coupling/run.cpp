@@ -164,6 +164,7 @@ int run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) {
   const std::vector<long> phase_steps = phase_output_steps(s, first, last, root ? &log : nullptr);
   Outputs out(setup, comm, !opt.restart.empty());
   History history(out.history_path(), opt.restart.empty() ? -1 : st.step, comm);
+  setup.release_zone_coordinates();  // the outputs wrote their first grid
   const double coef = 1.0 / (0.5 * s.real("loads.reference_area") /
                              (s.real("flow.length") * s.real("flow.length")));
   // Thrust against the free stream; lift normal to it and to the span (+y).

@@ -32,6 +32,10 @@ std::unique_ptr<CaseSetup> setup_case(const RunOptions& opt, const mesh::Comm& c
   return owned;
 }
 
+void CaseSetup::release_zone_coordinates() {
+  for (auto& z : file.grid.blocks) z.xyz = {};
+}
+
 void check_settings_against_case(const CaseSetup& s) {
   const std::string& prefix = s.settings.text("output.prefix");
   if (prefix.empty())

@@ -33,6 +33,10 @@ struct CaseSetup {
   std::unique_ptr<mesh::HaloExchange> halo;
   std::unique_ptr<mesh::MovingGrid> grid;  // the local pieces' geometry (at rest until moved)
   const std::vector<mesh::BlockMetrics>& metrics() const { return grid->metrics(); }
+  // The zones' node coordinates serve the set-up only (the pieces' own, the moving grid's
+  // reference and wall nodes, the outputs' first grid): released, every rank keeps the zones'
+  // topology (the whole grid on every rank would be 24 bytes per node and rank).
+  void release_zone_coordinates();
 };
 
 // Reads and checks the case on every rank (all ranks see the same file, so they fail alike and

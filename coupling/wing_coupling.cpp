@@ -54,6 +54,7 @@ WingCoupling::WingCoupling(CaseSetup& setup, solver::FlowSolver& flow, const mes
   force_scale_ = sc.force();
   time_scale_ = sc.time();
   motion_ = rigid_motion(s);
+  tip_ = s.vec3("structure.tip");
   const bool flexible = s.text("structure.model") == "beam";
   moving_ = flexible || motion_.plunge_amplitude != 0.0 || motion_.pitch_amplitude != 0.0;
   if (!moving_) return;
@@ -78,7 +79,10 @@ WingCoupling::WingCoupling(CaseSetup& setup, solver::FlowSolver& flow, const mes
     beam_ = std::make_unique<WingBeam>(s, motion_);
     for (const auto& p : ale_->wall_points()) wall_reference_.push_back(to_eigen(p));
     wall_stations_ = stations_of(beam_->reference(), wall_reference_);
-    if (comm.is_root()) accelerator_ = make_accelerator(accelerator_options(s));
+    if (comm.is_root()) {
+      accelerator_ = make_accelerator(accelerator_options(s));
+      set_face_stations();
+    }
     x_n_ = x_nm1_ = Eigen::VectorXd::Zero(6 * beam_->nodes());
   }
 }
@@ -97,7 +101,7 @@ void WingCoupling::start(double t0) {
 
 void WingCoupling::set_tip(double t, const Eigen::VectorXd* x) {
   if (!x) {
-    tip_z_ = motion_.position(setup_.settings.vec3("structure.tip"), t)[2];
+    tip_z_ = motion_.position(tip_, t)[2];
     tip_twist_ = 0.0;
     return;
   }
@@ -147,6 +151,27 @@ beam::Vec3 WingCoupling::reference_face_centre(const FaceKey& key) const {
   return c;
 }
 
+void WingCoupling::set_face_stations() {
+  // Keyed as solver::wall_face_loads keys a face: zone, zone patch, the zone cell inside.
+  const auto& zones = setup_.file.grid.blocks;
+  for (int zi = 0; zi < int(zones.size()); ++zi)
+    for (int zp = 0; zp < int(zones[zi].patches.size()); ++zp) {
+      const mesh::Block& z = zones[zi];
+      const mesh::Patch& p = z.patches[zp];
+      if (p.kind != mesh::BcKind::Wall) continue;
+      const int d = mesh::face_dir(p.face);
+      const int t0 = d == 0 ? 1 : 0, t1 = d == 2 ? 1 : 2;
+      mesh::Ijk c{0, 0, 0};
+      c[d] = mesh::face_is_max(p.face) ? z.cells[d] - 1 : 0;
+      for (c[t1] = p.range.lo[t1]; c[t1] < p.range.hi[t1]; ++c[t1])
+        for (c[t0] = p.range.lo[t0]; c[t0] < p.range.hi[t0]; ++c[t0]) {
+          const FaceKey key{zi, zp, c[0], c[1], c[2]};
+          face_stations_.emplace(key,
+                                 stations_of(beam_->reference(), {reference_face_centre(key)})[0]);
+        }
+    }
+}
+
 Eigen::VectorXd WingCoupling::gathered_beam_loads(const std::vector<solver::WallFaceLoad>& faces,
                                                   const std::vector<beam::Vec3>& beam_x) {
   constexpr int kPer = 11;
@@ -171,11 +196,8 @@ Eigen::VectorXd WingCoupling::gathered_beam_loads(const std::vector<solver::Wall
   std::vector<Station> st;
   std::vector<beam::Vec3> pos, force;
   for (const auto& [key, e] : order) {
-    auto it = face_stations_.find(key);
-    if (it == face_stations_.end())
-      it = face_stations_
-               .emplace(key, stations_of(beam_->reference(), {reference_face_centre(key)})[0])
-               .first;
+    const auto it = face_stations_.find(key);
+    FLAPWING_ASSERT(it != face_stations_.end());  // every wall face of the zones
     st.push_back(it->second);
     pos.push_back(length_ * beam::Vec3(all[e + 5], all[e + 6], all[e + 7]));
     force.push_back(force_scale_ * beam::Vec3(all[e + 8], all[e + 9], all[e + 10]));

@@ -75,7 +75,8 @@ class WingCoupling {
                   std::vector<beam::Mat3>* beam_R = nullptr);
   Eigen::VectorXd gathered_beam_loads(const std::vector<solver::WallFaceLoad>& faces,
                                       const std::vector<beam::Vec3>& beam_x);
-  beam::Vec3 reference_face_centre(const FaceKey& k) const;
+  beam::Vec3 reference_face_centre(const FaceKey& k) const;  // from the zones' coordinates
+  void set_face_stations();  // rank 0: the station of every wall face of the zones
   // Tip position and elastic twist at time t (flexible: of the interface vector x).
   void set_tip(double t, const Eigen::VectorXd* x);
 
@@ -86,12 +87,13 @@ class WingCoupling {
   double length_, force_scale_, time_scale_;  // reference length m, force N, time s
   bool moving_ = false;
   mesh::RigidMotion motion_;
+  mesh::Vec3 tip_;  // structure.tip, m (body frame)
   mesh::MovingGrid* ale_ = nullptr;           // *setup_.grid, once it moves
   std::unique_ptr<WingBeam> beam_;            // every rank has the geometry; rank 0 solves
   std::unique_ptr<Accelerator> accelerator_;  // rank 0
   std::vector<beam::Vec3> wall_reference_;    // ale_->wall_points() as beam vectors
   std::vector<Station> wall_stations_;        // of the wall points
-  std::map<FaceKey, Station> face_stations_;  // rank 0, filled on first use
+  std::map<FaceKey, Station> face_stations_;  // rank 0, of every wall face
   Eigen::VectorXd x_n_, x_nm1_;               // accepted interface vectors
   double tip_z_ = 0.0, tip_twist_ = 0.0;
   bool started_from_rigid_ = false;

@@ -19,17 +19,30 @@ double dist(const Vec3& a, const Vec3& b) {
                    (a[2] - b[2]) * (a[2] - b[2]));
 }
 
-// A factorised symmetric positive definite matrix: Cholesky, or LU if round-off spoils it.
+// A factorised symmetric positive definite matrix, filled by fill(A) and factorised in place
+// (one dense n x n matrix: the largest memory of a deformation): Cholesky, or LU on a refilled
+// matrix if round-off spoils it.
 struct SpdFactor {
-  Eigen::LLT<Eigen::MatrixXd> llt;
+  Eigen::MatrixXd a;
+  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt;  // the factor, in a
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   bool use_lu = false;
-  explicit SpdFactor(const Eigen::MatrixXd& a) : llt(a) {
+  template <class Fill>
+  SpdFactor(int n, const Fill& fill) : a(filled(n, fill)), llt(a) {
     if (llt.info() != Eigen::Success) {
       use_lu = true;
-      llt = Eigen::LLT<Eigen::MatrixXd>();
+      fill(a);  // the factor overwrote the lower triangle
       lu.compute(a);
+      a = Eigen::MatrixXd();
     }
+  }
+  SpdFactor(const SpdFactor&) = delete;  // llt refers to a
+  SpdFactor& operator=(const SpdFactor&) = delete;
+  template <class Fill>
+  static Eigen::MatrixXd filled(int n, const Fill& fill) {
+    Eigen::MatrixXd m(n, n);
+    fill(m);
+    return m;
   }
   Eigen::MatrixXd solve(const Eigen::MatrixXd& b) const {
     return use_lu ? Eigen::MatrixXd(lu.solve(b)) : Eigen::MatrixXd(llt.solve(b));
@@ -70,31 +83,33 @@ const RbfInterpolant::Factors& RbfInterpolant::factors() {
   if (factors_ && factors_->centres == centres_) return *factors_;
   const int n = int(centres_.size());
   const bool sym = opt_.symmetry.has_value();
+  factors_.reset();  // the factors of the old set go before the new ones are built
   auto f = std::make_shared<Factors>();
   f->centres = centres_;
-  {
-    Eigen::MatrixXd even(n, n);
+  for (int a = 0; a < n; ++a) {
+    const Vec3& xa = points_[centres_[a]];
+    if (sym && dist(xa, mirror(xa)) > 1e-9 * opt_.support_radius) f->off.push_back(a);
+  }
+  f->even.emplace(n, [&](Eigen::MatrixXd& even) {
     for (int a = 0; a < n; ++a) {
       const Vec3& xa = points_[centres_[a]];
       for (int b = 0; b < n; ++b) {
         const Vec3& xb = points_[centres_[b]];
         even(a, b) = phi_(dist(xa, xb)) + (sym ? phi_(dist(xa, mirror(xb))) : 0.0);
       }
-      if (sym && dist(xa, mirror(xa)) > 1e-9 * opt_.support_radius) f->off.push_back(a);
     }
-    f->even.emplace(even);
-  }
+  });
   if (!f->off.empty()) {
     const int m = int(f->off.size());
-    Eigen::MatrixXd odd(m, m);
-    for (int a = 0; a < m; ++a) {
-      const Vec3& xa = points_[centres_[f->off[a]]];
-      for (int b = 0; b < m; ++b) {
-        const Vec3& xb = points_[centres_[f->off[b]]];
-        odd(a, b) = phi_(dist(xa, xb)) - phi_(dist(xa, mirror(xb)));
+    f->odd.emplace(m, [&](Eigen::MatrixXd& odd) {
+      for (int a = 0; a < m; ++a) {
+        const Vec3& xa = points_[centres_[f->off[a]]];
+        for (int b = 0; b < m; ++b) {
+          const Vec3& xb = points_[centres_[f->off[b]]];
+          odd(a, b) = phi_(dist(xa, xb)) - phi_(dist(xa, mirror(xb)));
+        }
       }
-    }
-    f->odd.emplace(odd);
+    });
   }
   factors_ = std::move(f);
   return *factors_;
