@@ -151,3 +151,42 @@ TEST_CASE("moving grid: rigid motion, face velocities to O(dt^2)", "[unit]") {
   CHECK(err < 1e-4 * vmax);
   CHECK(err > 1e-12 * vmax);  // a BDF2 difference, not the exact velocity
 }
+
+TEST_CASE("moving grid: restore rebuilds the last step exactly", "[unit]") {
+  // A checkpoint holds the levels x^n, x^n-1, x^n-2 and the step count; the restored grid must
+  // have the metrics and grid motion of the uninterrupted one bit for bit (restart invariance).
+  OneRankGrid run, restarted;
+  const auto m = heathcote_pitch_plunge();
+  run.grid->set_motion(run.zones, m, mesh::DeformOptions{});
+  restarted.grid->set_motion(restarted.zones, m, mesh::DeformOptions{});
+  test::WingBending shape;
+  const double dt = 0.01;
+  run.grid->place(0.0, nullptr);
+  run.grid->start();
+  for (int n = 1; n <= 3; ++n) {
+    shape.tip_deflection = 0.01 * n;
+    shape.tip_twist = 0.02 * n;
+    const auto d = shape.on(run.grid->wall_points());
+    run.grid->place(n * dt, &d);
+    run.grid->stage(dt);
+    run.grid->accept();
+  }
+  const mesh::MovingGrid& a = *run.grid;
+  mesh::MovingGrid& b = *restarted.grid;
+  b.restore(a.level_n(), a.level_nm1(), a.level_nm2(), a.steps(), dt);
+  REQUIRE(b.steps() == 3);
+  REQUIRE(b.motion().size() == a.motion().size());
+  for (std::size_t l = 0; l < a.motion().size(); ++l) {
+    CHECK(restarted.piece(l).xyz == run.piece(l).xyz);
+    for (int d = 0; d < 3; ++d) {
+      REQUIRE(!a.motion()[l].vgn[d].empty());
+      CHECK(b.motion()[l].vgn[d] == a.motion()[l].vgn[d]);
+      CHECK(b.motion()[l].vface[d] == a.motion()[l].vface[d]);
+      CHECK(b.metrics()[l].s[d] == a.metrics()[l].s[d]);
+    }
+    CHECK(b.metrics()[l].volume.raw() == a.metrics()[l].volume.raw());
+  }
+  // Not vacuous: restored from the wrong levels, the grid motion differs.
+  b.restore(a.level_nm1(), a.level_nm1(), a.level_nm2(), a.steps(), dt);
+  CHECK(b.motion()[0].vgn[0] != a.motion()[0].vgn[0]);
+}
