@@ -179,6 +179,11 @@ int run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) {
   mesh::Profile::instance().reset();
   ProfileReport profile(comm);
   const bool profile_steps = s.flag("output.profile");
+  // The settings the time loop reads, typed once.
+  const double length = s.real("flow.length");
+  const long volume_every = s.integer("output.volume_interval");
+  const long surface_every = s.integer("output.surface_interval");
+  const long checkpoint_every = s.integer("output.checkpoint_interval");
   StopControl stop(s.real("run.wall_time"), t0);
   long cell_iterations = 0, unconverged = 0;
   const double dt = unsteady ? time_step(s) : 0.0;
@@ -200,7 +205,7 @@ int run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) {
                    -cf.dot(e_drag),
                    cf,
                    coef * cs.loads.moment,
-                   z0 > 0.0 ? cs.tip_z / z0 : cs.tip_z / s.real("flow.length"),
+                   z0 > 0.0 ? cs.tip_z / z0 : cs.tip_z / length,
                    cs.tip_twist * 180.0 / M_PI,
                    cs.subiterations,
                    cs.pseudo_iterations,
@@ -226,11 +231,10 @@ int run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) {
       }
     const long end = periodic_state ? st.step : last;
     const bool phase = std::binary_search(phase_steps.begin(), phase_steps.end(), st.step);
-    const bool surface = phase || due(st.step, first, end, s.integer("output.surface_interval"));
-    const bool checkpoint = due(st.step, first, end, s.integer("output.checkpoint_interval"));
+    const bool surface = phase || due(st.step, first, end, surface_every);
+    const bool checkpoint = due(st.step, first, end, checkpoint_every);
     std::string written =
-        out.write(setup, st, phase || due(st.step, first, end, s.integer("output.volume_interval")),
-                  surface, checkpoint);
+        out.write(setup, st, phase || due(st.step, first, end, volume_every), surface, checkpoint);
     if (surface) out.index_beam(wing.write_beam(out.base(), st.step, st.time), st.time);
     if (root && profile_steps) profile.print_step(log);
     if (periodic_state) {
