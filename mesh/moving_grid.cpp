@@ -77,7 +77,6 @@ void MovingGrid::begin_levels() {
   for (int p : part_.local) x_n_.push_back(part_.pieces.blocks[p].xyz);
   x_nm1_ = x_nm2_ = x_n_;
   dv_n_.assign(part_.local.size(), {});
-  dv_stage_.assign(part_.local.size(), {});
 }
 
 const std::vector<Vec3>& MovingGrid::wall_points() const {
@@ -146,9 +145,8 @@ void MovingGrid::stage(double dt) {
   for (std::size_t l = 0; l < part_.local.size(); ++l) {
     const Block& b = part_.pieces.blocks[part_.local[l]];
     FLAPWING_ASSERT(b.xyz.size() == x_n_[l].size());
-    dv_stage_[l] = swept_face_volumes(b, x_n_[l], b.xyz);
-    set_grid_motion(l, b.xyz, x_n_[l], x_nm1_[l], dv_stage_[l], steps_ == 0 ? nullptr : &dv_n_[l],
-                    dt);
+    const FaceField dv = swept_face_volumes(b, x_n_[l], b.xyz);
+    set_grid_motion(l, b.xyz, x_n_[l], x_nm1_[l], dv, steps_ == 0 ? nullptr : &dv_n_[l], dt);
   }
   update_metrics();
   staged_ = true;
@@ -157,11 +155,15 @@ void MovingGrid::stage(double dt) {
 void MovingGrid::accept() {
   FLAPWING_ASSERT(staged_);
   for (std::size_t l = 0; l < part_.local.size(); ++l) {
+    const Block& b = part_.pieces.blocks[part_.local[l]];
+    // The swept volumes of the accepted step, recomputed (its last stage had the same) rather
+    // than kept through the sub-iterations: 24 bytes per cell less.
+    dv_n_[l] = FaceField{};
+    dv_n_[l] = swept_face_volumes(b, x_n_[l], b.xyz);
     // x^{n-2} <- x^{n-1} <- x^n <- x^{n+1}, reusing the oldest level's storage.
     std::swap(x_nm2_[l], x_nm1_[l]);
     std::swap(x_nm1_[l], x_n_[l]);
-    x_n_[l] = part_.pieces.blocks[part_.local[l]].xyz;
-    std::swap(dv_n_[l], dv_stage_[l]);
+    x_n_[l] = b.xyz;
   }
   ++steps_;
   staged_ = false;

@@ -103,9 +103,8 @@ class MovingGrid {
   double inv_length_ = 1.0;
   MultiBlock reference_;  // all pieces; SI body-frame coordinates of the local ones
   std::unique_ptr<GridDeformer> deformer_;
-  Levels x_n_, x_nm1_, x_nm2_;       // accepted levels per local piece
-  std::vector<FaceField> dv_n_;      // swept volumes of the last accepted step (n-1 -> n)
-  std::vector<FaceField> dv_stage_;  // swept volumes of the staged step (n -> n+1)
+  Levels x_n_, x_nm1_, x_nm2_;   // accepted levels per local piece
+  std::vector<FaceField> dv_n_;  // swept volumes of the last accepted step (n-1 -> n)
   int steps_ = 0;
   bool staged_ = false;
 };
