@@ -46,6 +46,7 @@ std::vector<std::vector<double>> gather_zone_cells(const Partition& part, const 
   }
   std::vector<int> counts;
   const std::vector<double> all = comm.gather(mine, &counts);
+  std::vector<double>().swap(mine);  // the root then holds the gathered and the zone arrays only
   std::vector<std::vector<double>> out(zones.blocks.size());
   if (!comm.is_root()) return out;
   for (const Block& z : zones.blocks) out[z.id].assign(std::size_t(z.num_cells()) * nvar, 0.0);
@@ -102,6 +103,7 @@ std::vector<std::vector<double>> gather_zone_nodes(
   }
   std::vector<int> counts;
   const std::vector<double> all = comm.gather(mine, &counts);
+  std::vector<double>().swap(mine);  // the root then holds the gathered and the zone arrays only
   std::vector<std::vector<double>> out(zones.blocks.size());
   if (!comm.is_root()) return out;
   for (const Block& z : zones.blocks) out[z.id].assign(std::size_t(3) * z.num_nodes(), 0.0);
