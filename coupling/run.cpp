@@ -162,6 +162,9 @@ int run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) {
                      " (raise time.steps or time.periods)");
   const double periodic_tol = s.real("time.periodic_tolerance");
   const std::vector<long> phase_steps = phase_output_steps(s, first, last, root ? &log : nullptr);
+  // Signals are caught from before the first file a run writes (a signal then stops the run
+  // after its first step, with a checkpoint).
+  StopControl stop(s.real("run.wall_time"), t0);
   Outputs out(setup, comm, !opt.restart.empty());
   History history(out.history_path(), opt.restart.empty() ? -1 : st.step, comm);
   setup.release_zone_coordinates();  // the outputs wrote their first grid
@@ -184,7 +187,6 @@ int run_case(const RunOptions& opt, const mesh::Comm& comm, std::ostream& log) {
   const long volume_every = s.integer("output.volume_interval");
   const long surface_every = s.integer("output.surface_interval");
   const long checkpoint_every = s.integer("output.checkpoint_interval");
-  StopControl stop(s.real("run.wall_time"), t0);
   long cell_iterations = 0, unconverged = 0;
   const double dt = unsteady ? time_step(s) : 0.0;
   for (long step = first + 1; step <= last; ++step) {
