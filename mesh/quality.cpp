@@ -125,7 +125,10 @@ namespace {
 
 // Stretching across the interfaces of block b: the cells on both sides of each interface face,
 // their lengths normal to the interface (the donor's own direction on its side).
-void interface_stretching(const MultiBlock& mb, const Block& b, GridQuality& q) {
+using Include = std::function<bool(const Block&, const Ijk&)>;
+
+void interface_stretching(const MultiBlock& mb, const Block& b, GridQuality& q,
+                          const Include& include) {
   for (const Interface& itf : b.interfaces) {
     const Block& d = mb.blocks[itf.donor];
     if (!d.has_coordinates()) continue;
@@ -140,6 +143,7 @@ void interface_stretching(const MultiBlock& mb, const Block& b, GridQuality& q) 
         f2[dir] = 2 * r.lo[dir];
         c[t0] = c0, f2[t0] = 2 * c0 + 1;
         c[t1] = c1, f2[t1] = 2 * c1 + 1;
+        if (include && !include(b, c)) continue;
         const Ijk g2 = map.map_doubled(f2);
         Ijk e{0, 0, 0};  // the donor cell
         for (int a = 0; a < 3; ++a) e[a] = (g2[a] - 1) / 2;
@@ -158,13 +162,17 @@ void interface_stretching(const MultiBlock& mb, const Block& b, GridQuality& q) 
 }  // namespace
 
 GridQuality grid_quality(const MultiBlock& mb) {
+  return grid_quality(mb, Include{});
+}
+
+GridQuality grid_quality(const MultiBlock& mb, const Include& include) {
   GridQuality q;
   q.min_volume = q.min_first_cell = std::numeric_limits<double>::infinity();
   q.max_volume = -q.min_volume;
   for (const Block& b : mb.blocks) {
     if (!b.has_coordinates()) continue;
     q.cells += b.num_cells();
-    interface_stretching(mb, b, q);
+    interface_stretching(mb, b, q, include);
     std::vector<V3> len(std::size_t(b.num_cells()));
     auto at = [&](int i, int j, int k) -> V3& {
       return len[(std::size_t(k) * b.cells[1] + j) * b.cells[0] + i];
@@ -187,6 +195,7 @@ GridQuality grid_quality(const MultiBlock& mb) {
           for (int d = 0; d < 3; ++d) {
             Ijk n{i, j, k};
             if (++n[d] >= b.cells[d]) continue;
+            if (include && !include(b, {i, j, k})) continue;
             const double a = at(i, j, k)[d], c = at(n[0], n[1], n[2])[d];
             if (!(a > 0.0 && c > 0.0)) continue;
             if (const double r = std::max(a / c, c / a); r > q.max_stretching[d]) {
@@ -229,6 +238,60 @@ std::string GridQuality::report(const MultiBlock& mb) const {
     s << "  max first cell at "
       << cell_name(mb.blocks[max_first_cell_at.block], max_first_cell_at.cell) << "\n";
   return s.str();
+}
+
+std::string cell_position(const MultiBlock& mb, const CellRef& c) {
+  return cell_name(mb.blocks[std::size_t(c.block)], c.cell);
+}
+
+namespace {
+
+// Largest corner angle (degrees) of the six faces of cell c.
+double max_corner_angle(const Block& b, const Ijk& c) {
+  double worst = 0.0;
+  for (int d = 0; d < 3; ++d)
+    for (int s = 0; s < 2; ++s) {
+      const int t0 = (d + 1) % 3, t1 = (d + 2) % 3;
+      const double* n[4];
+      int q = 0;
+      for (auto [a, e] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 1}}) {
+        Ijk p = c;
+        p[d] += s;
+        p[t0] += a;
+        p[t1] += e;
+        n[q++] = b.node(p[0], p[1], p[2]);
+      }
+      for (int m = 0; m < 4; ++m) {
+        const V3 u = sub(n[(m + 1) % 4], n[m]), v = sub(n[(m + 3) % 4], n[m]);
+        const double nu = norm(u), nv = norm(v);
+        if (!(nu > 0.0 && nv > 0.0)) return 180.0;  // a collapsed edge
+        worst = std::max(worst, std::acos(std::clamp(dot(u, v) / (nu * nv), -1.0, 1.0)));
+      }
+    }
+  return worst * 180.0 / M_PI;
+}
+
+}  // namespace
+
+std::vector<FlatCorner> flat_corner_cells(const MultiBlock& mb, double max_angle, std::size_t keep,
+                                          long& count) {
+  std::vector<FlatCorner> out;
+  count = 0;
+  for (const Block& b : mb.blocks) {
+    if (!b.has_coordinates()) continue;
+    for (int k = 0; k < b.cells[2]; ++k)
+      for (int j = 0; j < b.cells[1]; ++j)
+        for (int i = 0; i < b.cells[0]; ++i) {
+          const double a = max_corner_angle(b, {i, j, k});
+          if (a <= max_angle) continue;
+          ++count;
+          out.push_back({{b.id, {i, j, k}}, a});
+        }
+  }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const FlatCorner& a, const FlatCorner& b) { return a.angle > b.angle; });
+  if (out.size() > keep) out.resize(keep);
+  return out;
 }
 
 void check_cell_volumes(const MultiBlock& mb, const std::string& when) {

@@ -1,7 +1,9 @@
 #pragma once
 // Grid quality: cell volumes, aspect ratio, stretching and wall orthogonality, and the guard
 // that stops a run when a deformation folds a cell.
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "mesh/block.hpp"
 
@@ -42,10 +44,25 @@ struct GridQuality {
 double cell_volume(const Block& b, int i, int j, int k);
 
 GridQuality grid_quality(const MultiBlock& mb);  // blocks with coordinates only
+// The same with the stretching taken over the cells `include` accepts (block, cell): a pair of
+// neighbours counts when its first cell (the interface owner's, across an interface) is included.
+GridQuality grid_quality(const MultiBlock& mb,
+                         const std::function<bool(const Block&, const Ijk&)>& include);
 
 // Throws RunError naming the block and cell (1-based, as CGNS) of the first cell whose volume
 // is not positive; `when` says where in the run ("after the deformation at step 12").
 void check_cell_volumes(const MultiBlock& mb, const std::string& when);
+
+// Cells with a face corner angle above max_angle (degrees; 180: the corner's two edges are
+// collinear, the face a triangle), each with its largest angle, the largest first; at most
+// `keep` of them are returned, `count` gets them all.
+struct FlatCorner {
+  CellRef at;
+  double angle = 0.0;  // degrees
+};
+std::vector<FlatCorner> flat_corner_cells(const MultiBlock& mb, double max_angle, std::size_t keep,
+                                          long& count);
+std::string cell_position(const MultiBlock& mb, const CellRef& c);  // "block 'x' cell (i, j, k)"
 
 // min over cells of V(deformed) / V(reference); same block layout required.
 double min_volume_ratio(const MultiBlock& deformed, const MultiBlock& reference);

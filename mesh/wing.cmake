@@ -5,6 +5,7 @@ target_sources(flapwing_mesh PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/wing_section.cpp
   ${CMAKE_CURRENT_LIST_DIR}/wing_blocks.cpp
   ${CMAKE_CURRENT_LIST_DIR}/wing_grid.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/wing_co_grid.cpp
   ${CMAKE_CURRENT_LIST_DIR}/quality.cpp
   ${CMAKE_CURRENT_LIST_DIR}/wall_geometry.cpp)
 target_link_libraries(flapwing_mesh PUBLIC Eigen3::Eigen)

@@ -6,6 +6,7 @@
 
 #include "mesh/error.hpp"
 #include "mesh/wing_blocks.hpp"
+#include "mesh/wing_co_grid.hpp"
 #include "mesh/wing_section.hpp"
 #include "mesh/wing_spacing.hpp"
 
@@ -29,6 +30,20 @@ const char* wing_level_name(WingLevel level) {
       return "fine";
   }
   return "?";
+}
+
+WingTopology wing_topology_from_name(const std::string& name) {
+  if (name == "ch") return WingTopology::CH;
+  if (name == "co") return WingTopology::CO;
+  throw InputError("wing grid topology '" + name + "' is not known (ch, co)");
+}
+
+const char* wing_topology_name(WingTopology topology) {
+  return topology == WingTopology::CO ? "co" : "ch";
+}
+
+WingGridSpec wing_grid_spec(WingLevel level, WingTopology topology) {
+  return topology == WingTopology::CO ? wing_co_grid_spec(level) : wing_grid_spec(level);
 }
 
 WingGridSpec wing_grid_spec(WingLevel level) {
@@ -181,6 +196,7 @@ void zone_topology(Block& z, const WingGridSpec& s) {
 }  // namespace
 
 MultiBlock make_wing_grid(const WingGridSpec& s) {
+  if (s.topology == WingTopology::CO) return make_wing_co_grid(s);
   check_spec(s);
   Block z = wing_zone(s);
   zone_topology(z, s);

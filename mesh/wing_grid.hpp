@@ -102,6 +102,11 @@
 namespace flapwing::mesh {
 
 enum class WingLevel { Coarse, Medium, Paper, Fine };
+// C-H: the tip closed by a thinned cap (above); C-O: the true section up to a flat tip face, the
+// wall-normal index wrapping the tip (wing_co_grid.hpp).
+enum class WingTopology { CH, CO };
+WingTopology wing_topology_from_name(const std::string& name);  // "ch", "co"; InputError else
+const char* wing_topology_name(WingTopology topology);
 WingLevel wing_level_from_name(const std::string& name);  // "coarse", ...; InputError else
 const char* wing_level_name(WingLevel level);
 
@@ -127,13 +132,27 @@ struct WingGridSpec {
   double tip_spacing = 0.35;  // spanwise spacing at the tip / c (both sides)
   int span_blocks = 1;        // blocks along the wing span
   int normal_blocks = 1;      // blocks wall to far field
+  WingTopology topology = WingTopology::CH;
+  // C-O only (wing_co_grid.hpp): cells on each half of the tip face (edge to chord line), the
+  // centre x0 / c of the conformal map, the length / c of the tip face's trailing-edge line along
+  // the chord line, the width of the fan round the tip edge per distance from it, and the
+  // distance / c beyond which the fan widens no more (the side lines far from the tip stay in
+  // their spanwise stations).
+  int n_tip = 7;
+  double map_centre = 0.04;
+  double tip_te_length = 0.03;
+  double fan_width = 2.0;
+  double fan_reach = 0.5;
 };
 
 // The spec of a named resolution level (Heathcote chord and span): cells, wall nodes and the
 // stretching each gives are listed in grid_quality's report and above.
 WingGridSpec wing_grid_spec(WingLevel level);
+// The same for a topology: the C-O levels form one family (wing_co_grid.hpp).
+WingGridSpec wing_grid_spec(WingLevel level, WingTopology topology);
 
-// Builds the grid; validate_topology passes on the result. Throws InputError on a bad spec.
+// Builds the grid of spec.topology; validate_topology passes on the result. Throws InputError
+// on a bad spec.
 MultiBlock make_wing_grid(const WingGridSpec& spec);
 
 }  // namespace flapwing::mesh

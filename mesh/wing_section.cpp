@@ -102,7 +102,7 @@ std::vector<double> wall_parameters(const SectionSpec& sp, double x0, const std:
     }
     a[m] = arc_at(m == sp.n_section ? 1.0 : 0.5 * (lo + hi));
   }
-  a = smooth_start(a, smooth_count(u));
+  if (sp.smooth_leading_edge) a = smooth_start(a, smooth_count(u));
   std::vector<double> s(sp.n_section + 1, 0.0);
   for (int m = 1; m < sp.n_section; ++m) {
     const auto q = std::lower_bound(arc.begin(), arc.end(), a[m]) - arc.begin();
@@ -118,7 +118,8 @@ Wall upper_wall(const SectionSpec& sp, double x0) {
   Wall w;
   w.scale = sp.scale;
   const double xi_te = std::sqrt(1.0 - x0);
-  const double x1 = 0.5 * naca00_le_radius(sp.thickness), xi1 = std::sqrt(1.0 - x1);
+  const double x1 = sp.x0 > 0.0 ? x0 : 0.5 * naca00_le_radius(sp.thickness);
+  const double xi1 = std::sqrt(1.0 - x1);
   // The zeta spacing at the leading edge is capped at 1.45 / n_section (binds only on the
   // coarse level: a larger one makes the far rows' spacing shrink faster than 1.2 from there).
   const double cap = 1.45 / sp.n_section;
@@ -163,25 +164,8 @@ Wall upper_wall(const SectionSpec& sp, double x0) {
 // leans upstream from the start (see wing_grid.hpp, the leading-edge fold). Sampled densely
 // with its physical arc length (chords of z = zeta^2 + x0), so that nodes at given distances
 // from the wall can be placed on it.
-struct GridLine {
-  std::vector<double> t, arc;
-  double xi_wall = 0, xi_far = 0, eta_wall = 0, tilt = 0, decay = 1, blend = 1, normal = 1;
-  cplx at(double tt) const {
-    const double g = std::exp(-tt / blend) * (1.0 + normal * tt / blend);
-    return {xi_far + (xi_wall - xi_far) * g + tilt * tt * std::exp(-tt / decay), eta_wall + tt};
-  }
-  // The point at physical arc length `s` from the wall (linear in the sampled table).
-  cplx at_arc(double s) const {
-    const auto n = std::ptrdiff_t(arc.size());
-    const auto q = std::clamp<std::ptrdiff_t>(
-        std::lower_bound(arc.begin(), arc.end(), s) - arc.begin(), 1, n - 1);
-    const double f = (s - arc[q - 1]) / (arc[q] - arc[q - 1]);
-    return at(t[q - 1] + f * (t[q] - t[q - 1]));
-  }
-};
-
-GridLine grid_line(const Wall& w, int m, double height, double decay, double blend) {
-  GridLine l;
+SectionLine grid_line(const Wall& w, int m, double height, double decay, double blend) {
+  SectionLine l;
   l.xi_wall = w.zeta[m].real(), l.xi_far = w.xi_far[m], l.eta_wall = w.zeta[m].imag();
   l.tilt = w.tilt[m], l.decay = decay, l.blend = blend;
   l.normal = std::sqrt(w.scale);  // the wing (1) to the chord line at and beyond the tip (0)
@@ -202,35 +186,67 @@ GridLine grid_line(const Wall& w, int m, double height, double decay, double ble
 
 }  // namespace
 
-SectionGrid make_section_grid(const SectionSpec& sp) {
+cplx SectionLine::at(double tt) const {
+  const double g = std::exp(-tt / blend) * (1.0 + normal * tt / blend);
+  return {xi_far + (xi_wall - xi_far) * g + tilt * tt * std::exp(-tt / decay), eta_wall + tt};
+}
+
+cplx SectionLine::at_arc(double s) const {
+  const auto n = std::ptrdiff_t(arc.size());
+  const auto q = std::clamp<std::ptrdiff_t>(
+      std::lower_bound(arc.begin(), arc.end(), s) - arc.begin(), 1, n - 1);
+  const double f = (s - arc[q - 1]) / (arc[q] - arc[q - 1]);
+  return at(t[q - 1] + f * (t[q] - t[q - 1]));
+}
+
+std::array<double, 2> SectionLines::point(int m, double s) const {
+  const SectionLine& l = lines[std::size_t(m)];
+  if (s <= 0.0 && m > n_section) return {x_wall[std::size_t(m)], 0.0};
+  const cplx zeta = s <= 0.0 ? l.at(0.0) : (s >= l.arc.back() ? l.at(l.t.back()) : l.at_arc(s));
+  const cplx z = zeta * zeta + x0;
+  return {z.real(), z.imag()};
+}
+
+SectionLines make_section_lines(const SectionSpec& sp) {
   if (sp.n_section < 2 || sp.n_wake < 2 || sp.n_normal < 2)
     throw InputError("wing grid: each of n_section, n_wake, n_normal must be at least 2");
-  const double x0 = 0.5 * naca00_le_radius(sp.thickness) * sp.scale * sp.scale;
-  const Wall w = upper_wall(sp, x0);
+  SectionLines out;
+  out.x0 = sp.x0 > 0.0 ? sp.x0 : 0.5 * naca00_le_radius(sp.thickness) * sp.scale * sp.scale;
+  out.n_section = sp.n_section;
+  out.n_wake = sp.n_wake;
+  const Wall w = upper_wall(sp, out.x0);
   const int half = sp.n_section + sp.n_wake;
-  SectionGrid g;
-  g.ni = 2 * half;
-  g.nj = sp.n_normal;
-  g.xz.resize(std::size_t(g.ni + 1) * (g.nj + 1));
   const double decay = 0.1;  // height (in zeta) over which the lines turn from normal to vertical
   const double blend = sp.fold_blend * (w.xi_far[1] - w.xi_far[0]);
-  std::vector<GridLine> lines;
-  for (int m = 0; m <= half; ++m) lines.push_back(grid_line(w, m, sp.height, decay, blend));
+  for (int m = 0; m <= half; ++m) out.lines.push_back(grid_line(w, m, sp.height, decay, blend));
+  out.x_wall = w.x_phys;
   // Wake-cut first cell: first_cell (L / L_te)^p along the wake, L the length of the grid line
   // from the cut to the far field, so that it reaches wake_growth first_cell at the outflow.
   // With the first cell proportional to a power of L, which varies slowly from line to line,
   // neighbouring lines keep nearly the same distribution: no skew far from the cut (a first
   // cell growing faster than the lines' lengths tilts the outer rows of cells).
-  const double l_te = lines[sp.n_section].arc.back(), l_out = lines[half].arc.back();
+  const double l_te = out.length(sp.n_section), l_out = out.length(half);
   const double p = std::log(sp.wake_growth) / std::log(l_out / l_te);
+  for (int m = 0; m <= half; ++m)
+    out.first.push_back(sp.first_cell *
+                        (m > sp.n_section ? std::pow(out.length(m) / l_te, p) : 1.0));
+  return out;
+}
+
+SectionGrid make_section_grid(const SectionSpec& sp) {
+  const SectionLines sl = make_section_lines(sp);
+  const int half = sp.n_section + sp.n_wake;
+  SectionGrid g;
+  g.ni = 2 * half;
+  g.nj = sp.n_normal;
+  g.xz.resize(std::size_t(g.ni + 1) * (g.nj + 1));
   for (int m = 0; m <= half; ++m) {
-    const GridLine& l = lines[m];
-    const double length = l.arc.back();
-    const double first = sp.first_cell * (m > sp.n_section ? std::pow(length / l_te, p) : 1.0);
-    const auto s = geometric_points(length, first, sp.n_normal);
+    const SectionLine& l = sl.lines[std::size_t(m)];
+    const auto s = geometric_points(l.arc.back(), sl.first[std::size_t(m)], sp.n_normal);
     for (int j = 0; j <= sp.n_normal; ++j) {
       const cplx zeta = j == 0 ? l.at(0.0) : (j == sp.n_normal ? l.at(l.t.back()) : l.at_arc(s[j]));
-      const cplx z = (j == 0 && m > sp.n_section) ? cplx(w.x_phys[m], 0.0) : zeta * zeta + x0;
+      const cplx z = (j == 0 && m > sp.n_section) ? cplx(sl.x_wall[std::size_t(m)], 0.0)
+                                                  : zeta * zeta + sl.x0;
       // The lower side (z < 0) at i = half + m, the upper side its mirror image at half - m:
       // i runs from the upper outflow round the section to the lower outflow, so that
       // (i, j, k) is right-handed with k along +y.

@@ -3,6 +3,7 @@
 //   flapwing-wing-grid --level coarse -o wing.cgns [--set section.key=value]...
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include "io/settings.hpp"
 #include "mesh/error.hpp"
 #include "mesh/quality.hpp"
+#include "mesh/wing_co_grid.hpp"
 #include "mesh/wing_grid.hpp"
 #include "mesh/wing_plot3d.hpp"
 
@@ -37,18 +39,58 @@ std::string heathcote_settings(const flapwing::mesh::WingGridSpec& s, const std:
   return t.str();
 }
 
+// Leading-edge spacing at the root (the first wall cell of the block that starts at the leading
+// edge) and the cells with nearly flat corners, against the limits the wing grids aim at.
+std::string wing_report(const flapwing::mesh::MultiBlock& grid,
+                        const flapwing::mesh::WingGridSpec& spec,
+                        const flapwing::mesh::GridQuality& q) {
+  std::ostringstream o;
+  for (const auto& b : grid.blocks)
+    if (b.name.rfind("wing_lower_span1", 0) == 0) {
+      const double *a = b.node(0, 0, 0), *c = b.node(1, 0, 0);
+      o << "leading-edge spacing at the root "
+        << std::hypot(c[0] - a[0], c[1] - a[1], c[2] - a[2]) / spec.chord << " c\n";
+      break;
+    }
+  if (spec.topology == flapwing::mesh::WingTopology::CO) {
+    const auto in = flapwing::mesh::grid_quality(
+        grid, [&](const flapwing::mesh::Block& b, const flapwing::mesh::Ijk& c) {
+          return flapwing::mesh::co_inboard_cell(spec, b, c);
+        });
+    o << "max stretching i/j/k inboard of the tip (k < n_span - 2) " << in.max_stretching[0]
+      << " / " << in.max_stretching[1] << " / " << in.max_stretching[2] << "\n";
+    for (int d = 0; d < 3; ++d)
+      o << "  max stretching " << "ijk"[d] << " there at "
+        << flapwing::mesh::cell_position(grid, in.max_stretching_at[d]) << "\n";
+  }
+  long count = 0;
+  const auto flat = flapwing::mesh::flat_corner_cells(grid, 170.0, 12, count);
+  o << "cells with a face corner above 170 degrees: " << count << "\n";
+  for (const auto& f : flat)
+    o << "  " << flapwing::mesh::cell_position(grid, f.at) << " " << f.angle << " deg\n";
+  o << "limits: stretching <= 1.25 " << (q.max_stretching_any() <= 1.25 ? "met" : "NOT met")
+    << ", wall orthogonality >= 0.85 " << (q.min_wall_orthogonality >= 0.85 ? "met" : "NOT met")
+    << ", first cell <= 5e-4 c " << (q.max_first_cell <= 5e-4 * spec.chord ? "met" : "NOT met")
+    << "\n";
+  return o.str();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"flapwing-wing-grid " FLAPWING_VERSION
                ": C-H grid around a rectangular NACA 00xx wing (Heathcote et al. 2008) as a "
                "flapwing case file"};
-  std::string level = "coarse", output = "wing.cgns", plot3d, settings_file;
+  std::string level = "coarse", topology = "ch", output = "wing.cgns", plot3d, settings_file;
   std::vector<std::string> overrides;
   bool no_case = false;
   flapwing::mesh::WingGridSpec cli;
   app.add_option("--level", level,
                  "coarse (~77k cells), medium (~151k), paper (~390k), fine (~1.2M)")
+      ->capture_default_str();
+  app.add_option("--topology", topology,
+                 "ch: C-H grid, tip closed by a thinned cap; co: C-O grid, the true section up "
+                 "to a flat tip face (levels ~98k, ~192k, ~396k, ~781k cells)")
       ->capture_default_str();
   app.add_option("-o,--output", output, "case file to write")->capture_default_str();
   app.add_option("--settings", settings_file,
@@ -76,11 +118,17 @@ int main(int argc, char** argv) {
   app.add_option("--n-normal", cli.n_normal, "cells wall to far field");
   app.add_option("--n-span", cli.n_span, "cells along the wing span");
   app.add_option("--n-outboard", cli.n_outboard, "cells from the tip to the spanwise far field");
+  app.add_option("--n-tip", cli.n_tip, "C-O: cells across each half of the tip face");
+  app.add_option("--map-centre", cli.map_centre, "C-O: centre x0 / c of the conformal map");
+  app.add_option("--tip-te-length", cli.tip_te_length,
+                 "C-O: length / c of the tip face's trailing-edge column");
+  app.add_option("--fan-width", cli.fan_width, "C-O: width of the fan round the tip edge");
   app.add_option("--plot3d", plot3d, "also write the grid as formatted multi-block Plot3D");
   app.add_flag("--no-case", no_case, "only build the grid and print its quality");
   CLI11_PARSE(app, argc, argv);
   try {
-    auto spec = flapwing::mesh::wing_grid_spec(flapwing::mesh::wing_level_from_name(level));
+    auto spec = flapwing::mesh::wing_grid_spec(flapwing::mesh::wing_level_from_name(level),
+                                               flapwing::mesh::wing_topology_from_name(topology));
     // Only the options given replace the level's values (a level may differ from the
     // defaults shown).
     if (app.count("--thickness")) spec.thickness = cli.thickness;
@@ -99,6 +147,10 @@ int main(int argc, char** argv) {
     if (app.count("--n-normal")) spec.n_normal = cli.n_normal;
     if (app.count("--n-span")) spec.n_span = cli.n_span;
     if (app.count("--n-outboard")) spec.n_outboard = cli.n_outboard;
+    if (app.count("--n-tip")) spec.n_tip = cli.n_tip;
+    if (app.count("--map-centre")) spec.map_centre = cli.map_centre;
+    if (app.count("--tip-te-length")) spec.tip_te_length = cli.tip_te_length;
+    if (app.count("--fan-width")) spec.fan_width = cli.fan_width;
     // Settings first: a bad --set fails before any work.
     std::string text = heathcote_settings(spec, level), source = "flapwing-wing-grid";
     if (!settings_file.empty()) {
@@ -115,8 +167,9 @@ int main(int argc, char** argv) {
     const double secs =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const auto q = flapwing::mesh::grid_quality(grid);
-    std::cout << "flapwing-wing-grid: " << level << " grid built in " << secs << " s\n"
-              << q.report(grid);
+    std::cout << "flapwing-wing-grid: " << level << " " << topology << " grid built in " << secs
+              << " s\n"
+              << q.report(grid) << wing_report(grid, spec, q);
     if (q.min_volume <= 0.0) throw flapwing::InputError("the grid has a non-positive cell");
     if (!plot3d.empty()) flapwing::mesh::write_plot3d(plot3d, grid);
     if (!no_case) {
