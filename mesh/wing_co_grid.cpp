@@ -140,7 +140,9 @@ Block co_zone(const WingGridSpec& s) {
   for (int q = 1; q <= s.n_tip; ++q) sigma_ref.push_back(b + e_ref[q]);
   const double end_ref = sigma_ref.back();
   auto share = [&](int k, bool wake, double d) {
-    return d > 0.0 ? fan_fraction(sigma_ref[k], wake ? end_ref : b, end_ref, s.fan_width * std::min(d, s.fan_reach)) : 0.0;
+    return d > 0.0 ? fan_fraction(sigma_ref[k], wake ? end_ref : b, end_ref,
+                                  s.fan_width * std::min(d, s.fan_reach))
+                   : 0.0;
   };
   for (int m = 0; m <= half; ++m) {
     Column col;
@@ -160,9 +162,12 @@ Block co_zone(const WingGridSpec& s) {
     const double length = sl.length(m), first = sl.first[std::size_t(m)];
     const int q_max = 800;
     std::vector<double> dq(q_max + 1), sq(q_max + 1, 0.0);
-    for (int q = 0; q <= q_max; ++q) dq[q] = length * std::expm1(14.0 * q / q_max) / std::expm1(14.0);
+    for (int q = 0; q <= q_max; ++q)
+      dq[q] = length * std::expm1(14.0 * q / q_max) / std::expm1(14.0);
     for (int k = 0; k <= nk; ++k) {
-      auto at = [&](double d) { return fan_point(col, b, sigma[k], d, share(k, col.wake, d), k == nk); };
+      auto at = [&](double d) {
+        return fan_point(col, b, sigma[k], d, share(k, col.wake, d), k == nk);
+      };
       P2 prev = at(0.0);
       for (int q = 1; q <= q_max; ++q) {
         const P2 p = at(dq[q]);
@@ -174,7 +179,8 @@ Block co_zone(const WingGridSpec& s) {
         const auto q = std::clamp<std::ptrdiff_t>(
             std::lower_bound(sq.begin(), sq.end(), sj[j]) - sq.begin(), 1, q_max);
         const double f = std::clamp((sj[j] - sq[q - 1]) / (sq[q] - sq[q - 1]), 0.0, 1.0);
-        const double dj = j == 0 ? 0.0 : (j == s.n_normal ? length : dq[q - 1] + f * (dq[q] - dq[q - 1]));
+        const double dj =
+            j == 0 ? 0.0 : (j == s.n_normal ? length : dq[q - 1] + f * (dq[q] - dq[q - 1]));
         const P2 dv = at(dj);
         P2 xz;
         if (dv[0] >= 0.0 || col.wake) {

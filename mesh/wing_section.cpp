@@ -245,8 +245,8 @@ SectionGrid make_section_grid(const SectionSpec& sp) {
     const auto s = geometric_points(l.arc.back(), sl.first[std::size_t(m)], sp.n_normal);
     for (int j = 0; j <= sp.n_normal; ++j) {
       const cplx zeta = j == 0 ? l.at(0.0) : (j == sp.n_normal ? l.at(l.t.back()) : l.at_arc(s[j]));
-      const cplx z = (j == 0 && m > sp.n_section) ? cplx(sl.x_wall[std::size_t(m)], 0.0)
-                                                  : zeta * zeta + sl.x0;
+      const cplx z =
+          (j == 0 && m > sp.n_section) ? cplx(sl.x_wall[std::size_t(m)], 0.0) : zeta * zeta + sl.x0;
       // The lower side (z < 0) at i = half + m, the upper side its mirror image at half - m:
       // i runs from the upper outflow round the section to the lower outflow, so that
       // (i, j, k) is right-handed with k along +y.

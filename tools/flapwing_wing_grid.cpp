@@ -13,6 +13,7 @@
 #include "io/settings.hpp"
 #include "mesh/error.hpp"
 #include "mesh/quality.hpp"
+#include "mesh/wall_geometry.hpp"
 #include "mesh/wing_co_grid.hpp"
 #include "mesh/wing_grid.hpp"
 #include "mesh/wing_plot3d.hpp"
@@ -60,9 +61,21 @@ std::string wing_report(const flapwing::mesh::MultiBlock& grid,
     o << "max stretching i/j/k inboard of the tip (k < n_span - 2) " << in.max_stretching[0]
       << " / " << in.max_stretching[1] << " / " << in.max_stretching[2] << "\n";
     for (int d = 0; d < 3; ++d)
-      o << "  max stretching " << "ijk"[d] << " there at "
-        << flapwing::mesh::cell_position(grid, in.max_stretching_at[d]) << "\n";
+      o << "  max stretching "
+        << "ijk"[d] << " there at " << flapwing::mesh::cell_position(grid, in.max_stretching_at[d])
+        << "\n";
   }
+  // The wall against the straight NACA 00xx prism with a flat tip: volume A c^2 b, A the section
+  // area 10 t (0.2969 2/3 - 0.1260/2 - 0.3516/3 + 0.2843/4 - 0.1036/5) (mesh/naca.hpp).
+  const auto g = flapwing::mesh::wall_geometry(grid, 0.0, 1e-12 * spec.chord);
+  const double t = spec.thickness, c = spec.chord;
+  const double prism =
+      10.0 * t * (0.2969 * 2.0 / 3.0 - 0.1260 / 2.0 - 0.3516 / 3.0 + 0.2843 / 4.0 - 0.1036 / 5.0) *
+      c * c * spec.semi_span;
+  o << "wall: area " << g.area << " m^2, volume " << g.volume << " m^3 (" << g.volume / prism
+    << " x the prism with a flat tip), open edges " << g.open_edges << ", section deviation "
+    << flapwing::mesh::naca_section_deviation(grid, t, c, spec.semi_span * (1.0 - 1e-12)) / c
+    << " c up to the tip\n";
   long count = 0;
   const auto flat = flapwing::mesh::flat_corner_cells(grid, 170.0, 12, count);
   o << "cells with a face corner above 170 degrees: " << count << "\n";

@@ -13,3 +13,5 @@ flapwing_add_test(NAME mesh_wing_motion SOURCES test_motion_grid.cpp LIBS flapwi
                   LABELS unit verification)
 flapwing_add_test(NAME mesh_wing_wall_geometry SOURCES test_wall_geometry.cpp LIBS flapwing::mesh
                   LABELS unit verification)
+flapwing_add_test(NAME mesh_wing_co_grid SOURCES test_wing_co_grid.cpp LIBS flapwing::mesh
+                  LABELS unit verification)

@@ -1,8 +1,9 @@
-// Free-stream preservation on the coarse Heathcote wing grid (C-H topology with wake-cut and
-// tip self-connections) moving with combined plunge, pitch and elastic bending + twist (RBF
-// deformation, mesh/moving_grid.hpp): the dual-time residual of the uniform free stream stays at
-// round-off for BDF1 and BDF2 steps (reference: the discrete GCL). All boundaries are far field
-// here: a wall would turn the free stream into a real flow.
+// Free-stream preservation on the coarse Heathcote wing grids (C-H topology with wake-cut and
+// tip self-connections; C-O with the wake cut and the cut beyond the tip) moving with combined
+// plunge, pitch and elastic bending + twist (RBF deformation, mesh/moving_grid.hpp): the
+// dual-time residual of the uniform free stream stays at round-off for BDF1 and BDF2 steps
+// (reference: the discrete GCL). All boundaries are far field here: a wall would turn the free
+// stream into a real flow.
 #include <catch2/catch.hpp>
 
 #include "mesh/moving_grid.hpp"
@@ -12,8 +13,9 @@
 
 using namespace flapwing;
 
-TEST_CASE("flow: free stream on the moving, deforming wing grid", "[flow][ale]") {
-  mesh::MultiBlock zones = mesh::make_wing_grid(mesh::wing_grid_spec(mesh::WingLevel::Coarse));
+namespace {
+
+void free_stream_on_deforming_wing(mesh::MultiBlock zones) {
   mesh::MultiBlock body = zones;  // keeps the wall patches for the deformation
   for (auto& b : zones.blocks)
     for (auto& p : b.patches)
@@ -60,4 +62,18 @@ TEST_CASE("flow: free stream on the moving, deforming wing grid", "[flow][ale]")
     for (auto& v : m.vgn) std::fill(v.begin(), v.end(), 0.0);
   fx.flow->set_geometry(&ale.metrics(), &broken);
   CHECK(fx.flow->residual().total() > 1e-8 * scale);
+}
+
+}  // namespace
+
+TEST_CASE("flow: free stream on the moving, deforming wing grid", "[flow][ale]") {
+  free_stream_on_deforming_wing(
+      mesh::make_wing_grid(mesh::wing_grid_spec(mesh::WingLevel::Coarse)));
+}
+
+// The C-O grid (flat tip face, the plane outboard of the tip a cut onto itself): the tip face
+// moves rigidly with the outermost section (the bending shape is clamped at the tip).
+TEST_CASE("flow: free stream on the moving, deforming C-O wing grid", "[flow][ale]") {
+  free_stream_on_deforming_wing(
+      mesh::make_wing_grid(mesh::wing_grid_spec(mesh::WingLevel::Coarse, mesh::WingTopology::CO)));
 }
