@@ -139,7 +139,7 @@ struct WingGridSpec {
   // distance / c beyond which the fan widens no more (the side lines far from the tip stay in
   // their spanwise stations).
   int n_tip = 7;
-  double map_centre = 0.04;
+  double map_centre = 0.02;
   double tip_te_length = 0.03;
   double fan_width = 2.0;
   double fan_reach = 0.5;

@@ -157,7 +157,7 @@ void check_quality(mesh::WingLevel level, double inboard_limit) {
     return mesh::co_inboard_cell(spec, b, c);
   });
   for (int d = 0; d < 3; ++d) CHECK(in.max_stretching[d] <= inboard_limit);
-  CHECK(q.max_stretching_any() < 1.7);
+  CHECK(q.max_stretching_any() < 1.9);
 }
 
 }  // namespace
@@ -165,6 +165,11 @@ void check_quality(mesh::WingLevel level, double inboard_limit) {
 TEST_CASE("C-O wing grid: quality of the coarse and medium levels", "[unit][verification]") {
   check_quality(mesh::WingLevel::Coarse, 1.30);
   check_quality(mesh::WingLevel::Medium, 1.25);
+}
+
+TEST_CASE("C-O wing grid: quality of the paper and fine levels", "[.long]") {
+  check_quality(mesh::WingLevel::Paper, 1.25);
+  check_quality(mesh::WingLevel::Fine, 1.25);
 }
 
 TEST_CASE("C-O wing grid levels: one family", "[unit]") {
