@@ -12,8 +12,13 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 mkdir -p "$root/run-default"
 cd "$root/run-default"
 case_dir="$root/examples/heathcote-flexible"
-"$root/build/tools/flapwing-wing-grid" --level coarse --settings "$case_dir/settings.toml" \
-  -o heathcote-flexible.cgns
+# FLAPWING_WING_TOPOLOGY=co: the C-O grid (the true section up to a flat tip face,
+# mesh/wing_co_grid.hpp) at the highest pseudo-time CFL it converges at (6).
+topology=${FLAPWING_WING_TOPOLOGY:-ch}
+grid_options=(--topology "$topology")
+if [ "$topology" = co ]; then grid_options+=(--set numerics.cfl=6); fi
+"$root/build/tools/flapwing-wing-grid" --level coarse "${grid_options[@]}" \
+  --settings "$case_dir/settings.toml" -o heathcote-flexible.cgns
 mpirun -np 2 --oversubscribe "$root/build/coupling/flapwing" heathcote-flexible.cgns
 "$root/tools/plot-history" heathcote-flexible.history.csv -o heathcote-flexible
 echo
