@@ -1,6 +1,7 @@
-// flapwing-wing-grid: writes a case file with a C-H grid around the Heathcote et al. (2008)
-// NACA 0012 rectangular wing and the case settings for their water-tunnel conditions.
-//   flapwing-wing-grid --level coarse -o wing.cgns [--set section.key=value]...
+// flapwing-wing-grid: writes a case file with a C-H (or, --topology co, C-O) grid around the
+// Heathcote et al. (2008) NACA 0012 rectangular wing and the case settings for their water-tunnel
+// conditions, and prints the grid's quality.
+//   flapwing-wing-grid --level coarse [--topology co] -o wing.cgns [--set section.key=value]...
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
@@ -92,8 +93,8 @@ std::string wing_report(const flapwing::mesh::MultiBlock& grid,
 
 int main(int argc, char** argv) {
   CLI::App app{"flapwing-wing-grid " FLAPWING_VERSION
-               ": C-H grid around a rectangular NACA 00xx wing (Heathcote et al. 2008) as a "
-               "flapwing case file"};
+               ": C-H or C-O grid around a rectangular NACA 00xx wing (Heathcote et al. 2008) "
+               "as a flapwing case file"};
   std::string level = "coarse", topology = "ch", output = "wing.cgns", plot3d, settings_file;
   std::vector<std::string> overrides;
   bool no_case = false;
