@@ -3,8 +3,12 @@
 #include "coupling/flow_setup.hpp"
 #include "coupling/periodic.hpp"
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <filesystem>
+#include <functional>
+#include <map>
 #include <limits>
 
 #include "coupling/wing_coupling.hpp"
@@ -31,12 +35,45 @@ std::vector<const mesh::CellField*> pointers(const State& st,
   return p;
 }
 
-std::vector<std::vector<double>> zone_nodes_si(const CaseSetup& setup, const mesh::Comm& comm) {
-  auto xyz = mesh::gather_zone_nodes(setup.part, setup.file.grid, comm);
+// The SI node coordinates of zone z on the root (collective).
+std::vector<double> zone_nodes_si(const CaseSetup& setup, const mesh::Comm& comm, int z) {
+  auto xyz = mesh::gather_zone_nodes(setup.part, setup.file.grid, comm, z);
   const double length = setup.settings.real("flow.length");
-  for (auto& z : xyz)
-    for (double& x : z) x *= length;
+  for (double& x : xyz) x *= length;
   return xyz;
+}
+
+// Streams n items gathered collectively (gather(i), the root's item; any other rank's is
+// discarded) to a writer on the root that takes them in order through next(i) and holds one at
+// a time: the root's memory stays at one item, not the grid. The other ranks take part in the
+// same n gathers. A writer that fails stops asking; the root then does the remaining gathers,
+// keeping nothing, so that every rank leaves together, and the error is agreed with its message
+// (mesh::together). errno is kept across a gather: a failed write reports the system's reason.
+template <class T>
+void stream_to_root(const mesh::Comm& comm, std::size_t n, const std::function<T(std::size_t)>& gather,
+                    const std::function<void(const std::function<T(std::size_t)>&)>& write) {
+  std::size_t done = 0;
+  const std::function<T(std::size_t)> next = [&](std::size_t i) {
+    FLAPWING_ASSERT(i == done && i < n);
+    ++done;
+    const int saved = errno;
+    T item = gather(i);
+    errno = saved;
+    return item;
+  };
+  auto rest = [&] {
+    while (done < n) next(done);
+  };
+  mesh::together(comm, [&] {
+    if (!comm.is_root()) return rest();
+    try {
+      write(next);
+    } catch (...) {
+      rest();
+      throw;
+    }
+    rest();  // a writer that asked for fewer
+  });
 }
 
 // Tangential directions of a face, ascending: the patch's 2D index order (t0 fastest).
@@ -114,48 +151,50 @@ void Outputs::index_beam(const std::string& file, double time) {
 
 std::string Outputs::write(const CaseSetup& setup, const State& st, bool volume, bool surface,
                            bool checkpoint) {
-  if (!volume && !surface && !checkpoint) return {};
-  ZoneNodes xyz = zone_nodes_si(setup, comm_);
-  if (volume) write_volume(setup, st, xyz);
-  if (surface) write_surface(setup, st, xyz);
-  return checkpoint ? write_checkpoint(setup, st, std::move(xyz)) : std::string();
+  if (volume) write_volume(setup, st);
+  if (surface) write_surface(setup, st);
+  return checkpoint ? write_checkpoint(setup, st) : std::string();
 }
 
-void Outputs::write_volume(const CaseSetup& setup, const State& st, const ZoneNodes& xyz) {
+void Outputs::write_volume(const CaseSetup& setup, const State& st) {
   const auto& zones = setup.file.grid;
-  auto q = mesh::gather_zone_cells(setup.part, zones, pointers(st, &solver::BlockFlow::q), comm_);
-  auto derived = derived_fields(setup, st);
+  const auto q = pointers(st, &solver::BlockFlow::q);
+  const std::vector<mesh::CellField> derived = derived_fields(st);
+  std::vector<const mesh::CellField*> dp;
+  for (const auto& d : derived) dp.push_back(&d);
   const std::size_t nd = volume_variables_.size() - kVolumeVariables.size();
   const double gm2 =
       setup.settings.real("flow.gamma") * std::pow(setup.settings.real("flow.mach"), 2);
-  on_root(comm_, [&] {
-    std::vector<io::ZoneSolution> data(zones.blocks.size());
-    for (std::size_t z = 0; z < zones.blocks.size(); ++z) {
-      data[z].xyz = xyz[z];
-      const long n = zones.blocks[z].num_cells();
-      data[z].fields.assign(volume_variables_.size(), std::vector<double>(n));
-      for (long c = 0; c < n; ++c) {
-        const double* p = &q[z][5 * c];
-        data[z].fields[0][c] = gm2 * p[0] / p[4];  // p = rho T / (gamma M^2)
-        for (int v = 1; v < 4; ++v) data[z].fields[v][c] = p[v];
-        data[z].fields[4][c] = p[0];
-        data[z].fields[5][c] = p[4];
-        for (std::size_t v = 0; v < nd; ++v)
-          data[z].fields[kVolumeVariables.size() + v][c] = derived[z][nd * c + v];
-      }
-      q[z] = {};  // the root holds each field of the whole grid once at a time
-      if (nd > 0) derived[z] = {};
+  // One zone at a time: its nodes, flow and derived fields gathered, converted, written, freed.
+  auto zone = [&](std::size_t z) {
+    io::ZoneSolution data;
+    data.xyz = zone_nodes_si(setup, comm_, int(z));
+    const auto qz = mesh::gather_zone_cells(setup.part, zones, q, comm_, int(z));
+    const auto dz = nd > 0 ? mesh::gather_zone_cells(setup.part, zones, dp, comm_, int(z))
+                           : std::vector<double>();
+    if (!comm_.is_root()) return data;
+    const long n = zones.blocks[z].num_cells();
+    data.fields.assign(volume_variables_.size(), std::vector<double>(n));
+    for (long c = 0; c < n; ++c) {
+      const double* p = &qz[5 * c];
+      data.fields[0][c] = gm2 * p[0] / p[4];  // p = rho T / (gamma M^2)
+      for (int v = 1; v < 4; ++v) data.fields[v][c] = p[v];
+      data.fields[4][c] = p[0];
+      data.fields[5][c] = p[4];
+      for (std::size_t v = 0; v < nd; ++v) data.fields[kVolumeVariables.size() + v][c] = dz[nd * c + v];
     }
-    volume_->write(int(st.step), st.time, data);
+    return data;
+  };
+  stream_to_root<io::ZoneSolution>(comm_, zones.blocks.size(), zone, [&](const io::ZoneSource& next) {
+    volume_->write(int(st.step), st.time, next);
   });
 }
 
-std::vector<std::vector<double>> Outputs::derived_fields(const CaseSetup& setup, const State& st) {
+std::vector<mesh::CellField> Outputs::derived_fields(const State& st) {
   if (fields_.empty()) return {};
   st.flow->refresh_ghosts();  // the gradients read the ghost states of the final iterate
   const int nvar = int(volume_variables_.size() - kVolumeVariables.size());
   std::vector<mesh::CellField> out;
-  std::vector<const mesh::CellField*> ptrs;
   auto& blocks = st.flow->blocks();
   out.reserve(blocks.size());
   for (std::size_t l = 0; l < blocks.size(); ++l) {
@@ -163,12 +202,11 @@ std::vector<std::vector<double>> Outputs::derived_fields(const CaseSetup& setup,
     out.emplace_back(m.cells, nvar, 0.0, 0);
     solver::output_fields(st.flow->config().gas, m, blocks[l].q.view(), fields_, field_scales_,
                           out.back().view());
-    ptrs.push_back(&out.back());
   }
-  return mesh::gather_zone_cells(setup.part, setup.file.grid, ptrs, comm_);
+  return out;
 }
 
-void Outputs::write_surface(const CaseSetup& setup, const State& st, const ZoneNodes& xyz) {
+void Outputs::write_surface(const CaseSetup& setup, const State& st) {
   const auto& zones = setup.file.grid;
   const double p_inf = st.flow->config().gas.free_stream_pressure();
   // Each rank packs (wall index, face index, p) for the wall faces of its pieces.
@@ -211,19 +249,32 @@ void Outputs::write_surface(const CaseSetup& setup, const State& st, const ZoneN
     }
   }
   const auto all = comm_.gather(mine, nullptr);
-  on_root(comm_, [&] {
-    std::vector<io::ZoneSolution> data(walls.size());
+  // The patch nodes, from the nodes of one zone with walls at a time.
+  std::vector<io::ZoneSolution> data(walls.size());
+  for (const auto& z : zones.blocks) {
+    if (std::none_of(walls.begin(), walls.end(), [&](const auto& w) { return w.first == z.id; }))
+      continue;
+    const std::vector<double> xyz = zone_nodes_si(setup, comm_, z.id);
+    if (!comm_.is_root()) continue;
     for (std::size_t w = 0; w < walls.size(); ++w) {
-      const auto& z = zones.blocks[walls[w].first];
+      if (walls[w].first != z.id) continue;
       const auto& r = z.patches[walls[w].second].range;
       int t0, t1;
       tangential(z.patches[walls[w].second].face, t0, t1);
       mesh::Ijk n = r.lo;
       for (n[t1] = r.lo[t1]; n[t1] <= r.hi[t1]; ++n[t1])
         for (n[t0] = r.lo[t0]; n[t0] <= r.hi[t0]; ++n[t0]) {
-          const double* x = &xyz[z.id][3 * z.node_index(n[0], n[1], n[2])];
+          const double* x = &xyz[3 * z.node_index(n[0], n[1], n[2])];
           data[w].xyz.insert(data[w].xyz.end(), x, x + 3);
         }
+    }
+  }
+  on_root(comm_, [&] {
+    for (std::size_t w = 0; w < walls.size(); ++w) {
+      const auto& z = zones.blocks[walls[w].first];
+      const auto& r = z.patches[walls[w].second].range;
+      int t0, t1;
+      tangential(z.patches[walls[w].second].face, t0, t1);
       const long faces = long(r.hi[t0] - r.lo[t0]) * (r.hi[t1] - r.lo[t1]);
       data[w].fields.assign(kSurfaceVariables.size(), std::vector<double>(faces, 0.0));
     }
@@ -237,29 +288,47 @@ void Outputs::write_surface(const CaseSetup& setup, const State& st, const ZoneN
   });
 }
 
-std::string Outputs::write_checkpoint(const CaseSetup& setup, const State& st, ZoneNodes xyz) {
+std::string Outputs::write_checkpoint(const CaseSetup& setup, const State& st) {
   const auto& zones = setup.file.grid;
   io::Checkpoint c;
   c.step = st.step;
   c.time = st.time;
   c.settings_toml = settings_toml_;
   for (const auto& z : zones.blocks) c.zone_names.push_back(z.name);
-  c.zone_fields["q"] =
-      mesh::gather_zone_cells(setup.part, zones, pointers(st, &solver::BlockFlow::q), comm_);
-  c.zone_fields["vw_n"] =
-      mesh::gather_zone_cells(setup.part, zones, pointers(st, &solver::BlockFlow::vw_n), comm_);
-  c.zone_fields["vw_nm1"] =
-      mesh::gather_zone_cells(setup.part, zones, pointers(st, &solver::BlockFlow::vw_nm1), comm_);
-  c.zone_fields["xyz"] = std::move(xyz);
+  // The zone fields are gathered as the writer asks for them, one zone and field at a time.
+  std::map<std::string, mesh::ZoneGather> fields;
+  for (const auto& [name, f] : {std::pair("q", &solver::BlockFlow::q),
+                                std::pair("vw_n", &solver::BlockFlow::vw_n),
+                                std::pair("vw_nm1", &solver::BlockFlow::vw_nm1)})
+    fields[name] = [&, p = pointers(st, f)](int z) {
+      return mesh::gather_zone_cells(setup.part, zones, p, comm_, z);
+    };
+  fields["xyz"] = [&](int z) { return zone_nodes_si(setup, comm_, z); };
   c.integers["time_levels"] = {static_cast<std::int64_t>(st.flow->time_levels())};
   c.integers["pseudo_iterations_done"] = {st.flow->iterations_done()};
-  if (st.wing) st.wing->save(c);
+  if (st.wing) st.wing->save(c, fields);
   if (st.periodic) c.global["periods"] = st.periodic->save();
+  // Item i = zone i / nf, field i % nf by name: the order in which the writer asks.
+  std::vector<const mesh::ZoneGather*> by_index;
+  io::StreamedZoneFields streamed;
+  for (const auto& [name, g] : fields) {
+    streamed.names.push_back(name);
+    by_index.push_back(&g);
+  }
+  const std::size_t nf = by_index.size();
   std::string path;
-  on_root(comm_, [&] {
-    path = io::write_rotating_checkpoint(checkpoint_prefix(), c,
-                                         int(setup.settings.integer("output.checkpoint_keep")));
-  });
+  stream_to_root<std::vector<double>>(
+      comm_, zones.blocks.size() * nf,
+      [&](std::size_t i) { return (*by_index[i % nf])(int(i / nf)); },
+      [&](const std::function<std::vector<double>(std::size_t)>& next) {
+        streamed.get = [&](const std::string& name, std::size_t z) {
+          const auto f = std::find(streamed.names.begin(), streamed.names.end(), name);
+          return next(z * nf + std::size_t(f - streamed.names.begin()));
+        };
+        path = io::write_rotating_checkpoint(checkpoint_prefix(), c,
+                                             int(setup.settings.integer("output.checkpoint_keep")),
+                                             streamed);
+      });
   return path;
 }
 

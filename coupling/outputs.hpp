@@ -1,5 +1,6 @@
 #pragma once
-// Run outputs: CGNS volume and wall-surface time series (rank 0 writes what the ranks send),
+// Run outputs: CGNS volume and wall-surface time series (rank 0 writes what the ranks send,
+// one zone at a time),
 // rotating HDF5 checkpoints, and restart from a checkpoint on any number of ranks.
 #include <memory>
 #include <string>
@@ -35,12 +36,12 @@ class Outputs {
   void index_beam(const std::string& file, double time);
 
  private:
-  using ZoneNodes = std::vector<std::vector<double>>;  // SI coordinates per zone (root only)
-  void write_volume(const CaseSetup& setup, const State& st, const ZoneNodes& xyz);
-  // output.fields of the local pieces, gathered to the root per zone (cells x fields).
-  std::vector<std::vector<double>> derived_fields(const CaseSetup& setup, const State& st);
-  void write_surface(const CaseSetup& setup, const State& st, const ZoneNodes& xyz);
-  std::string write_checkpoint(const CaseSetup& setup, const State& st, ZoneNodes xyz);
+  // Each writes zone by zone: the root gathers, writes and frees one zone's data at a time.
+  void write_volume(const CaseSetup& setup, const State& st);
+  // output.fields of the local pieces (cells x fields).
+  std::vector<mesh::CellField> derived_fields(const State& st);
+  void write_surface(const CaseSetup& setup, const State& st);
+  std::string write_checkpoint(const CaseSetup& setup, const State& st);
 
   mesh::Comm comm_;
   std::string base_;

@@ -43,6 +43,7 @@ void ProfileReport::print_summary(std::ostream& log, double loop_seconds, long c
   std::array<double, mesh::kPhases> slowest{};
   for (int p = 0; p < mesh::kPhases; ++p) slowest[p] = comm_.max(mine[p]);
   const double rss = comm_.sum(peak_rss_bytes());
+  const double root_rss = peak_rss_bytes();  // the writer of the outputs
   const double cpu = comm_.sum(cpu_seconds() - cpu0_);
   if (!comm_.is_root()) return;
   const double per = cell_iterations > 0 ? 1e6 * comm_.size() / double(cell_iterations) : 0.0;
@@ -70,8 +71,8 @@ void ProfileReport::print_summary(std::ostream& log, double loop_seconds, long c
     log << "  CPU time of the loop " << std::setprecision(1) << cpu << " s on all ranks, "
         << std::setprecision(3) << 1e6 * cpu / double(cell_iterations)
         << " us CPU per cell and pseudo-iteration x ranks\n";
-  log << "  peak memory " << std::setprecision(1) << rss / 1048576.0 << " MB on all ranks, "
-      << std::setprecision(0) << rss / double(std::max(cells, 1L)) << " B per cell\n"
+  log << "  peak memory " << std::setprecision(1) << rss / 1048576.0 << " MB on all ranks ("
+      << root_rss / 1048576.0 << " MB on rank 0), " << std::setprecision(0) << rss / double(std::max(cells, 1L)) << " B per cell\n"
       << std::defaultfloat;
 }
 

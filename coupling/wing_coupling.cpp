@@ -340,20 +340,19 @@ std::string WingCoupling::write_beam(const std::string& base, long step, double 
   return comm_.is_root() ? path.str() : std::string();
 }
 
-void WingCoupling::save(io::Checkpoint& c) const {
+void WingCoupling::save(io::Checkpoint& c,
+                        std::map<std::string, mesh::ZoneGather>& zone_fields) const {
   if (!moving_) return;
-  auto ptrs = [](const std::vector<std::vector<double>>& v) {
+  auto level = [this](const std::vector<std::vector<double>>& v) -> mesh::ZoneGather {
     std::vector<const std::vector<double>*> p;
     for (const auto& x : v) p.push_back(&x);
-    return p;
+    return [this, p](int z) {
+      return mesh::gather_zone_nodes(setup_.part, setup_.file.grid, p, comm_, z);
+    };
   };
-  const auto& zones = setup_.file.grid;
-  c.zone_fields["grid_n"] =
-      mesh::gather_zone_nodes(setup_.part, zones, ptrs(ale_->level_n()), comm_);
-  c.zone_fields["grid_nm1"] =
-      mesh::gather_zone_nodes(setup_.part, zones, ptrs(ale_->level_nm1()), comm_);
-  c.zone_fields["grid_nm2"] =
-      mesh::gather_zone_nodes(setup_.part, zones, ptrs(ale_->level_nm2()), comm_);
+  zone_fields["grid_n"] = level(ale_->level_n());
+  zone_fields["grid_nm1"] = level(ale_->level_nm1());
+  zone_fields["grid_nm2"] = level(ale_->level_nm2());
   c.integers["grid_steps"] = {std::int64_t(ale_->steps())};
   if (!beam_) return;
   c.global["interface_n"] = std::vector<double>(x_n_.data(), x_n_.data() + x_n_.size());

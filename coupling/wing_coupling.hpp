@@ -22,6 +22,7 @@
 #include "coupling/transfer.hpp"
 #include "coupling/wing_beam.hpp"
 #include "io/checkpoint.hpp"
+#include "mesh/zone_data.hpp"
 #include "solver/flow_solver.hpp"
 #include "solver/loads.hpp"
 
@@ -58,8 +59,9 @@ class WingCoupling {
   // displacement, rotation vector and warping, a file series ParaView opens. Returns the path.
   std::string write_beam(const std::string& base, long step, double t) const;
 
-  // Checkpoints (collective): adds grid levels, beam and accelerator state; restores them.
-  void save(io::Checkpoint& c) const;
+  // Checkpoints (collective): adds the grid levels (as gathers the writer calls zone by zone),
+  // the beam and accelerator state; restores them.
+  void save(io::Checkpoint& c, std::map<std::string, mesh::ZoneGather>& zone_fields) const;
   void restore(const io::Checkpoint& c, double dt);
 
  private:

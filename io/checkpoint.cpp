@@ -31,11 +31,16 @@ void check_name(const std::string& what, const std::string& name, const std::str
   }
 }
 
-void check_content(const Checkpoint& c, const std::string& path) {
+void check_content(const Checkpoint& c, const StreamedZoneFields& streamed,
+                   const std::string& path) {
   for (const auto& z : c.zone_names) check_name("zone", z, path);
   for (const auto& [name, per_zone] : c.zone_fields) {
     check_name("field", name, path);
     FLAPWING_ASSERT(per_zone.size() == c.zone_names.size());
+  }
+  for (const auto& name : streamed.names) {
+    check_name("field", name, path);
+    FLAPWING_ASSERT(streamed.get && !c.zone_fields.count(name));
   }
   for (const auto& g : c.global) check_name("dataset", g.first, path);
   for (const auto& g : c.integers) check_name("dataset", g.first, path);
@@ -45,7 +50,9 @@ void check_content(const Checkpoint& c, const std::string& path) {
   }
 }
 
-void write_content(const H5File& f, const Checkpoint& c) {
+void write_content(const H5File& f, const Checkpoint& c, const StreamedZoneFields& streamed) {
+  std::set<std::string> fields(streamed.names.begin(), streamed.names.end());
+  for (const auto& per_zone : c.zone_fields) fields.insert(per_zone.first);
   const int format = kFormatVersion;
   f.write_attribute("/", "format", H5T_NATIVE_INT, &format);
   f.write_attribute("/", "step", H5T_NATIVE_INT64, &c.step);
@@ -57,8 +64,14 @@ void write_content(const H5File& f, const Checkpoint& c) {
     f.create_group(group);
     const int index = int(z);
     f.write_attribute(group, "zone", H5T_NATIVE_INT, &index);
-    for (const auto& [name, per_zone] : c.zone_fields)
-      f.write_doubles(group + "/" + name, per_zone[z]);
+    for (const auto& name : fields) {
+      const auto given = c.zone_fields.find(name);
+      if (given != c.zone_fields.end()) {
+        f.write_doubles(group + "/" + name, given->second[z]);
+      } else {
+        f.write_doubles(group + "/" + name, streamed.get(name, z));  // freed at once
+      }
+    }
   }
   f.create_group("/global");
   for (const auto& [name, v] : c.global) f.write_doubles("/global/" + name, v);
@@ -66,7 +79,7 @@ void write_content(const H5File& f, const Checkpoint& c) {
   for (const auto& [name, v] : c.integers) f.write_int64s("/integers/" + name, v);
 }
 
-void write_file(const std::string& tmp, const Checkpoint& c) {
+void write_file(const std::string& tmp, const Checkpoint& c, const StreamedZoneFields& streamed) {
   H5File f{tmp,
            H5Handle(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose)};
   if (!f.file.valid()) {
@@ -74,7 +87,7 @@ void write_file(const std::string& tmp, const Checkpoint& c) {
     throw InputError(tmp + ": cannot create checkpoint file" +
                      (why.empty() ? "" : " (" + why + ")"));
   }
-  write_content(f, c);
+  write_content(f, c, streamed);
   if (H5Fflush(f.file.get(), H5F_SCOPE_GLOBAL) < 0 || f.file.reset() < 0) {
     throw InputError(tmp + ": cannot write checkpoint file");
   }
@@ -82,13 +95,14 @@ void write_file(const std::string& tmp, const Checkpoint& c) {
 
 }  // namespace
 
-void write_checkpoint(const std::string& path, const Checkpoint& c) {
+void write_checkpoint(const std::string& path, const Checkpoint& c,
+                      const StreamedZoneFields& streamed) {
   detail::silence_hdf5_errors();
-  check_content(c, path);
+  check_content(c, streamed, path);
   std::error_code ec;
   if (std::filesystem::is_directory(path + ".tmp", ec))
     throw InputError(path + ".tmp: cannot create checkpoint file (it is a directory)");
-  detail::replace_file(path, false, [&](const std::string& tmp) { write_file(tmp, c); });
+  detail::replace_file(path, false, [&](const std::string& tmp) { write_file(tmp, c, streamed); });
 }
 
 namespace {
@@ -182,12 +196,13 @@ std::vector<std::pair<long long, std::filesystem::path>> rotation_files(
 
 }  // namespace
 
-std::string write_rotating_checkpoint(const std::string& prefix, const Checkpoint& c, int keep) {
+std::string write_rotating_checkpoint(const std::string& prefix, const Checkpoint& c, int keep,
+                                      const StreamedZoneFields& streamed) {
   if (keep < 1) throw InputError(prefix + ": checkpoints to keep must be at least 1");
   char digits[32];
   std::snprintf(digits, sizeof digits, "_%08lld.h5", static_cast<long long>(c.step));
   const std::string path = prefix + digits;
-  write_checkpoint(path, c);
+  write_checkpoint(path, c, streamed);
   const std::filesystem::path p(prefix);
   const std::filesystem::path dir = p.has_parent_path() ? p.parent_path() : ".";
   // The file just written always stays (after a restart it need not have the highest step);

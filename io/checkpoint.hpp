@@ -8,6 +8,7 @@
 //          /integers/<name>             datasets (int64)
 // Files are written to "<path>.tmp" and renamed, so a crash never leaves a half-written file.
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -25,11 +26,21 @@ struct Checkpoint {
   std::map<std::string, std::vector<std::int64_t>> integers;
 };
 
-void write_checkpoint(const std::string& path, const Checkpoint& c);  // atomic (tmp + rename)
+// Zone fields made as they are written, beside those of the Checkpoint: the writer asks for each
+// (field, zone) once, in the order of the file (zone by zone, within a zone by field name, all
+// fields merged) and holds one at a time; after a failure it asks no more.
+struct StreamedZoneFields {
+  std::vector<std::string> names;
+  std::function<std::vector<double>(const std::string& field, std::size_t zone)> get;
+};
+
+void write_checkpoint(const std::string& path, const Checkpoint& c,
+                      const StreamedZoneFields& streamed = {});  // atomic (tmp + rename)
 Checkpoint read_checkpoint(const std::string& path);  // InputError naming file/dataset on failure
 
 // Writes "<prefix>_<step 8 digits>.h5" and deletes all but the newest `keep` files of that
 // prefix (by step; the file just written is always kept). Returns the path written.
-std::string write_rotating_checkpoint(const std::string& prefix, const Checkpoint& c, int keep);
+std::string write_rotating_checkpoint(const std::string& prefix, const Checkpoint& c, int keep,
+                                      const StreamedZoneFields& streamed = {});
 
 }  // namespace flapwing::io

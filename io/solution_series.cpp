@@ -32,14 +32,11 @@ long SeriesZone::num_cells() const {
 
 namespace {
 
-void check_sizes(const std::vector<SeriesZone>& zones, const std::vector<std::string>& variables,
-                 const std::vector<ZoneSolution>& data) {
-  FLAPWING_ASSERT(data.size() == zones.size());
-  for (std::size_t z = 0; z < zones.size(); ++z) {
-    FLAPWING_ASSERT(long(data[z].xyz.size()) == 3 * zones[z].num_nodes());
-    FLAPWING_ASSERT(data[z].fields.size() == variables.size());
-    for (const auto& v : data[z].fields) FLAPWING_ASSERT(long(v.size()) == zones[z].num_cells());
-  }
+void check_sizes(const SeriesZone& zone, const std::vector<std::string>& variables,
+                 const ZoneSolution& data) {
+  FLAPWING_ASSERT(long(data.xyz.size()) == 3 * zone.num_nodes());
+  FLAPWING_ASSERT(data.fields.size() == variables.size());
+  for (const auto& v : data.fields) FLAPWING_ASSERT(long(v.size()) == zone.num_cells());
 }
 
 void write_solution(const CgnsFile& f, int B, int Z, const std::string& node, int step,
@@ -174,21 +171,23 @@ void delete_level(const CgnsFile& f, int B, int Z, const std::string& zone_node,
 void append_level(const CgnsFile& f, const std::vector<SeriesZone>& zones,
                   const std::vector<std::string>& variables, const std::vector<int>& steps,
                   const std::vector<double>& times, const std::vector<int>& dropped,
-                  const std::vector<ZoneSolution>& data) {
+                  const ZoneSource& source) {
   const int step = steps.back();
   const int B = 1;
   const std::vector<int> indices = zone_indices(f, zones, "");
   for (std::size_t z = 0; z < zones.size(); ++z) {
     const int Z = indices[z];
     const std::string node = "/Base/" + zones[z].name;
+    const ZoneSolution data = source(z);  // this zone only: freed before the next
+    check_sizes(zones[z], variables, data);
     int ncoords = 0;
     f.check(cg_ncoords(f.fn(), B, Z, &ncoords), node, "cannot count coordinates");
     if (ncoords == 0) {  // the writer's constructor had no coordinates
-      write_coordinates(f, B, Z, zones[z].name, "GridCoordinates", zones[z].nodes, data[z].xyz);
+      write_coordinates(f, B, Z, zones[z].name, "GridCoordinates", zones[z].nodes, data.xyz);
     }
     for (int old : dropped) delete_level(f, B, Z, node, old);
-    write_coordinates(f, B, Z, zones[z].name, grid_name(step), zones[z].nodes, data[z].xyz);
-    write_solution(f, B, Z, node + "/" + solution_name(step), step, variables, data[z]);
+    write_coordinates(f, B, Z, zones[z].name, grid_name(step), zones[z].nodes, data.xyz);
+    write_solution(f, B, Z, node + "/" + solution_name(step), step, variables, data);
     write_zone_iterative(f, B, Z, node, steps);
   }
   write_base_iterative(f, B, steps, times);
@@ -200,8 +199,7 @@ void append_level(const CgnsFile& f, const std::vector<SeriesZone>& zones,
 void write_level(const CgnsFile& f, const std::vector<SeriesZone>& zones,
                  const std::vector<std::string>& variables, std::vector<int>& steps,
                  std::vector<double>& times, int step, double time,
-                 const std::vector<ZoneSolution>& data, bool rewind) {
-  check_sizes(zones, variables, data);
+                 const ZoneSource& data, bool rewind) {
   if (!rewind && !steps.empty() && step < steps.back()) {
     throw InputError(f.path() + ": output step " + std::to_string(step) +
                      " lies before the last step written, " + std::to_string(steps.back()));

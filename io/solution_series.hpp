@@ -24,12 +24,13 @@ struct SeriesZone {
 // and ZoneIterativeData. `steps` / `times` are the levels in the file so far; the new level is
 // appended to them, or replaces the last one when `step` repeats it. If `step` lies before the
 // last level: with `rewind` all levels from `step` on are dropped first, without it is an
-// InputError naming the file. Asserts matching data sizes.
+// InputError naming the file. The zones' data come from `data`, zone by zone, each once (held
+// one at a time); asserts matching sizes.
 // `f` is the solution file, open for modification; it is flushed to disk at the end.
 void write_level(const CgnsFile& f, const std::vector<SeriesZone>& zones,
                  const std::vector<std::string>& variables, std::vector<int>& steps,
                  std::vector<double>& times, int step, double time,
-                 const std::vector<ZoneSolution>& data, bool rewind);
+                 const ZoneSource& data, bool rewind);
 
 // Continues the series of an existing solution file (open for modification): checks that its
 // base and zones match (cell dimension, zone names and node counts; InputError naming the file

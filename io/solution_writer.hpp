@@ -10,6 +10,7 @@
 // cgnslib keeps the node tree of the open file in memory (about 25 kB per zone and level with
 // 6 variables), and reopening a series (SeriesStart::Continue) reads that tree once.
 #include <array>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,6 +28,11 @@ struct ZoneSolution {
   std::vector<double> xyz;                  // node coordinates (3 per node, i fastest)
   std::vector<std::vector<double>> fields;  // fields[v][cell]
 };
+
+// The data of zone z, asked for when it is written: a writer asks for every zone once, in zone
+// order, and holds one at a time (so the writing rank needs one zone's memory, not the grid's).
+// After a failed write it asks no more.
+using ZoneSource = std::function<ZoneSolution(std::size_t zone)>;
 
 // The two index directions of a patch on `face`, in increasing order (e.g. j, k on imin): the
 // surface zone of the patch runs along them, the first fastest.
@@ -58,6 +64,7 @@ class VolumeWriter {
   // step again replaces that level; an earlier step is an InputError. A file has one writer at
   // a time.
   void write(int step, double time, const std::vector<ZoneSolution>& data);
+  void write(int step, double time, const ZoneSource& zone_data);  // the same, zone by zone
   const std::string& path() const { return path_; }
 
  private:

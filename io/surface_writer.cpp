@@ -116,8 +116,9 @@ void SurfaceWriter::write(int step, double time, const std::vector<ZoneSolution>
   std::vector<int> steps = steps_;  // the writer's record changes only with the file
   std::vector<double> times = times_;
   file_->update([&](const CgnsFile& f) {
+    FLAPWING_ASSERT(data.size() == walls_.size());
     detail::write_level(f, surface_zones(zones_, walls_), variables_, steps, times, step, time,
-                        data, rewind_);
+                        [&](std::size_t w) { return data[w]; }, rewind_);
   });
   steps_ = std::move(steps);
   times_ = std::move(times);

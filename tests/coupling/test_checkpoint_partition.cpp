@@ -73,3 +73,70 @@ TEST_CASE("checkpoint: zone data survive a change of partition bit for bit", "[m
   comm.barrier();
   if (comm.is_root()) std::filesystem::remove(path);
 }
+
+TEST_CASE("checkpoint: zone fields gathered zone by zone as the writer asks give the same file",
+          "[mpi]") {
+  const mesh::Comm comm = mesh::Comm::world();
+  const mesh::MultiBlock zones = mesh::make_box_grid(test::rotated_box_spec(4));
+  mesh::PartitionOptions opt;
+  opt.ranks = comm.size();
+  opt.min_cells = 2;
+  opt.min_pieces = 7;  // zones cut into pieces on several ranks
+  const auto part = mesh::partition(zones, opt, comm.rank());
+  std::vector<mesh::CellField> f;
+  std::vector<const mesh::CellField*> ptrs;
+  for (int p : part.local) {
+    const auto& piece = part.pieces.blocks[p];
+    f.emplace_back(piece.cells, 3);
+    for (int k = 0; k < piece.cells[2]; ++k)
+      for (int j = 0; j < piece.cells[1]; ++j)
+        for (int i = 0; i < piece.cells[0]; ++i)
+          for (int v = 0; v < 3; ++v)
+            f.back()(i, j, k, v) = tag(piece.zone, (k * 131 + j) * 17 + i + p, v);
+  }
+  for (auto& x : f) ptrs.push_back(&x);
+  const auto cells = mesh::gather_zone_cells(part, zones, ptrs, comm);
+  const auto nodes = mesh::gather_zone_nodes(part, zones, comm);
+  io::Checkpoint whole, streamed_part;
+  for (const auto& z : zones.blocks) whole.zone_names.push_back(z.name);
+  streamed_part.zone_names = whole.zone_names;
+  whole.zone_fields["a_cells"] = cells;
+  whole.zone_fields["b_nodes"] = nodes;
+  whole.zone_fields["c_given"] = nodes;  // a field the Checkpoint holds, between streamed ones
+  streamed_part.zone_fields["c_given"] = nodes;
+  // Every rank gathers as the root's writer asks: the order is fixed (zone by zone, fields by
+  // name), so the other ranks follow the same sequence.
+  std::vector<std::pair<std::string, std::size_t>> asked;
+  io::StreamedZoneFields s;
+  s.names = {"d_nodes_again", "a_cells", "b_nodes"};  // any order: the writer sorts
+  s.get = [&](const std::string& name, std::size_t z) {
+    asked.emplace_back(name, z);
+    if (name == "a_cells") return mesh::gather_zone_cells(part, zones, ptrs, comm, int(z));
+    return mesh::gather_zone_nodes(part, zones, comm, int(z));
+  };
+  whole.zone_fields["d_nodes_again"] = nodes;
+  const std::string dir = std::string(FLAPWING_BINARY_DIR) + "/test_ckpt_streamed_np" +
+                          std::to_string(comm.size());
+  if (comm.is_root()) {
+    std::filesystem::create_directories(dir);
+    io::write_checkpoint(dir + "/whole.h5", whole);
+    io::write_checkpoint(dir + "/streamed.h5", streamed_part, s);
+  } else {
+    for (std::size_t z = 0; z < zones.blocks.size(); ++z)
+      for (const char* name : {"a_cells", "b_nodes", "d_nodes_again"}) s.get(name, z);
+  }
+  comm.barrier();
+  std::vector<std::pair<std::string, std::size_t>> want;
+  for (std::size_t z = 0; z < zones.blocks.size(); ++z)
+    for (const char* name : {"a_cells", "b_nodes", "d_nodes_again"}) want.emplace_back(name, z);
+  REQUIRE(zones.blocks.size() > 1);
+  CHECK(asked == want);
+  if (comm.is_root()) {
+    const auto a = io::read_checkpoint(dir + "/whole.h5");
+    const auto b = io::read_checkpoint(dir + "/streamed.h5");
+    CHECK(a.zone_fields == b.zone_fields);
+    CHECK(b.zone_fields.at("a_cells") == cells);
+    CHECK(b.zone_fields.at("b_nodes") == nodes);
+    std::filesystem::remove_all(dir);
+  }
+}
