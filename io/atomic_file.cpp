@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <vector>
 
 #include "mesh/error.hpp"
 #include "mesh/fault.hpp"
@@ -30,6 +31,40 @@ bool telling(int err) {
 
 }  // namespace
 
+void copy_file(const std::string& from, const std::string& to) {
+  const auto fail = [&](int err) {
+    throw InputError(from + ": cannot copy it to " + to + " (" + std::strerror(err) + ")");
+  };
+  const int in = ::open(from.c_str(), O_RDONLY);
+  if (in < 0) fail(errno);
+  const int out = ::open(to.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (out < 0) {
+    const int err = errno;
+    ::close(in);
+    fail(err);
+  }
+  std::vector<char> buffer(std::size_t(1) << 20);
+  int err = 0;
+  for (;;) {
+    const ssize_t n = ::read(in, buffer.data(), buffer.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      err = n < 0 ? errno : 0;
+      break;
+    }
+    for (ssize_t done = 0; done < n && err == 0;) {
+      const ssize_t w = ::write(out, buffer.data() + done, std::size_t(n - done));
+      if (w < 0 && errno == EINTR) continue;
+      if (w <= 0) err = w < 0 ? errno : ENOSPC;
+      else done += w;
+    }
+    if (err != 0) break;
+  }
+  ::close(in);
+  if (::close(out) != 0 && err == 0) err = errno;
+  if (err != 0) fail(err);
+}
+
 std::string with_os_reason(const std::string& what, int err) {
   if (!telling(err) || what.find(std::strerror(err)) != std::string::npos) return what;
   return what + " (" + std::strerror(err) + ")";
@@ -46,8 +81,7 @@ void replace_file(const std::string& path, bool copy_existing,
   remove_tmp();
   try {
     if (copy_existing) {
-      std::filesystem::copy_file(path, tmp, std::filesystem::copy_options::overwrite_existing, ec);
-      if (ec) throw InputError(path + ": cannot copy it to " + tmp + " (" + ec.message() + ")");
+      copy_file(path, tmp);
     }
     errno = 0;
     write(tmp);

@@ -10,6 +10,11 @@ namespace flapwing::io::detail {
 // fsync(2) of a file or directory (a rename must not overtake the data); errors ignored.
 void sync_path(const std::string& path);
 
+// Copies the file `from` to `to` (replaced if it exists); InputError "<from>: cannot copy it to
+// <to> (<reason>)" with the operating system's reason (std::filesystem::copy_file reports a
+// full disk as an I/O error). A failed copy leaves `to` behind: the caller removes it.
+void copy_file(const std::string& from, const std::string& to);
+
 // Writes <path> through <path>.tmp: `write(tmp)` creates the temporary file (copy_existing:
 // it starts as a copy of <path>), then it replaces <path>. On failure the temporary file goes
 // and the error is re-thrown as InputError "<what> (<reason>)", the reason being the

@@ -15,6 +15,7 @@
 #include "io/cgns_file.hpp"
 #include "io/h5_file.hpp"
 #include "mesh/error.hpp"
+#include "mesh/fault.hpp"
 
 namespace flapwing::io {
 
@@ -70,6 +71,10 @@ void write_content(const H5File& f, const Checkpoint& c, const StreamedZoneField
         f.write_doubles(group + "/" + name, given->second[z]);
       } else {
         f.write_doubles(group + "/" + name, streamed.get(name, z));  // freed at once
+      }
+      if (fault_injected("zone", f.path + ":" + c.zone_names[z])) {  // a full disk mid-file
+        errno = ENOSPC;
+        f.fail(group + "/" + name, "cannot write (injected fault)");
       }
     }
   }

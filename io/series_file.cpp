@@ -58,12 +58,12 @@ void SeriesFile::update(const std::function<void(const CgnsFile&)>& change) {
     });
     return;
   }
-  std::error_code ec;
-  std::filesystem::copy_file(path_, copy, std::filesystem::copy_options::overwrite_existing, ec);
-  if (ec) {
+  try {
+    copy_file(path_, copy);
+  } catch (const InputError&) {
     remove_regular(copy);
     ::unlink(live.c_str());
-    throw InputError(path_ + ": cannot copy it to " + copy + " (" + ec.message() + ")");
+    throw;
   }
   sync_path(copy);
   if (std::rename(copy.c_str(), path_.c_str()) != 0) {

@@ -3,11 +3,14 @@
 #include <cgns_io.h>
 #include <cgnslib.h>
 
+#include <cerrno>
+
 #include <cstring>
 #include <map>
 
 #include "io/cgns_write_parts.hpp"
 #include "mesh/error.hpp"
+#include "mesh/fault.hpp"
 
 namespace flapwing::io::detail {
 
@@ -180,6 +183,10 @@ void append_level(const CgnsFile& f, const std::vector<SeriesZone>& zones,
     const std::string node = "/Base/" + zones[z].name;
     const ZoneSolution data = source(z);  // this zone only: freed before the next
     check_sizes(zones[z], variables, data);
+    if (fault_injected("zone", f.path() + ":" + zones[z].name)) {  // a full disk mid-level
+      errno = ENOSPC;
+      f.fail(node, "cannot write " + grid_name(step) + " (injected fault)");
+    }
     int ncoords = 0;
     f.check(cg_ncoords(f.fn(), B, Z, &ncoords), node, "cannot count coordinates");
     if (ncoords == 0) {  // the writer's constructor had no coordinates

@@ -47,6 +47,27 @@ run 2 case.cgns "${quick[@]}" --set time.steps=5 --set output.prefix=c \
   --restart c.checkpoint_00000002.h5 > c.log || fail "restart from the kept checkpoint"
 grep -q "step 5/5" c.log || fail "restart did not reach step 5"
 
+# The writers take the zones one at a time from collective gathers: a write failing between two
+# zones must still end every rank's gathers and agree on the error, not leave the others
+# waiting for the next zone (then the deadline would end the job: "did not stop").
+# <fault target> <volume levels that must survive>: volume write of step 2, checkpoint of step 2.
+for case in "volume.cgns:blk2#3 2" ".checkpoint_00000002.h5.tmp:blk3 3"; do
+  read -r target want <<< "$case"
+  echo "a full disk in the middle of a write ($target: zone 2 or 3 of 4)"
+  rc=0
+  out=$(FLAPWING_FAULT="zone:$target" timeout -s KILL $limit mpirun -np 2 --oversubscribe \
+    "$flapwing" case.cgns "${quick[@]}" --set time.steps=4 --set output.prefix=m 2>&1) || rc=$?
+  [ $rc -eq 1 ] || { echo "$out" | tail -5; fail "exit code $rc, not 1 ($target)"; }
+  echo "$out" | grep -q "injected fault) (No space left on device)" ||
+    { echo "$out" | tail -5; fail "no message ($target)"; }
+  ! echo "$out" | grep -q "did not stop" || { echo "$out" | tail -5; fail "not agreed ($target)"; }
+  check_series m.volume.cgns m.surface.cgns
+  [ "$(levels m.volume.cgns)" -eq "$want" ] || fail "volume levels: $(levels m.volume.cgns)"
+  [ "$(newest_checkpoint m)" = m.checkpoint_00000001.h5 ] || fail "checkpoint 1 lost ($target)"
+  rm -f m.*
+  echo "  ok"
+done
+
 ckpt=$(newest_checkpoint c)
 for rank in 0 1; do
   echo "checkpoint read fails on rank $rank alone at a restart"
