@@ -34,6 +34,21 @@ stop_with TERM 1 143
 stop_with INT 0 130
 stop_with HUP 1 129
 
+echo "SIGTERM to mpirun (Ctrl-C, kill of the launcher), launched as documented with"
+echo "odls_base_sigkill_timeout = 5: the ranks get it 5 s later, stop cleanly within the next 5 s"
+mpirun --mca odls_base_sigkill_timeout 5 -np 2 --oversubscribe "$flapwing" case.cgns "${quick[@]}" \
+  "${long[@]}" --set output.prefix=launcher > launcher.log 2>&1 &
+mp=$!
+wait_lines launcher.history.csv 4
+kill -TERM $mp
+wait_for $mp 60
+last=$(tail -1 launcher.history.csv | cut -d, -f1)
+grep -q "stopped after step $last of 100000: SIGTERM received" launcher.log ||
+  { cat launcher.log; fail "mpirun SIGTERM: no clean stop"; }
+[ "$(newest_checkpoint launcher)" = "$(printf "launcher.checkpoint_%08d.h5" "$last")" ] ||
+  fail "mpirun SIGTERM: the checkpoint is not that of the last step $last"
+echo "  ok: stopped after step $last with its checkpoint"
+
 echo "a second signal ends the run at once (long steps: up to 50000 pseudo-iterations)"
 "${mpi[@]}" case.cgns "${quick[@]}" "${long[@]}" --set pseudo.max_iterations=50000 \
   --set pseudo.drop=20 --set output.prefix=twice > twice.log 2>&1 &
