@@ -8,8 +8,8 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
-#include <map>
 #include <limits>
+#include <map>
 
 #include "coupling/wing_coupling.hpp"
 #include "io/checkpoint.hpp"
@@ -50,7 +50,8 @@ std::vector<double> zone_nodes_si(const CaseSetup& setup, const mesh::Comm& comm
 // keeping nothing, so that every rank leaves together, and the error is agreed with its message
 // (mesh::together). errno is kept across a gather: a failed write reports the system's reason.
 template <class T>
-void stream_to_root(const mesh::Comm& comm, std::size_t n, const std::function<T(std::size_t)>& gather,
+void stream_to_root(const mesh::Comm& comm, std::size_t n,
+                    const std::function<T(std::size_t)>& gather,
                     const std::function<void(const std::function<T(std::size_t)>&)>& write) {
   std::size_t done = 0;
   const std::function<T(std::size_t)> next = [&](std::size_t i) {
@@ -181,13 +182,14 @@ void Outputs::write_volume(const CaseSetup& setup, const State& st) {
       for (int v = 1; v < 4; ++v) data.fields[v][c] = p[v];
       data.fields[4][c] = p[0];
       data.fields[5][c] = p[4];
-      for (std::size_t v = 0; v < nd; ++v) data.fields[kVolumeVariables.size() + v][c] = dz[nd * c + v];
+      for (std::size_t v = 0; v < nd; ++v)
+        data.fields[kVolumeVariables.size() + v][c] = dz[nd * c + v];
     }
     return data;
   };
-  stream_to_root<io::ZoneSolution>(comm_, zones.blocks.size(), zone, [&](const io::ZoneSource& next) {
-    volume_->write(int(st.step), st.time, next);
-  });
+  stream_to_root<io::ZoneSolution>(
+      comm_, zones.blocks.size(), zone,
+      [&](const io::ZoneSource& next) { volume_->write(int(st.step), st.time, next); });
 }
 
 std::vector<mesh::CellField> Outputs::derived_fields(const State& st) {
@@ -297,9 +299,9 @@ std::string Outputs::write_checkpoint(const CaseSetup& setup, const State& st) {
   for (const auto& z : zones.blocks) c.zone_names.push_back(z.name);
   // The zone fields are gathered as the writer asks for them, one zone and field at a time.
   std::map<std::string, mesh::ZoneGather> fields;
-  for (const auto& [name, f] : {std::pair("q", &solver::BlockFlow::q),
-                                std::pair("vw_n", &solver::BlockFlow::vw_n),
-                                std::pair("vw_nm1", &solver::BlockFlow::vw_nm1)})
+  for (const auto& [name, f] :
+       {std::pair("q", &solver::BlockFlow::q), std::pair("vw_n", &solver::BlockFlow::vw_n),
+        std::pair("vw_nm1", &solver::BlockFlow::vw_nm1)})
     fields[name] = [&, p = pointers(st, f)](int z) {
       return mesh::gather_zone_cells(setup.part, zones, p, comm_, z);
     };

@@ -72,7 +72,8 @@ void ProfileReport::print_summary(std::ostream& log, double loop_seconds, long c
         << std::setprecision(3) << 1e6 * cpu / double(cell_iterations)
         << " us CPU per cell and pseudo-iteration x ranks\n";
   log << "  peak memory " << std::setprecision(1) << rss / 1048576.0 << " MB on all ranks ("
-      << root_rss / 1048576.0 << " MB on rank 0), " << std::setprecision(0) << rss / double(std::max(cells, 1L)) << " B per cell\n"
+      << root_rss / 1048576.0 << " MB on rank 0), " << std::setprecision(0)
+      << rss / double(std::max(cells, 1L)) << " B per cell\n"
       << std::defaultfloat;
 }
 

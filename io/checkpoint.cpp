@@ -156,8 +156,9 @@ void read_zone_fields(const H5File& f, Checkpoint& c) {
 Checkpoint read_checkpoint(const std::string& path) {
   const H5File f = open_checkpoint(path);
   if (H5Aexists_by_name(f.file.get(), "/", "format", H5P_DEFAULT) <= 0)
-    throw InputError(path + ": not a flapwing checkpoint (an HDF5 file without the attribute "
-                            "'format' at /; a CGNS file?)");
+    throw InputError(path +
+                     ": not a flapwing checkpoint (an HDF5 file without the attribute "
+                     "'format' at /; a CGNS file?)");
   int format = 0;
   f.read_attribute("/", "format", H5T_NATIVE_INT, &format);
   if (format != kFormatVersion) {

@@ -205,8 +205,8 @@ void append_level(const CgnsFile& f, const std::vector<SeriesZone>& zones,
 
 void write_level(const CgnsFile& f, const std::vector<SeriesZone>& zones,
                  const std::vector<std::string>& variables, std::vector<int>& steps,
-                 std::vector<double>& times, int step, double time,
-                 const ZoneSource& data, bool rewind) {
+                 std::vector<double>& times, int step, double time, const ZoneSource& data,
+                 bool rewind) {
   if (!rewind && !steps.empty() && step < steps.back()) {
     throw InputError(f.path() + ": output step " + std::to_string(step) +
                      " lies before the last step written, " + std::to_string(steps.back()));

@@ -29,8 +29,8 @@ struct SeriesZone {
 // `f` is the solution file, open for modification; it is flushed to disk at the end.
 void write_level(const CgnsFile& f, const std::vector<SeriesZone>& zones,
                  const std::vector<std::string>& variables, std::vector<int>& steps,
-                 std::vector<double>& times, int step, double time,
-                 const ZoneSource& data, bool rewind);
+                 std::vector<double>& times, int step, double time, const ZoneSource& data,
+                 bool rewind);
 
 // Continues the series of an existing solution file (open for modification): checks that its
 // base and zones match (cell dimension, zone names and node counts; InputError naming the file

@@ -71,8 +71,8 @@ void VolumeWriter::write(int step, double time, const ZoneSource& zone_data) {
   std::vector<int> steps = steps_;  // the writer's record changes only with the file
   std::vector<double> times = times_;
   file_->update([&](const CgnsFile& f) {
-    detail::write_level(f, series_zones(zones_), variables_, steps, times, step, time,
-                        zone_data, rewind_);
+    detail::write_level(f, series_zones(zones_), variables_, steps, times, step, time, zone_data,
+                        rewind_);
   });
   steps_ = std::move(steps);
   times_ = std::move(times);

@@ -117,8 +117,9 @@ void SurfaceWriter::write(int step, double time, const std::vector<ZoneSolution>
   std::vector<double> times = times_;
   file_->update([&](const CgnsFile& f) {
     FLAPWING_ASSERT(data.size() == walls_.size());
-    detail::write_level(f, surface_zones(zones_, walls_), variables_, steps, times, step, time,
-                        [&](std::size_t w) { return data[w]; }, rewind_);
+    detail::write_level(
+        f, surface_zones(zones_, walls_), variables_, steps, times, step, time,
+        [&](std::size_t w) { return data[w]; }, rewind_);
   });
   steps_ = std::move(steps);
   times_ = std::move(times);

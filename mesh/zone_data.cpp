@@ -12,7 +12,9 @@ long zone_cell(const Block& zone, int i, int j, int k) {
 
 constexpr int kAllZones = -1;
 
-bool in_zone(const Block& piece, int zone) { return zone == kAllZones || piece.zone == zone; }
+bool in_zone(const Block& piece, int zone) {
+  return zone == kAllZones || piece.zone == zone;
+}
 
 // Unpacks the root's gathered buffer: pieces of `zone` (or of all zones) in rank order,
 // ascending ids within a rank.
@@ -123,8 +125,8 @@ std::vector<std::vector<double>> gather_zone_cells(const Partition& part, const 
 }
 
 std::vector<double> gather_zone_cells(const Partition& part, const MultiBlock& zones,
-                                      const std::vector<const CellField*>& fields,
-                                      const Comm& comm, int zone) {
+                                      const std::vector<const CellField*>& fields, const Comm& comm,
+                                      int zone) {
   FLAPWING_ASSERT(zone >= 0 && zone < int(zones.blocks.size()));
   return std::move(gather_cells(part, zones, fields, comm, zone)[zone]);
 }

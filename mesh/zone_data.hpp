@@ -23,8 +23,8 @@ std::vector<std::vector<double>> gather_zone_nodes(const Partition& part, const 
 // The same for one zone (index into zones.blocks): its array on the root, empty elsewhere. A
 // writer that takes the zones one by one so holds one zone at a time, not the grid.
 std::vector<double> gather_zone_cells(const Partition& part, const MultiBlock& zones,
-                                      const std::vector<const CellField*>& fields,
-                                      const Comm& comm, int zone);
+                                      const std::vector<const CellField*>& fields, const Comm& comm,
+                                      int zone);
 std::vector<double> gather_zone_nodes(const Partition& part, const MultiBlock& zones,
                                       const Comm& comm, int zone);
 // A zone array gathered when asked for (collective: every rank asks for the same zones in the

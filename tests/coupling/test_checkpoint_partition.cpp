@@ -12,7 +12,9 @@ using namespace flapwing;
 
 namespace {
 // A value unique to (zone, zone cell, component), exactly representable.
-double tag(int zone, long cell, int v) { return zone * 1e6 + cell * 8.0 + v + 0.125; }
+double tag(int zone, long cell, int v) {
+  return zone * 1e6 + cell * 8.0 + v + 0.125;
+}
 }  // namespace
 
 TEST_CASE("checkpoint: zone data survive a change of partition bit for bit", "[mpi]") {
@@ -35,7 +37,8 @@ TEST_CASE("checkpoint: zone data survive a change of partition bit for bit", "[m
       for (int j = 0; j < piece.cells[1]; ++j)
         for (int i = 0; i < piece.cells[0]; ++i) {
           const long zc = (long(k + piece.zone_offset[2]) * z.cells[1] + j + piece.zone_offset[1]) *
-                              z.cells[0] + i + piece.zone_offset[0];
+                              z.cells[0] +
+                          i + piece.zone_offset[0];
           for (int v = 0; v < 5; ++v) fa.back()(i, j, k, v) = tag(piece.zone, zc, v);
         }
   }
@@ -63,7 +66,8 @@ TEST_CASE("checkpoint: zone data survive a change of partition bit for bit", "[m
       for (int j = 0; j < piece.cells[1]; ++j)
         for (int i = 0; i < piece.cells[0]; ++i) {
           const long zc = (long(k + piece.zone_offset[2]) * z.cells[1] + j + piece.zone_offset[1]) *
-                              z.cells[0] + i + piece.zone_offset[0];
+                              z.cells[0] +
+                          i + piece.zone_offset[0];
           for (int v = 0; v < 5; ++v, ++checked)
             if (f(i, j, k, v) != tag(piece.zone, zc, v)) ++bad;
         }
@@ -115,8 +119,8 @@ TEST_CASE("checkpoint: zone fields gathered zone by zone as the writer asks give
     return mesh::gather_zone_nodes(part, zones, comm, int(z));
   };
   whole.zone_fields["d_nodes_again"] = nodes;
-  const std::string dir = std::string(FLAPWING_BINARY_DIR) + "/test_ckpt_streamed_np" +
-                          std::to_string(comm.size());
+  const std::string dir =
+      std::string(FLAPWING_BINARY_DIR) + "/test_ckpt_streamed_np" + std::to_string(comm.size());
   if (comm.is_root()) {
     std::filesystem::create_directories(dir);
     io::write_checkpoint(dir + "/whole.h5", whole);
