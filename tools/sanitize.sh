@@ -28,7 +28,7 @@ targets=$(for s in "${selections[@]}"; do
             ctest --test-dir "$dir" --show-only=json-v1 $s
           done |
   python3 -c '
-import json, os, sys
+import json, os, re, sys
 dec, text, names = json.JSONDecoder(), sys.stdin.read(), set()
 pos = 0
 while pos < len(text):
@@ -36,6 +36,8 @@ while pos < len(text):
     if pos == len(text): break
     doc, pos = dec.raw_decode(text, pos)
     for t in doc["tests"]:
+        if "command" not in t:  # not built yet: a Catch2 test is named as its target
+            names.add(re.sub("_np[0-9]+$", "", t["name"]))
         for c in t.get("command", []):
             if c.startswith(sys.argv[1] + "/"): names.add(os.path.basename(c))
 print(" ".join(sorted(names)))' "$dir")
