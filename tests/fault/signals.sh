@@ -36,8 +36,11 @@ stop_with HUP 1 129
 
 echo "SIGTERM to mpirun (Ctrl-C, kill of the launcher), launched as documented with"
 echo "odls_base_sigkill_timeout = 5: the ranks get it 5 s later, stop cleanly within the next 5 s"
+# Steps of about 0.1 s: mpirun reads no output while it waits, and a rank that fills the pipe
+# (64 kB of progress lines) blocks until the SIGKILL.
 mpirun --mca odls_base_sigkill_timeout 5 -np 2 --oversubscribe "$flapwing" case.cgns "${quick[@]}" \
-  "${long[@]}" --set output.prefix=launcher > launcher.log 2>&1 &
+  "${long[@]}" --set pseudo.max_iterations=100 --set pseudo.drop=20 \
+  --set output.prefix=launcher > launcher.log 2>&1 &
 mp=$!
 wait_lines launcher.history.csv 4
 kill -TERM $mp
