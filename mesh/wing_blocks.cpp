@@ -4,6 +4,7 @@
 #include <map>
 
 #include "mesh/error.hpp"
+#include "mesh/wing_grid.hpp"
 
 namespace flapwing::mesh {
 
@@ -176,6 +177,23 @@ MultiBlock split_zone(const Block& zone, const ZoneCuts& cuts,
     make_names_unique(mb.blocks[lat.id(a)]);
   });
   return mb;
+}
+
+MultiBlock split_wing_zone(const Block& zone, const WingGridSpec& s, const std::string& beyond) {
+  ZoneCuts cuts;
+  const int ni = zone.cells[0];
+  cuts.at[0] = {s.n_wake, ni / 2, ni - s.n_wake};
+  for (int q = 1; q < s.normal_blocks; ++q) cuts.at[1].push_back(q * s.n_normal / s.normal_blocks);
+  for (int q = 1; q < s.span_blocks; ++q) cuts.at[2].push_back(q * s.n_span / s.span_blocks);
+  cuts.at[2].push_back(s.n_span);
+  auto name = [&](int ai, int aj, int ak) {
+    static const char* seg[] = {"wake_upper", "wing_upper", "wing_lower", "wake_lower"};
+    std::string n = seg[ai];
+    n += ak < s.span_blocks ? "_span" + std::to_string(ak + 1) : "_" + beyond;
+    if (s.normal_blocks > 1) n += "_layer" + std::to_string(aj + 1);
+    return n;
+  };
+  return split_zone(zone, cuts, name);
 }
 
 }  // namespace flapwing::mesh

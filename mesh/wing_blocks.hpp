@@ -20,4 +20,10 @@ struct ZoneCuts {
 MultiBlock split_zone(const Block& zone, const ZoneCuts& cuts,
                       const std::function<std::string(int, int, int)>& name);
 
+// A wing zone (C-H or C-O) cut at both trailing edges and the leading edge, at the tip and
+// at spec.span_blocks / spec.normal_blocks: blocks wake_upper, wing_upper, wing_lower,
+// wake_lower + "_span<n>" along the wing, + "_" + beyond past the tip, + "_layer<n>".
+struct WingGridSpec;
+MultiBlock split_wing_zone(const Block& zone, const WingGridSpec& spec, const std::string& beyond);
+
 }  // namespace flapwing::mesh

@@ -255,21 +255,7 @@ MultiBlock make_wing_co_grid(const WingGridSpec& s) {
   check_co_spec(s);
   Block z = co_zone(s);
   co_topology(z, s);
-  ZoneCuts cuts;
-  const int ni = z.cells[0];
-  cuts.at[0] = {s.n_wake, ni / 2, ni - s.n_wake};
-  for (int q = 1; q < s.normal_blocks; ++q) cuts.at[1].push_back(q * s.n_normal / s.normal_blocks);
-  for (int q = 1; q < s.span_blocks; ++q) cuts.at[2].push_back(q * s.n_span / s.span_blocks);
-  cuts.at[2].push_back(s.n_span);
-  const int nspan = s.span_blocks;
-  auto name = [&](int ai, int aj, int ak) {
-    static const char* seg[] = {"wake_upper", "wing_upper", "wing_lower", "wake_lower"};
-    std::string n = seg[ai];
-    n += ak < nspan ? "_span" + std::to_string(ak + 1) : std::string("_tip");
-    if (s.normal_blocks > 1) n += "_layer" + std::to_string(aj + 1);
-    return n;
-  };
-  MultiBlock mb = split_zone(z, cuts, name);
+  MultiBlock mb = split_wing_zone(z, s, "tip");
   validate_topology(mb, "wing grid (C-O)");
   return mb;
 }
