@@ -31,12 +31,9 @@ const double* corner(const Block& b, const Ijk& c, int q) {
   return b.node(c[0] + (q & 1), c[1] + ((q >> 1) & 1), c[2] + ((q >> 2) & 1));
 }
 
-// Face of direction d on side s (0 low, 1 high) of cell c: centre and area vector (towards
-// increasing index), both relative to `origin`.
-void cell_face(const Block& b, const Ijk& c, int d, int s, const double* origin, V3& centre,
-               V3& area) {
+// The four nodes of the face of direction d on side s (0 low, 1 high) of cell c, in cyclic order.
+void face_nodes(const Block& b, const Ijk& c, int d, int s, const double* n[4]) {
   const int t0 = (d + 1) % 3, t1 = (d + 2) % 3;
-  const double* n[4];
   int q = 0;
   for (auto [a, e] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 1}}) {
     Ijk p = c;
@@ -45,6 +42,14 @@ void cell_face(const Block& b, const Ijk& c, int d, int s, const double* origin,
     p[t1] += e;
     n[q++] = b.node(p[0], p[1], p[2]);
   }
+}
+
+// Face of direction d on side s (0 low, 1 high) of cell c: centre and area vector (towards
+// increasing index), both relative to `origin`.
+void cell_face(const Block& b, const Ijk& c, int d, int s, const double* origin, V3& centre,
+               V3& area) {
+  const double* n[4];
+  face_nodes(b, c, d, s, n);
   centre = {0, 0, 0};
   for (int r = 0; r < 3; ++r)
     for (int m = 0; m < 4; ++m) centre[r] += 0.25 * (n[m][r] - origin[r]);
@@ -251,16 +256,8 @@ double max_corner_angle(const Block& b, const Ijk& c) {
   double worst = 0.0;
   for (int d = 0; d < 3; ++d)
     for (int s = 0; s < 2; ++s) {
-      const int t0 = (d + 1) % 3, t1 = (d + 2) % 3;
       const double* n[4];
-      int q = 0;
-      for (auto [a, e] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 1}}) {
-        Ijk p = c;
-        p[d] += s;
-        p[t0] += a;
-        p[t1] += e;
-        n[q++] = b.node(p[0], p[1], p[2]);
-      }
+      face_nodes(b, c, d, s, n);
       for (int m = 0; m < 4; ++m) {
         const V3 u = sub(n[(m + 1) % 4], n[m]), v = sub(n[(m + 3) % 4], n[m]);
         const double nu = norm(u), nv = norm(v);
