@@ -38,33 +38,20 @@ WingGridSpec wing_co_grid_spec(WingLevel level) {
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
+const auto num = spec_number;
 
 void check_co_spec(const WingGridSpec& s) {
+  check_wing_spec_shared(s, "wing grid (C-O)");
   auto need = [](bool ok, const std::string& what) {
     if (!ok) throw InputError("wing grid (C-O): " + what);
   };
-  need(s.thickness > 0.0 && s.thickness <= 0.3, "thickness must be in (0, 0.3]");
-  need(s.chord > 0.0 && s.semi_span > 0.0, "chord and semi_span must be positive");
-  need(s.far_field >= 15.0, "far_field must be at least 15 chords");
-  need(s.first_cell > 0.0 && s.first_cell < 0.05, "first_cell must be in (0, 0.05) chords");
-  need(s.wake_growth >= 1.0 && s.wake_growth <= 100.0, "wake_growth must be in [1, 100]");
   need(s.n_span >= 2 && s.n_tip >= 2, "n_span and n_tip must be at least 2");
-  need(s.span_blocks >= 1 && s.n_span / s.span_blocks >= 2, "too many span blocks");
-  need(s.normal_blocks >= 1 && s.n_normal / s.normal_blocks >= 2, "too many normal blocks");
   need(s.map_centre > 0.0 && s.map_centre < 0.2,
        "map_centre = " + num(s.map_centre) + " must be in (0, 0.2) chords");
   need(s.tip_te_length > 0.0 && s.tip_te_length < 0.2,
        "tip_te_length = " + num(s.tip_te_length) + " must be in (0, 0.2) chords");
   need(s.fan_width > 0.1 && s.fan_width < 20.0, "fan_width must be in (0.1, 20)");
   need(s.fan_reach > 0.0, "fan_reach must be positive");
-  need(s.tip_spacing > 0.0 && s.tip_spacing * s.n_span < s.semi_span / s.chord,
-       "tip_spacing = " + num(s.tip_spacing) + " c too large for n_span = " +
-           std::to_string(s.n_span) + " cells on the " + num(s.semi_span / s.chord) + " c span");
   need(s.tip_spacing < s.tip_te_length, "tip_spacing must be smaller than tip_te_length");
 }
 

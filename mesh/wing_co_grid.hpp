@@ -65,6 +65,11 @@
 
 namespace flapwing::mesh {
 
+// Shared by both wing topologies (mesh/wing_grid.cpp): a number as the messages print it, and
+// the bounds every wing spec must meet (InputError "<label>: ..." naming the field and value).
+std::string spec_number(double v);
+void check_wing_spec_shared(const WingGridSpec& s, const std::string& label);
+
 // The C-O levels: one family, every direction refined by ~1.26 (cells x ~2) per level, the same
 // geometry and topology (the map centre, tip face columns and far field are level-independent).
 WingGridSpec wing_co_grid_spec(WingLevel level);

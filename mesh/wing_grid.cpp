@@ -73,36 +73,44 @@ WingGridSpec wing_grid_spec(WingLevel level) {
   return s;
 }
 
-namespace {
-
-std::string num(double v) {
+std::string spec_number(double v) {
   std::ostringstream o;
   o << v;
   return o.str();
 }
 
-void check_spec(const WingGridSpec& s) {
-  auto need = [](bool ok, const std::string& what) {
-    if (!ok) throw InputError("wing grid: " + what);
+void check_wing_spec_shared(const WingGridSpec& s, const std::string& label) {
+  auto need = [&](bool ok, const std::string& what) {
+    if (!ok) throw InputError(label + ": " + what);
   };
+  const auto num = spec_number;
   need(s.thickness > 0.0 && s.thickness <= 0.3, "thickness must be in (0, 0.3]");
   need(s.chord > 0.0 && s.semi_span > 0.0, "chord and semi_span must be positive");
   need(s.wake_growth >= 1.0 && s.wake_growth <= 100.0, "wake_growth must be in [1, 100]");
-  need(s.fold_blend >= 0.1 && s.fold_blend <= 10.0,
-       "fold_blend = " + num(s.fold_blend) + " must be in [0.1, 10]");
   need(s.far_field >= 15.0, "far_field must be at least 15 chords");
   need(s.first_cell > 0.0 && s.first_cell < 0.05, "first_cell must be in (0, 0.05) chords");
+  need(s.span_blocks >= 1 && s.n_span / s.span_blocks >= 2, "too many span blocks");
+  need(s.normal_blocks >= 1 && s.n_normal / s.normal_blocks >= 2, "too many normal blocks");
+  need(s.tip_spacing > 0.0 && s.tip_spacing * s.n_span < s.semi_span / s.chord,
+       "tip_spacing = " + num(s.tip_spacing) + " c too large for n_span = " +
+           std::to_string(s.n_span) + " cells on the " + num(s.semi_span / s.chord) + " c span");
+}
+
+namespace {
+
+void check_spec(const WingGridSpec& s) {
+  check_wing_spec_shared(s, "wing grid");
+  auto need = [](bool ok, const std::string& what) {
+    if (!ok) throw InputError("wing grid: " + what);
+  };
+  need(s.fold_blend >= 0.1 && s.fold_blend <= 10.0,
+       "fold_blend = " + spec_number(s.fold_blend) + " must be in [0.1, 10]");
   need(
       s.le_spacing > 0.0 && s.te_spacing > 0.0 && (s.le_spacing + s.te_spacing) * s.n_section < 4.0,
       "le_spacing and te_spacing must be positive and fit n_section");
   need(s.n_span >= 2 && s.n_outboard >= 2, "n_span and n_outboard must be at least 2");
-  need(s.span_blocks >= 1 && s.n_span / s.span_blocks >= 2, "too many span blocks");
-  need(s.normal_blocks >= 1 && s.n_normal / s.normal_blocks >= 2, "too many normal blocks");
   const double tip = s.tip_length > 0.0 ? s.tip_length : 2.0 * s.thickness;
   need(tip < s.semi_span / s.chord, "tip_length must be shorter than the span");
-  need(s.tip_spacing > 0.0 && s.tip_spacing * s.n_span < s.semi_span / s.chord,
-       "tip_spacing = " + num(s.tip_spacing) + " c too large for n_span = " +
-           std::to_string(s.n_span) + " cells on the " + num(s.semi_span / s.chord) + " c span");
 }
 
 // Spanwise stations (chords): geometric towards the tip from both sides.
